@@ -1,0 +1,261 @@
+/* gstfieldfilter.c: see gstfieldfilter.h. */
+#include "gstfieldfilter.h"
+
+GST_DEBUG_CATEGORY_STATIC (sr_field_filter_debug);
+#define GST_CAT_DEFAULT sr_field_filter_debug
+
+typedef struct {
+  SrFieldInfo in_info, out_info;
+  gboolean negotiated;
+} SrFieldFilterPrivate;
+
+G_DEFINE_ABSTRACT_TYPE_WITH_CODE (SrFieldFilter, sr_field_filter,
+    GST_TYPE_BASE_TRANSFORM, G_ADD_PRIVATE (SrFieldFilter);
+    GST_DEBUG_CATEGORY_INIT (sr_field_filter_debug, "skinfieldfilter", 0,
+        "skinrough field filter base"));
+
+static const gchar *const kind_caps[SR_FIELD_N_KINDS] = {
+  SR_FIELD_CAPS ("intensity"), SR_FIELD_CAPS ("gradient"),
+  SR_FIELD_CAPS ("height"), SR_FIELD_CAPS ("surface")
+};
+
+void
+sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow)
+{
+  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
+  klass->in_kind = in_kind;
+  klass->out_kind = out_kind;
+  klass->out_grow = out_grow;
+  gst_element_class_add_pad_template (ec,
+      gst_pad_template_new ("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
+          gst_caps_from_string (kind_caps[in_kind])));
+  gst_element_class_add_pad_template (ec,
+      gst_pad_template_new ("src", GST_PAD_SRC, GST_PAD_ALWAYS,
+          gst_caps_from_string (kind_caps[out_kind])));
+}
+
+const SrFieldInfo *
+sr_field_filter_get_in_info (SrFieldFilter * filter)
+{
+  SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (filter);
+  return &p->in_info;
+}
+
+const SrFieldInfo *
+sr_field_filter_get_out_info (SrFieldFilter * filter)
+{
+  SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (filter);
+  return &p->out_info;
+}
+
+/* Shifts an int or int-range field by delta, keeping it >= 1. */
+static void
+shift_dimension (GstStructure * s, const gchar * field, gint delta)
+{
+  const GValue *v = gst_structure_get_value (s, field);
+  if (!v || delta == 0)
+    return;
+  if (G_VALUE_HOLDS_INT (v)) {
+    gint x = g_value_get_int (v) + delta;
+    if (x < 1)
+      gst_structure_remove_field (s, field);
+    else
+      gst_structure_set (s, field, G_TYPE_INT, x, NULL);
+  } else if (GST_VALUE_HOLDS_INT_RANGE (v)) {
+    gint lo = gst_value_get_int_range_min (v), hi = gst_value_get_int_range_max (v);
+    lo = MAX (1, lo + delta);
+    hi = (delta > 0 && hi > G_MAXINT - delta) ? G_MAXINT : MAX (1, hi + delta);
+    if (lo == hi)
+      gst_structure_set (s, field, G_TYPE_INT, lo, NULL);
+    else
+      gst_structure_set (s, field, GST_TYPE_INT_RANGE, lo, hi, NULL);
+  } else {
+    /* lists and other forms: let the template decide */
+    gst_structure_remove_field (s, field);
+  }
+}
+
+static GstCaps *
+sr_field_filter_transform_caps (GstBaseTransform * trans,
+    GstPadDirection direction, GstCaps * caps, GstCaps * filter)
+{
+  SrFieldFilterClass *klass = SR_FIELD_FILTER_GET_CLASS (trans);
+  gboolean to_src = direction == GST_PAD_SINK;
+  SrFieldKind kind = to_src ? klass->out_kind : klass->in_kind;
+  gint delta = to_src ? klass->out_grow : -klass->out_grow;
+  GstCaps *res = gst_caps_new_empty ();
+
+  for (guint i = 0; i < gst_caps_get_size (caps); i++) {
+    GstStructure *s = gst_structure_copy (gst_caps_get_structure (caps, i));
+    gst_structure_set (s, "kind", G_TYPE_STRING, sr_field_kind_name (kind), NULL);
+    shift_dimension (s, "width", delta);
+    shift_dimension (s, "height", delta);
+    res = gst_caps_merge_structure (res, s);
+  }
+  {
+    GstPad *pad = to_src ? GST_BASE_TRANSFORM_SRC_PAD (trans) :
+        GST_BASE_TRANSFORM_SINK_PAD (trans);
+    GstCaps *tmpl = gst_pad_get_pad_template_caps (pad);
+    GstCaps *t = gst_caps_intersect (res, tmpl);
+    gst_caps_unref (tmpl);
+    gst_caps_unref (res);
+    res = t;
+  }
+  if (filter) {
+    GstCaps *t = gst_caps_intersect_full (filter, res, GST_CAPS_INTERSECT_FIRST);
+    gst_caps_unref (res);
+    res = t;
+  }
+  return res;
+}
+
+static gboolean
+sr_field_filter_set_caps (GstBaseTransform * trans, GstCaps * incaps,
+    GstCaps * outcaps)
+{
+  SrFieldFilter *self = SR_FIELD_FILTER (trans);
+  SrFieldFilterClass *klass = SR_FIELD_FILTER_GET_CLASS (trans);
+  SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (self);
+  SrFieldInfo in, out;
+  gchar *why = NULL;
+
+  if (!sr_field_info_from_caps (&in, incaps, &why) ||
+      !sr_field_info_from_caps (&out, outcaps, &why)) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("Unsupported field caps: %s", why), ("caps %" GST_PTR_FORMAT, incaps));
+    g_free (why);
+    return FALSE;
+  }
+  if (in.kind != klass->in_kind || out.kind != klass->out_kind ||
+      out.width != in.width + klass->out_grow ||
+      out.height != in.height + klass->out_grow) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("Expected a %s field in and a %s field out of %+d samples per side, "
+            "got %s %dx%d in and %s %dx%d out",
+            sr_field_kind_name (klass->in_kind),
+            sr_field_kind_name (klass->out_kind), klass->out_grow,
+            sr_field_kind_name (in.kind), in.width, in.height,
+            sr_field_kind_name (out.kind), out.width, out.height), (NULL));
+    return FALSE;
+  }
+  if (klass->setup && !klass->setup (self, &in, &out)) {
+    p->negotiated = FALSE;
+    return FALSE;
+  }
+  p->in_info = in;
+  p->out_info = out;
+  p->negotiated = TRUE;
+  GST_DEBUG_OBJECT (self, "configured %s %dx%d -> %s %dx%d",
+      sr_field_kind_name (in.kind), in.width, in.height,
+      sr_field_kind_name (out.kind), out.width, out.height);
+  return TRUE;
+}
+
+static gboolean
+sr_field_filter_transform_size (GstBaseTransform * trans,
+    GstPadDirection direction, GstCaps * caps, gsize size, GstCaps * othercaps,
+    gsize * othersize)
+{
+  SrFieldInfo other;
+  if (!sr_field_info_from_caps (&other, othercaps, NULL))
+    return FALSE;
+  *othersize = sr_field_info_size (&other);
+  return TRUE;
+}
+
+static gboolean
+sr_field_filter_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
+    gsize * size)
+{
+  SrFieldInfo info;
+  if (!sr_field_info_from_caps (&info, caps, NULL))
+    return FALSE;
+  *size = sr_field_info_size (&info);
+  return TRUE;
+}
+
+static GstFlowReturn
+sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
+    GstBuffer * outbuf)
+{
+  SrFieldFilter *self = SR_FIELD_FILTER (trans);
+  SrFieldFilterClass *klass = SR_FIELD_FILTER_GET_CLASS (trans);
+  SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (self);
+  GstMapInfo im, om;
+  GstFlowReturn ret;
+  gsize need_in, need_out;
+
+  if (G_UNLIKELY (!p->negotiated)) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, ("No format was negotiated"),
+        (NULL));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  need_in = sr_field_info_size (&p->in_info);
+  need_out = sr_field_info_size (&p->out_info);
+  if (!gst_buffer_map (inbuf, &im, GST_MAP_READ)) {
+    GST_ELEMENT_ERROR (self, RESOURCE, READ, ("Cannot map input buffer"), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  if (im.size != need_in) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT,
+        ("Input buffer holds %" G_GSIZE_FORMAT " bytes, but a %s field of "
+            "%dx%d needs %" G_GSIZE_FORMAT, im.size,
+            sr_field_kind_name (p->in_info.kind), p->in_info.width,
+            p->in_info.height, need_in), (NULL));
+    gst_buffer_unmap (inbuf, &im);
+    return GST_FLOW_ERROR;
+  }
+  if (!gst_buffer_map (outbuf, &om, GST_MAP_WRITE)) {
+    gst_buffer_unmap (inbuf, &im);
+    GST_ELEMENT_ERROR (self, RESOURCE, WRITE, ("Cannot map output buffer"), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  if (om.size < need_out) {
+    gst_buffer_unmap (outbuf, &om);
+    gst_buffer_unmap (inbuf, &im);
+    GST_ELEMENT_ERROR (self, CORE, FAILED, ("Output buffer too small"), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  ret = klass->process (self, (const gfloat *) im.data, (gfloat *) om.data,
+      inbuf, outbuf);
+  gst_buffer_unmap (outbuf, &om);
+  gst_buffer_unmap (inbuf, &im);
+  return ret;
+}
+
+static gboolean
+sr_field_filter_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
+    GstMeta * meta, GstBuffer * inbuf)
+{
+  /* Fields keep the source frame's geometry: every meta stays valid. */
+  return TRUE;
+}
+
+static gboolean
+sr_field_filter_stop (GstBaseTransform * trans)
+{
+  SrFieldFilterPrivate *p =
+      sr_field_filter_get_instance_private (SR_FIELD_FILTER (trans));
+  p->negotiated = FALSE;
+  return TRUE;
+}
+
+static void
+sr_field_filter_class_init (SrFieldFilterClass * klass)
+{
+  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
+  bt->transform_caps = sr_field_filter_transform_caps;
+  bt->set_caps = sr_field_filter_set_caps;
+  bt->transform_size = sr_field_filter_transform_size;
+  bt->get_unit_size = sr_field_filter_get_unit_size;
+  bt->transform = sr_field_filter_transform;
+  bt->transform_meta = sr_field_filter_transform_meta;
+  bt->stop = sr_field_filter_stop;
+  bt->passthrough_on_same_caps = FALSE;
+}
+
+static void
+sr_field_filter_init (SrFieldFilter * self)
+{
+}

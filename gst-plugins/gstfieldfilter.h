@@ -1,0 +1,43 @@
+/* gstfieldfilter.h: base class of the field-to-field stages (bilateral,
+ * sobelgrad, sfgblend). It negotiates application/x-skinfield caps from
+ * the kinds a subclass declares, checks buffer sizes against the caps,
+ * maps buffers and keeps every meta (source frame, region of interest).
+ * A subclass does per-size work in setup() and per-frame work in process().
+ */
+#ifndef SR_FIELD_FILTER_H
+#define SR_FIELD_FILTER_H
+
+#include <gst/gst.h>
+#include <gst/base/gstbasetransform.h>
+#include "skinfield.h"
+
+G_BEGIN_DECLS
+
+#define SR_TYPE_FIELD_FILTER (sr_field_filter_get_type ())
+G_DECLARE_DERIVABLE_TYPE (SrFieldFilter, sr_field_filter, SR, FIELD_FILTER,
+    GstBaseTransform)
+
+struct _SrFieldFilterClass {
+  GstBaseTransformClass parent_class;
+
+  SrFieldKind in_kind, out_kind;
+  gint out_grow;                /* out plane = in plane + out_grow each way */
+
+  /* Called when caps are set (also on renegotiation); allocate here. */
+  gboolean (*setup) (SrFieldFilter * filter, const SrFieldInfo * in,
+      const SrFieldInfo * out);
+  /* One frame; in and out are the mapped planes (tightly packed). */
+  GstFlowReturn (*process) (SrFieldFilter * filter, const gfloat * in,
+      gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf);
+};
+
+/* Sets the kinds and adds the matching pad templates; call in class_init. */
+void sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow);
+
+/* The negotiated formats (valid after setup). */
+const SrFieldInfo *sr_field_filter_get_in_info (SrFieldFilter * filter);
+const SrFieldInfo *sr_field_filter_get_out_info (SrFieldFilter * filter);
+
+G_END_DECLS
+#endif

@@ -1,0 +1,23 @@
+# gst-plugins/: the GStreamer glue (caps, properties, locking, metas,
+# messages). Numerics live in core/.
+plugin_c_args = ['-DPACKAGE="skinrough"', '-DPACKAGE_VERSION="@0@"'.format(meson.project_version()),
+  '-DPACKAGE_ORIGIN="skinrough"', '-DGST_USE_UNSTABLE_API']
+
+# Shared glue: field caps, metas, the field-filter base class.
+plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c')
+plugin_sources = files('plugin.c')
+# Elements add their sources here, one block each.
+#@ELEMENT_SOURCES@
+
+plugin_common_lib = static_library('skinplugincommon', plugin_common_sources,
+  c_args : plugin_c_args,
+  dependencies : [gst_dep, gstbase_dep, gstvideo_dep], pic : true)
+plugin_common_dep = declare_dependency(link_with : plugin_common_lib,
+  include_directories : include_directories('.'),
+  dependencies : [gst_dep, gstbase_dep, gstvideo_dep])
+
+gstskinrough = shared_library('gstskinrough', plugin_sources,
+  c_args : plugin_c_args,
+  dependencies : [plugin_common_dep, skinrough_core_dep],
+  install : true, install_dir : plugins_install_dir)
+plugin_dir = meson.current_build_dir()

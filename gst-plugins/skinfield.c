@@ -1,0 +1,110 @@
+/* skinfield.c: parsing and building application/x-skinfield caps. */
+#include "skinfield.h"
+
+static const gchar *const kind_names[SR_FIELD_N_KINDS] = {
+  "intensity", "gradient", "height", "surface"
+};
+static const guint kind_planes[SR_FIELD_N_KINDS] = { 1, 2, 1, 3 };
+
+const gchar *
+sr_field_kind_name (SrFieldKind kind)
+{
+  return (guint) kind < SR_FIELD_N_KINDS ? kind_names[kind] : "unknown";
+}
+
+SrFieldKind
+sr_field_kind_from_name (const gchar * name)
+{
+  for (guint i = 0; name && i < SR_FIELD_N_KINDS; i++)
+    if (g_str_equal (name, kind_names[i]))
+      return (SrFieldKind) i;
+  return SR_FIELD_N_KINDS;
+}
+
+guint
+sr_field_kind_planes (SrFieldKind kind)
+{
+  return (guint) kind < SR_FIELD_N_KINDS ? kind_planes[kind] : 0;
+}
+
+void
+sr_field_info_init (SrFieldInfo * info, SrFieldKind kind, gint width,
+    gint height, gint fps_n, gint fps_d)
+{
+  info->kind = kind;
+  info->width = width;
+  info->height = height;
+  info->fps_n = fps_n;
+  info->fps_d = fps_d > 0 ? fps_d : 1;
+}
+
+gboolean
+sr_field_info_from_caps (SrFieldInfo * info, const GstCaps * caps, gchar ** why)
+{
+  const GstStructure *s;
+  const gchar *kind;
+  gint w = 0, h = 0, fn = 0, fd = 1;
+
+  if (why)
+    *why = NULL;
+  if (!caps || gst_caps_get_size (caps) != 1 || !gst_caps_is_fixed (caps)) {
+    if (why)
+      *why = g_strdup ("caps are not fixed");
+    return FALSE;
+  }
+  s = gst_caps_get_structure (caps, 0);
+  if (!gst_structure_has_name (s, SR_FIELD_MEDIA_TYPE)) {
+    if (why)
+      *why = g_strdup_printf ("media type is %s, expected " SR_FIELD_MEDIA_TYPE,
+          gst_structure_get_name (s));
+    return FALSE;
+  }
+  kind = gst_structure_get_string (s, "kind");
+  if (!kind || sr_field_kind_from_name (kind) == SR_FIELD_N_KINDS) {
+    if (why)
+      *why = g_strdup_printf ("field kind '%s' is not one of intensity, "
+          "gradient, height, surface", kind ? kind : "(missing)");
+    return FALSE;
+  }
+  if (!gst_structure_get_int (s, "width", &w) ||
+      !gst_structure_get_int (s, "height", &h) || w < 1 || h < 1) {
+    if (why)
+      *why = g_strdup ("width and height must be positive integers");
+    return FALSE;
+  }
+  if (gst_structure_has_field (s, "framerate") &&
+      !gst_structure_get_fraction (s, "framerate", &fn, &fd)) {
+    if (why)
+      *why = g_strdup ("framerate must be a fraction");
+    return FALSE;
+  }
+  if ((guint64) w * (guint64) h * 4 * 3 > G_MAXINT32) {
+    if (why)
+      *why = g_strdup_printf ("field of %dx%d is too large", w, h);
+    return FALSE;
+  }
+  sr_field_info_init (info, sr_field_kind_from_name (kind), w, h, fn, fd);
+  return TRUE;
+}
+
+GstCaps *
+sr_field_info_to_caps (const SrFieldInfo * info)
+{
+  return gst_caps_new_simple (SR_FIELD_MEDIA_TYPE,
+      "kind", G_TYPE_STRING, sr_field_kind_name (info->kind),
+      "width", G_TYPE_INT, info->width,
+      "height", G_TYPE_INT, info->height,
+      "framerate", GST_TYPE_FRACTION, info->fps_n, info->fps_d, NULL);
+}
+
+gsize
+sr_field_info_plane_size (const SrFieldInfo * info)
+{
+  return (gsize) info->width * (gsize) info->height * sizeof (gfloat);
+}
+
+gsize
+sr_field_info_size (const SrFieldInfo * info)
+{
+  return sr_field_info_plane_size (info) * sr_field_kind_planes (info->kind);
+}

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Installs the Debian 12 packages skinrough needs to build, test and run.
+# Only packages that are missing are installed; safe to run repeatedly.
+set -eu
+PKGS="build-essential g++ meson ninja-build pkg-config
+libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
+gstreamer1.0-tools gstreamer1.0-plugins-base gstreamer1.0-plugins-good
+gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-libav
+libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
+libsuitesparse-dev libopenblas-dev libfftw3-dev
+libgpiod-dev libhidapi-dev check"
+missing=""
+for p in $PKGS; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "install-deps: installing:$missing"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "install-deps: missing packages and not root; run as root or install:$missing" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing
+else
+  echo "install-deps: all packages present"
+fi

@@ -1,0 +1,2 @@
+# tools/: command-line programs. Each adds its executable here.
+#@TOOLS@
