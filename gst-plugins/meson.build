@@ -7,6 +7,12 @@ plugin_c_args = ['-DPACKAGE="skinrough"', '-DPACKAGE_VERSION="@0@"'.format(meson
 plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c')
 plugin_sources = files('plugin.c')
 # Elements add their sources here, one block each.
+plugin_sources += files('gstskinstretch.c', 'gstbilateral.c', 'gstsobelgrad.c',
+  'fieldpool.c')
+plugin_sources += files('gstskintestsrc.c')
+plugin_sources += files('gstsfgblend.c')
+plugin_sources += files('gsthapticsink.c')
+plugin_sources += files('gstroughness.c')
 #@ELEMENT_SOURCES@
 
 plugin_common_lib = static_library('skinplugincommon', plugin_common_sources,

@@ -8,6 +8,13 @@ G_BEGIN_DECLS
 
 /* One line an element; plugin.c registers each. */
 #define SR_FOREACH_ELEMENT(X) \
+  X (skinstretch) \
+  X (bilateral) \
+  X (sobelgrad) \
+  X (skintestsrc) \
+  X (sfgblend) \
+  X (hapticsink) \
+  X (roughness) \
   /*@ELEMENTS@*/
 
 #define SR_DECLARE_ELEMENT(name) GST_ELEMENT_REGISTER_DECLARE (name);

@@ -1,0 +1,171 @@
+/* gstbilateral.c: bilateral element, intensity -> intensity.
+ * The filter is core/bilateral.c; this file is properties and glue. */
+#include "gstbilateral.h"
+#include "skinelements.h"
+#include "bilateral.h"
+#include "fieldpool.h"
+
+GST_DEBUG_CATEGORY_STATIC (sr_bilateral_debug);
+#define GST_CAT_DEFAULT sr_bilateral_debug
+
+#define DEFAULT_RADIUS 5
+#define DEFAULT_SIGMA_SPACE 2.0
+#define DEFAULT_SIGMA_RANGE 0.15
+
+enum {
+  PROP_0,
+  PROP_RADIUS,
+  PROP_SIGMA_SPACE,
+  PROP_SIGMA_RANGE
+};
+
+struct _SrBilateral {
+  SrFieldFilter parent;
+  /* properties, under the object lock */
+  gint radius;
+  gdouble sigma_space, sigma_range;
+};
+
+G_DEFINE_TYPE (SrBilateral, sr_bilateral, SR_TYPE_FIELD_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (bilateral, "bilateral", GST_RANK_NONE,
+    SR_TYPE_BILATERAL);
+
+static GstFlowReturn
+sr_bilateral_process (SrFieldFilter * filter, const gfloat * in, gfloat * out,
+    GstBuffer * inbuf, GstBuffer * outbuf)
+{
+  SrBilateral *self = SR_BILATERAL (filter);
+  const SrFieldInfo *info = sr_field_filter_get_in_info (filter);
+  gint radius;
+  gdouble ss, sr;
+  int rc;
+
+  GST_OBJECT_LOCK (self);
+  radius = self->radius;
+  ss = self->sigma_space;
+  sr = self->sigma_range;
+  GST_OBJECT_UNLOCK (self);
+
+  rc = sr_bilateral_f32 (in, out, info->width, info->height, radius, ss, sr);
+  if (rc != 0) {
+    GST_ELEMENT_ERROR (self, CORE, FAILED,
+        ("Bilateral filter failed on a %dx%d field (radius %d, sigma-space "
+            "%g, sigma-range %g, code %d)", info->width, info->height, radius,
+            ss, sr, rc), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  return GST_FLOW_OK;
+}
+
+static gboolean
+sr_bilateral_decide_allocation (GstBaseTransform * trans, GstQuery * query)
+{
+  sr_field_pool_add_if_missing (query);
+  return GST_BASE_TRANSFORM_CLASS (sr_bilateral_parent_class)->decide_allocation
+      (trans, query);
+}
+
+static void
+sr_bilateral_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  SrBilateral *self = SR_BILATERAL (object);
+  switch (prop_id) {
+    case PROP_RADIUS:{
+      gint r = g_value_get_int (value);
+      GST_OBJECT_LOCK (self);
+      self->radius = r;
+      GST_OBJECT_UNLOCK (self);
+      /* Radius 0 is the identity (eq. 3 has only the centre). */
+      gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), r == 0);
+      break;
+    }
+    case PROP_SIGMA_SPACE:
+      GST_OBJECT_LOCK (self);
+      self->sigma_space = g_value_get_double (value);
+      GST_OBJECT_UNLOCK (self);
+      break;
+    case PROP_SIGMA_RANGE:
+      GST_OBJECT_LOCK (self);
+      self->sigma_range = g_value_get_double (value);
+      GST_OBJECT_UNLOCK (self);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+}
+
+static void
+sr_bilateral_get_property (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec)
+{
+  SrBilateral *self = SR_BILATERAL (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_RADIUS:
+      g_value_set_int (value, self->radius);
+      break;
+    case PROP_SIGMA_SPACE:
+      g_value_set_double (value, self->sigma_space);
+      break;
+    case PROP_SIGMA_RANGE:
+      g_value_set_double (value, self->sigma_range);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_bilateral_class_init (SrBilateralClass * klass)
+{
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
+  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
+  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+      GST_PARAM_MUTABLE_PLAYING;
+
+  GST_DEBUG_CATEGORY_INIT (sr_bilateral_debug, "bilateral", 0,
+      "skinrough bilateral filter");
+  oc->set_property = sr_bilateral_set_property;
+  oc->get_property = sr_bilateral_get_property;
+
+  g_object_class_install_property (oc, PROP_RADIUS,
+      g_param_spec_int ("radius", "Radius",
+          "Window radius in pixels, 0 to 50: the circular window "
+          "dx^2 + dy^2 <= radius^2 (eq. 3). 0 passes frames through "
+          "unchanged. Default 5", 0, 50, DEFAULT_RADIUS, flags));
+  g_object_class_install_property (oc, PROP_SIGMA_SPACE,
+      g_param_spec_double ("sigma-space", "Spatial sigma",
+          "Standard deviation of the spatial Gaussian exp(-d^2/(2 s^2)) in "
+          "pixels, 0.01 to 1000. Default 2.0", 0.01, 1000.0,
+          DEFAULT_SIGMA_SPACE, flags));
+  g_object_class_install_property (oc, PROP_SIGMA_RANGE,
+      g_param_spec_double ("sigma-range", "Range sigma",
+          "Standard deviation of the range Gaussian in intensity units (the "
+          "field is in [0,1]), 0.0001 to 1000. Default 0.15", 0.0001, 1000.0,
+          DEFAULT_SIGMA_RANGE, flags));
+
+  sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_INTENSITY,
+      0);
+  fc->process = sr_bilateral_process;
+  GST_BASE_TRANSFORM_CLASS (klass)->decide_allocation =
+      sr_bilateral_decide_allocation;
+  gst_element_class_set_static_metadata (ec, "Bilateral filter",
+      "Filter/Effect",
+      "Edge-preserving smoothing of the intensity field (eqs. 2-6): each "
+      "pixel becomes the mean of its circular neighbourhood weighted by "
+      "Gaussians of distance and of intensity difference; reflect-101 "
+      "borders. NaN pixels are left out and stay NaN.", "skinrough");
+}
+
+static void
+sr_bilateral_init (SrBilateral * self)
+{
+  self->radius = DEFAULT_RADIUS;
+  self->sigma_space = DEFAULT_SIGMA_SPACE;
+  self->sigma_range = DEFAULT_SIGMA_RANGE;
+}

@@ -1,0 +1,834 @@
+/* gstroughness.c: roughness element, kind=height -> annotated video/x-raw or
+ * kind=surface (z, K, R), and the per-frame 'roughness' bus message.
+ *
+ * Per size (set_caps): the surface work (core/surface.h), the annotator,
+ * the RGB -> output format converter and a pool for the surface buffers
+ * that ride on the video as SrSurfaceMeta. Per source format: the converter
+ * of the SrSourceFrameMeta frame to RGB, made when a new format or size
+ * arrives. A frame allocates no per-vertex memory.
+ *
+ * Region of interest: a GstVideoRegionOfInterestMeta on the input buffer
+ * (upstream knows the frame best, e.g. a detector) wins over the roi-*
+ * properties for that frame; without the meta the properties apply. */
+#include "gstroughness.h"
+#include "skinelements.h"
+#include "skinfield.h"
+#include "skinmeta.h"
+#include "fieldpool.h"
+#include "surface.h"
+#include "annotate.h"
+
+#include <math.h>
+#include <string.h>
+
+GST_DEBUG_CATEGORY_STATIC (sr_roughness_debug);
+#define GST_CAT_DEFAULT sr_roughness_debug
+
+#define DEFAULT_PIXEL_SIZE 1.0
+#define DEFAULT_FORM_DEGREE 2
+#define DEFAULT_MESSAGE TRUE
+#define DEFAULT_SCALE_MODE SR_ROUGHNESS_SCALE_AUTO
+#define DEFAULT_SCALE_MIN 0.0
+#define DEFAULT_SCALE_MAX 0.05
+#define DEFAULT_COLORMAP SR_CMAP_VIRIDIS
+#define DEFAULT_ALPHA 0.6
+
+enum {
+  PROP_0,
+  PROP_PIXEL_SIZE,
+  PROP_FORM_DEGREE,
+  PROP_ROI_X,
+  PROP_ROI_Y,
+  PROP_ROI_WIDTH,
+  PROP_ROI_HEIGHT,
+  PROP_MESSAGE,
+  PROP_SCALE_MODE,
+  PROP_SCALE_MIN,
+  PROP_SCALE_MAX,
+  PROP_COLORMAP,
+  PROP_ALPHA
+};
+
+struct _SrRoughness {
+  GstBaseTransform parent;
+
+  /* properties, under the object lock */
+  gdouble pixel_size;
+  gint form_degree;
+  gint roi_x, roi_y, roi_w, roi_h;
+  gboolean message;
+  SrRoughnessScaleMode scale_mode;
+  gdouble scale_min, scale_max;
+  SrColormap colormap;
+  gdouble alpha;
+
+  /* per size, streaming thread only */
+  SrFieldInfo in_info;
+  gboolean video_out;
+  GstVideoInfo out_info;        /* video mode */
+  GstVideoInfo rgb_info;        /* RGB at the output size */
+  SrSurface *surface;
+  SrAnnotator *annotator;
+  GstVideoConverter *out_conv;  /* RGB -> output format, NULL for RGB */
+  GstBuffer *rgb_scratch;       /* RGB frame when the output is not RGB */
+  GstBufferPool *surface_pool;  /* surface buffers for SrSurfaceMeta */
+  GstCaps *surface_caps;
+  /* per source format */
+  GstVideoConverter *src_conv;
+  GstVideoInfo src_info;
+};
+
+G_DEFINE_TYPE (SrRoughness, sr_roughness, GST_TYPE_BASE_TRANSFORM);
+GST_ELEMENT_REGISTER_DEFINE (roughness, "roughness", GST_RANK_NONE,
+    SR_TYPE_ROUGHNESS);
+
+/* Annotated formats: RGB is drawn in place; the rest go through one
+ * converter from RGB. I420 and NV12 are what H.264 encoders take. */
+#define VIDEO_FORMATS "{ RGB, BGR, RGBA, BGRA, RGBx, BGRx, I420, NV12 }"
+
+static GstStaticPadTemplate sink_template = GST_STATIC_PAD_TEMPLATE ("sink",
+    GST_PAD_SINK, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (SR_FIELD_CAPS ("height")));
+
+/* The annotated video comes first: it is preferred when downstream takes
+ * both and states no order of its own. */
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS) "; "
+        SR_FIELD_CAPS ("surface")));
+
+GType
+sr_roughness_scale_mode_get_type (void)
+{
+  static gsize id = 0;
+  static const GEnumValue values[] = {
+    {SR_ROUGHNESS_SCALE_AUTO, "Per frame: 0 .. mean + 3 standard deviations "
+          "of R (may flicker in recordings)", "auto"},
+    {SR_ROUGHNESS_SCALE_FIXED, "Fixed: scale-min .. scale-max (steady "
+          "colours for recordings)", "fixed"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&id)) {
+    GType t = g_enum_register_static ("SrRoughnessScaleMode", values);
+    g_once_init_leave (&id, t);
+  }
+  return (GType) id;
+}
+
+GType
+sr_roughness_colormap_get_type (void)
+{
+  static gsize id = 0;
+  static const GEnumValue values[] = {
+    {SR_CMAP_VIRIDIS, "Viridis (perceptually uniform)", "viridis"},
+    {SR_CMAP_INFERNO, "Inferno (perceptually uniform)", "inferno"},
+    {SR_CMAP_MAGMA, "Magma (perceptually uniform)", "magma"},
+    {SR_CMAP_PLASMA, "Plasma (perceptually uniform)", "plasma"},
+    {SR_CMAP_TURBO, "Turbo (rainbow-like, high contrast)", "turbo"},
+    {SR_CMAP_CIVIDIS, "Cividis (colour-vision-deficiency friendly)",
+        "cividis"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&id)) {
+    GType t = g_enum_register_static ("SrRoughnessColormap", values);
+    g_once_init_leave (&id, t);
+  }
+  return (GType) id;
+}
+
+/* ------------------------------------------------------------------ caps */
+
+/* Copies a width/height value shifted by delta (fixed ints and ranges);
+ * anything else becomes the full range. */
+static void
+set_shifted (GstStructure * out, const gchar * field, const GValue * v,
+    gint delta)
+{
+  if (v && G_VALUE_HOLDS_INT (v)) {
+    gint x = g_value_get_int (v) + delta;
+    gst_structure_set (out, field, G_TYPE_INT, MAX (x, 1), NULL);
+  } else if (v && GST_VALUE_HOLDS_INT_RANGE (v)) {
+    /* in 64 bits: video ranges end at G_MAXINT */
+    gint64 lo = MAX ((gint64) gst_value_get_int_range_min (v) + delta, 1);
+    gint64 hi = MIN ((gint64) gst_value_get_int_range_max (v) + delta, 32767);
+    if (lo >= hi)
+      gst_structure_set (out, field, G_TYPE_INT, (gint) MIN (lo, 32767), NULL);
+    else
+      gst_structure_set (out, field, GST_TYPE_INT_RANGE, (gint) lo, (gint) hi,
+          NULL);
+  } else {
+    gst_structure_set (out, field, GST_TYPE_INT_RANGE, 1, 32767, NULL);
+  }
+}
+
+static void
+copy_rate (GstStructure * out, const GstStructure * in)
+{
+  const GValue *fr = gst_structure_get_value (in, "framerate");
+  if (fr)
+    gst_structure_set_value (out, "framerate", fr);
+  else
+    gst_structure_set (out, "framerate", GST_TYPE_FRACTION_RANGE, 0, 1,
+        G_MAXINT, 1, NULL);
+}
+
+static GstCaps *
+sr_roughness_transform_caps (GstBaseTransform * trans,
+    GstPadDirection direction, GstCaps * caps, GstCaps * filter)
+{
+  GstCaps *res = gst_caps_new_empty ();
+  guint i, n = gst_caps_get_size (caps);
+
+  for (i = 0; i < n; i++) {
+    const GstStructure *s = gst_caps_get_structure (caps, i);
+    const GValue *w = gst_structure_get_value (s, "width");
+    const GValue *h = gst_structure_get_value (s, "height");
+    GstStructure *o;
+
+    if (direction == GST_PAD_SINK) {
+      GstCaps *v;
+      if (!gst_structure_has_name (s, SR_FIELD_MEDIA_TYPE))
+        continue;
+      /* video: one pixel per facet, (W-1) x (H-1) */
+      v = gst_caps_from_string (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS));
+      o = gst_caps_get_structure (v, 0);
+      set_shifted (o, "width", w, -1);
+      set_shifted (o, "height", h, -1);
+      copy_rate (o, s);
+      gst_structure_set (o, "pixel-aspect-ratio", GST_TYPE_FRACTION, 1, 1,
+          NULL);
+      res = gst_caps_merge (res, v);
+      o = gst_structure_new (SR_FIELD_MEDIA_TYPE, "kind", G_TYPE_STRING,
+          "surface", NULL);
+      set_shifted (o, "width", w, 0);
+      set_shifted (o, "height", h, 0);
+      copy_rate (o, s);
+      res = gst_caps_merge_structure (res, o);
+    } else {
+      gint delta;
+      if (gst_structure_has_name (s, "video/x-raw"))
+        delta = 1;
+      else if (gst_structure_has_name (s, SR_FIELD_MEDIA_TYPE))
+        delta = 0;
+      else
+        continue;
+      o = gst_structure_new (SR_FIELD_MEDIA_TYPE, "kind", G_TYPE_STRING,
+          "height", NULL);
+      set_shifted (o, "width", w, delta);
+      set_shifted (o, "height", h, delta);
+      copy_rate (o, s);
+      res = gst_caps_merge_structure (res, o);
+    }
+  }
+  if (filter) {
+    GstCaps *t = gst_caps_intersect_full (filter, res,
+        GST_CAPS_INTERSECT_FIRST);
+    gst_caps_unref (res);
+    res = t;
+  }
+  GST_DEBUG_OBJECT (trans, "%s %" GST_PTR_FORMAT " -> %" GST_PTR_FORMAT,
+      direction == GST_PAD_SINK ? "sink" : "src", caps, res);
+  return res;
+}
+
+static gboolean
+sr_roughness_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
+    gsize * size)
+{
+  const GstStructure *s = gst_caps_get_structure (caps, 0);
+  if (gst_structure_has_name (s, "video/x-raw")) {
+    GstVideoInfo vi;
+    if (!gst_video_info_from_caps (&vi, caps))
+      return FALSE;
+    *size = GST_VIDEO_INFO_SIZE (&vi);
+    return TRUE;
+  } else {
+    SrFieldInfo fi;
+    if (!sr_field_info_from_caps (&fi, caps, NULL))
+      return FALSE;
+    *size = sr_field_info_size (&fi);
+    return TRUE;
+  }
+}
+
+static void
+free_size_state (SrRoughness * self)
+{
+  g_clear_pointer (&self->surface, sr_surface_free);
+  g_clear_pointer (&self->annotator, sr_annotator_free);
+  g_clear_pointer (&self->out_conv, gst_video_converter_free);
+  g_clear_pointer (&self->src_conv, gst_video_converter_free);
+  gst_clear_buffer (&self->rgb_scratch);
+  gst_clear_caps (&self->surface_caps);
+  if (self->surface_pool) {
+    gst_buffer_pool_set_active (self->surface_pool, FALSE);
+    gst_clear_object (&self->surface_pool);
+  }
+}
+
+static gboolean
+sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
+    GstCaps * outcaps)
+{
+  SrRoughness *self = SR_ROUGHNESS (trans);
+  gchar *why = NULL;
+  gint degree;
+  SrFieldInfo sinfo;
+
+  free_size_state (self);
+  if (!sr_field_info_from_caps (&self->in_info, incaps, &why) ||
+      self->in_info.kind != SR_FIELD_HEIGHT) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
+        ("roughness takes a kind=height field: %s", why ? why :
+            "the input caps are not a height field"));
+    g_free (why);
+    return FALSE;
+  }
+  self->video_out = gst_structure_has_name (gst_caps_get_structure (outcaps,
+          0), "video/x-raw");
+  GST_OBJECT_LOCK (self);
+  degree = self->form_degree;
+  GST_OBJECT_UNLOCK (self);
+
+  self->surface = sr_surface_new (self->in_info.width, self->in_info.height,
+      degree);
+  if (!self->surface) {
+    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, (NULL),
+        ("cannot allocate the surface work for a %dx%d field",
+            self->in_info.width, self->in_info.height));
+    return FALSE;
+  }
+
+  if (self->video_out) {
+    gint vw, vh;
+    if (self->in_info.width < 2 || self->in_info.height < 2) {
+      GST_ELEMENT_ERROR (self, STREAM, FORMAT,
+          ("A %dx%d height field has no facets, so there is no frame to "
+              "annotate.", self->in_info.width, self->in_info.height),
+          ("the annotated video is (W-1)x(H-1) pixels; feed at least 2x2 "
+              "vertices or ask for kind=surface"));
+      return FALSE;
+    }
+    if (!gst_video_info_from_caps (&self->out_info, outcaps))
+      return FALSE;
+    vw = GST_VIDEO_INFO_WIDTH (&self->out_info);
+    vh = GST_VIDEO_INFO_HEIGHT (&self->out_info);
+    if (vw != self->in_info.width - 1 || vh != self->in_info.height - 1) {
+      GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
+          ("video %dx%d does not match the %dx%d field (expected %dx%d)", vw,
+              vh, self->in_info.width, self->in_info.height,
+              self->in_info.width - 1, self->in_info.height - 1));
+      return FALSE;
+    }
+    gst_video_info_set_format (&self->rgb_info, GST_VIDEO_FORMAT_RGB, vw, vh);
+    /* GstVideoConverter converts neither rate nor interlacing */
+    GST_VIDEO_INFO_FPS_N (&self->rgb_info) = GST_VIDEO_INFO_FPS_N (&self->out_info);
+    GST_VIDEO_INFO_FPS_D (&self->rgb_info) = GST_VIDEO_INFO_FPS_D (&self->out_info);
+    GST_VIDEO_INFO_INTERLACE_MODE (&self->rgb_info) =
+        GST_VIDEO_INFO_INTERLACE_MODE (&self->out_info);
+    self->annotator = sr_annotator_new (vw, vh, self->in_info.width,
+        self->in_info.height);
+    if (!self->annotator)
+      return FALSE;
+    if (GST_VIDEO_INFO_FORMAT (&self->out_info) != GST_VIDEO_FORMAT_RGB) {
+      self->out_conv = gst_video_converter_new (&self->rgb_info,
+          &self->out_info, NULL);
+      self->rgb_scratch = gst_buffer_new_allocate (NULL,
+          GST_VIDEO_INFO_SIZE (&self->rgb_info), NULL);
+      if (!self->out_conv || !self->rgb_scratch) {
+        GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
+            ("cannot convert RGB to %s",
+                gst_video_format_to_string (GST_VIDEO_INFO_FORMAT
+                    (&self->out_info))));
+        return FALSE;
+      }
+    }
+    /* surface buffers that travel as SrSurfaceMeta */
+    sr_field_info_init (&sinfo, SR_FIELD_SURFACE, self->in_info.width,
+        self->in_info.height, self->in_info.fps_n, self->in_info.fps_d);
+    self->surface_caps = sr_field_info_to_caps (&sinfo);
+    self->surface_pool = gst_buffer_pool_new ();
+    {
+      GstStructure *config = gst_buffer_pool_get_config (self->surface_pool);
+      gst_buffer_pool_config_set_params (config, self->surface_caps,
+          (guint) sr_field_info_size (&sinfo), 2, 0);
+      if (!gst_buffer_pool_set_config (self->surface_pool, config) ||
+          !gst_buffer_pool_set_active (self->surface_pool, TRUE)) {
+        GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, (NULL),
+            ("cannot set up the surface buffer pool"));
+        return FALSE;
+      }
+    }
+  } else {
+    SrFieldInfo out;
+    gchar *w2 = NULL;
+    if (!sr_field_info_from_caps (&out, outcaps, &w2) ||
+        out.kind != SR_FIELD_SURFACE || out.width != self->in_info.width ||
+        out.height != self->in_info.height) {
+      GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
+          ("output must be a kind=surface field of the input's size: %s",
+              w2 ? w2 : "size or kind differs"));
+      g_free (w2);
+      return FALSE;
+    }
+  }
+  GST_INFO_OBJECT (self, "%dx%d field -> %s", self->in_info.width,
+      self->in_info.height, self->video_out ?
+      gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&self->out_info)) :
+      "surface field");
+  return TRUE;
+}
+
+static gboolean
+sr_roughness_decide_allocation (GstBaseTransform * trans, GstQuery * query)
+{
+  sr_field_pool_add_if_missing (query);
+  return GST_BASE_TRANSFORM_CLASS (sr_roughness_parent_class)->
+      decide_allocation (trans, query);
+}
+
+/* The source frame has done its job here; video downstream need not keep
+ * the camera frame alive. */
+static gboolean
+sr_roughness_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
+    GstMeta * meta, GstBuffer * inbuf)
+{
+  if (meta->info->api == SR_SOURCE_FRAME_META_API_TYPE)
+    return FALSE;
+  return GST_BASE_TRANSFORM_CLASS (sr_roughness_parent_class)->
+      transform_meta (trans, outbuf, meta, inbuf);
+}
+
+/* ------------------------------------------------------------- per frame */
+
+/* Draws the camera frame (or the neutral background) into rgb. */
+static void
+draw_source (SrRoughness * self, GstBuffer * inbuf, GstVideoFrame * rgb)
+{
+  SrSourceFrameMeta *m = sr_buffer_get_source_frame_meta (inbuf);
+  GstVideoFrame sf;
+
+  if (m && m->frame && GST_VIDEO_INFO_FORMAT (&m->info) !=
+      GST_VIDEO_FORMAT_UNKNOWN) {
+    if (!self->src_conv || !gst_video_info_is_equal (&self->src_info,
+            &m->info)) {
+      GstVideoInfo to = self->rgb_info;
+      g_clear_pointer (&self->src_conv, gst_video_converter_free);
+      self->src_info = m->info;
+      /* same rate and interlacing as the source: a converter changes
+       * neither */
+      GST_VIDEO_INFO_FPS_N (&to) = GST_VIDEO_INFO_FPS_N (&m->info);
+      GST_VIDEO_INFO_FPS_D (&to) = GST_VIDEO_INFO_FPS_D (&m->info);
+      GST_VIDEO_INFO_INTERLACE_MODE (&to) =
+          GST_VIDEO_INFO_INTERLACE_MODE (&m->info);
+      self->src_conv = gst_video_converter_new (&self->src_info, &to, NULL);
+      if (!self->src_conv)
+        GST_WARNING_OBJECT (self, "cannot convert the source frame (%s "
+            "%dx%d) to RGB; drawing on grey",
+            gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&m->info)),
+            GST_VIDEO_INFO_WIDTH (&m->info), GST_VIDEO_INFO_HEIGHT (&m->info));
+    }
+    if (self->src_conv && gst_video_frame_map (&sf, &self->src_info,
+            m->frame, GST_MAP_READ)) {
+      gst_video_converter_frame (self->src_conv, &sf, rgb);
+      gst_video_frame_unmap (&sf);
+      return;
+    }
+  }
+  sr_annotate_background (GST_VIDEO_FRAME_PLANE_DATA (rgb, 0),
+      GST_VIDEO_FRAME_PLANE_STRIDE (rgb, 0), GST_VIDEO_FRAME_WIDTH (rgb),
+      GST_VIDEO_FRAME_HEIGHT (rgb));
+}
+
+static void
+post_message (SrRoughness * self, GstBuffer * inbuf, const SrSurfStats * st)
+{
+  GstBaseTransform *trans = GST_BASE_TRANSFORM (self);
+  GstClockTime ts = GST_BUFFER_PTS (inbuf), dur = GST_BUFFER_DURATION (inbuf);
+  GstClockTime stream_time, running_time;
+  GstStructure *s;
+
+  stream_time = gst_segment_to_stream_time (&trans->segment, GST_FORMAT_TIME,
+      ts);
+  running_time = gst_segment_to_running_time (&trans->segment,
+      GST_FORMAT_TIME, ts);
+  s = gst_structure_new ("roughness",
+      "timestamp", G_TYPE_UINT64, (guint64) ts,
+      "stream-time", G_TYPE_UINT64, (guint64) stream_time,
+      "running-time", G_TYPE_UINT64, (guint64) running_time,
+      "duration", G_TYPE_UINT64, (guint64) dur,
+      "mean", G_TYPE_DOUBLE, st->mean,
+      "variance", G_TYPE_DOUBLE, st->variance,
+      "sa", G_TYPE_DOUBLE, st->sa,
+      "sq", G_TYPE_DOUBLE, st->sq,
+      "ssk", G_TYPE_DOUBLE, st->ssk,
+      "sku", G_TYPE_DOUBLE, st->sku, "sz", G_TYPE_DOUBLE, st->sz, NULL);
+  if (st->has_roi)
+    gst_structure_set (s,
+        "roi-x", G_TYPE_INT, st->roi.x,
+        "roi-y", G_TYPE_INT, st->roi.y,
+        "roi-width", G_TYPE_INT, st->roi.width,
+        "roi-height", G_TYPE_INT, st->roi.height,
+        "roi-mean", G_TYPE_DOUBLE, st->roi_mean,
+        "roi-variance", G_TYPE_DOUBLE, st->roi_variance, NULL);
+  gst_element_post_message (GST_ELEMENT (self),
+      gst_message_new_element (GST_OBJECT (self), s));
+}
+
+static GstFlowReturn
+sr_roughness_transform (GstBaseTransform * trans, GstBuffer * inbuf,
+    GstBuffer * outbuf)
+{
+  SrRoughness *self = SR_ROUGHNESS (trans);
+  gdouble p;
+  gint degree;
+  gboolean message;
+  SrRoi roi;
+  SrAnnotateParams ap;
+  SrSurfStats st;
+  GstVideoRegionOfInterestMeta *rm;
+  GstMapInfo in, out;
+  GstBuffer *surf = NULL;
+  gsize plane = sr_field_info_plane_size (&self->in_info);
+  gsize n = plane / sizeof (gfloat);
+  GstFlowReturn ret = GST_FLOW_OK;
+
+  /* properties, copied under the lock */
+  sr_annotate_params_init (&ap);
+  GST_OBJECT_LOCK (self);
+  p = self->pixel_size;
+  degree = self->form_degree;
+  message = self->message;
+  roi.x = self->roi_x;
+  roi.y = self->roi_y;
+  roi.width = self->roi_w;
+  roi.height = self->roi_h;
+  ap.cmap = self->colormap;
+  ap.alpha = self->alpha;
+  ap.auto_scale = self->scale_mode == SR_ROUGHNESS_SCALE_AUTO;
+  ap.scale_min = self->scale_min;
+  ap.scale_max = self->scale_max;
+  GST_OBJECT_UNLOCK (self);
+
+  if (!self->surface)
+    return GST_FLOW_NOT_NEGOTIATED;
+  if (degree != sr_surface_form_degree (self->surface)) {
+    SrSurface *s = sr_surface_new (self->in_info.width, self->in_info.height,
+        degree);
+    if (!s)
+      return GST_FLOW_ERROR;
+    sr_surface_free (self->surface);
+    self->surface = s;
+  }
+  rm = gst_buffer_get_video_region_of_interest_meta (inbuf);
+  if (rm) {
+    roi.x = (gint) rm->x;
+    roi.y = (gint) rm->y;
+    roi.width = (gint) rm->w;
+    roi.height = (gint) rm->h;
+  }
+
+  if (!gst_buffer_map (inbuf, &in, GST_MAP_READ))
+    return GST_FLOW_ERROR;
+  if (in.size < plane) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL),
+        ("height buffer of %" G_GSIZE_FORMAT " bytes, a %dx%d field needs %"
+            G_GSIZE_FORMAT, in.size, self->in_info.width,
+            self->in_info.height, plane));
+    gst_buffer_unmap (inbuf, &in);
+    return GST_FLOW_ERROR;
+  }
+
+  if (!self->video_out) {
+    if (!gst_buffer_map (outbuf, &out, GST_MAP_WRITE)) {
+      gst_buffer_unmap (inbuf, &in);
+      return GST_FLOW_ERROR;
+    }
+    memcpy (out.data, in.data, plane);
+    sr_surface_compute (self->surface, (const gfloat *) in.data,
+        self->in_info.width, p, &roi, (gfloat *) out.data + n,
+        (gfloat *) out.data + 2 * n, &st);
+    gst_buffer_unmap (outbuf, &out);
+    gst_buffer_unmap (inbuf, &in);
+  } else {
+    GstVideoFrame of, rgb;
+    GstMapInfo sm;
+    gboolean rgb_out = self->out_conv == NULL;
+    const gfloat *R;
+
+    if (gst_buffer_pool_acquire_buffer (self->surface_pool, &surf,
+            NULL) != GST_FLOW_OK || !gst_buffer_map (surf, &sm,
+            GST_MAP_WRITE)) {
+      gst_clear_buffer (&surf);
+      gst_buffer_unmap (inbuf, &in);
+      return GST_FLOW_ERROR;
+    }
+    memcpy (sm.data, in.data, plane);
+    sr_surface_compute (self->surface, (const gfloat *) in.data,
+        self->in_info.width, p, &roi, (gfloat *) sm.data + n,
+        (gfloat *) sm.data + 2 * n, &st);
+    gst_buffer_unmap (inbuf, &in);
+    R = (const gfloat *) sm.data + 2 * n;
+
+    if (!gst_video_frame_map (&of, &self->out_info, outbuf, GST_MAP_WRITE)) {
+      gst_buffer_unmap (surf, &sm);
+      gst_buffer_unref (surf);
+      return GST_FLOW_ERROR;
+    }
+    if (rgb_out)
+      rgb = of;
+    else if (!gst_video_frame_map (&rgb, &self->rgb_info, self->rgb_scratch,
+            GST_MAP_READWRITE)) {
+      gst_video_frame_unmap (&of);
+      gst_buffer_unmap (surf, &sm);
+      gst_buffer_unref (surf);
+      return GST_FLOW_ERROR;
+    }
+    draw_source (self, inbuf, &rgb);
+    sr_annotate (self->annotator, GST_VIDEO_FRAME_PLANE_DATA (&rgb, 0),
+        GST_VIDEO_FRAME_PLANE_STRIDE (&rgb, 0), R, &st, &ap, NULL, NULL);
+    if (!rgb_out) {
+      gst_video_converter_frame (self->out_conv, &rgb, &of);
+      gst_video_frame_unmap (&rgb);
+    }
+    gst_video_frame_unmap (&of);
+    gst_buffer_unmap (surf, &sm);
+
+    GST_BUFFER_PTS (surf) = GST_BUFFER_PTS (inbuf);
+    GST_BUFFER_DTS (surf) = GST_BUFFER_DTS (inbuf);
+    GST_BUFFER_DURATION (surf) = GST_BUFFER_DURATION (inbuf);
+    sr_buffer_add_surface_meta (outbuf, surf, self->in_info.width,
+        self->in_info.height, p);
+    gst_buffer_unref (surf);
+  }
+
+  if (message)
+    post_message (self, inbuf, &st);
+  return ret;
+}
+
+static gboolean
+sr_roughness_stop (GstBaseTransform * trans)
+{
+  free_size_state (SR_ROUGHNESS (trans));
+  return TRUE;
+}
+
+/* ------------------------------------------------------------ properties */
+
+static void
+sr_roughness_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  SrRoughness *self = SR_ROUGHNESS (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_PIXEL_SIZE:
+      self->pixel_size = g_value_get_double (value);
+      break;
+    case PROP_FORM_DEGREE:
+      self->form_degree = g_value_get_int (value);
+      break;
+    case PROP_ROI_X:
+      self->roi_x = g_value_get_int (value);
+      break;
+    case PROP_ROI_Y:
+      self->roi_y = g_value_get_int (value);
+      break;
+    case PROP_ROI_WIDTH:
+      self->roi_w = g_value_get_int (value);
+      break;
+    case PROP_ROI_HEIGHT:
+      self->roi_h = g_value_get_int (value);
+      break;
+    case PROP_MESSAGE:
+      self->message = g_value_get_boolean (value);
+      break;
+    case PROP_SCALE_MODE:
+      self->scale_mode = g_value_get_enum (value);
+      break;
+    case PROP_SCALE_MIN:
+      self->scale_min = g_value_get_double (value);
+      break;
+    case PROP_SCALE_MAX:
+      self->scale_max = g_value_get_double (value);
+      break;
+    case PROP_COLORMAP:
+      self->colormap = g_value_get_enum (value);
+      break;
+    case PROP_ALPHA:
+      self->alpha = g_value_get_double (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_roughness_get_property (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec)
+{
+  SrRoughness *self = SR_ROUGHNESS (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_PIXEL_SIZE:
+      g_value_set_double (value, self->pixel_size);
+      break;
+    case PROP_FORM_DEGREE:
+      g_value_set_int (value, self->form_degree);
+      break;
+    case PROP_ROI_X:
+      g_value_set_int (value, self->roi_x);
+      break;
+    case PROP_ROI_Y:
+      g_value_set_int (value, self->roi_y);
+      break;
+    case PROP_ROI_WIDTH:
+      g_value_set_int (value, self->roi_w);
+      break;
+    case PROP_ROI_HEIGHT:
+      g_value_set_int (value, self->roi_h);
+      break;
+    case PROP_MESSAGE:
+      g_value_set_boolean (value, self->message);
+      break;
+    case PROP_SCALE_MODE:
+      g_value_set_enum (value, self->scale_mode);
+      break;
+    case PROP_SCALE_MIN:
+      g_value_set_double (value, self->scale_min);
+      break;
+    case PROP_SCALE_MAX:
+      g_value_set_double (value, self->scale_max);
+      break;
+    case PROP_COLORMAP:
+      g_value_set_enum (value, self->colormap);
+      break;
+    case PROP_ALPHA:
+      g_value_set_double (value, self->alpha);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_roughness_finalize (GObject * object)
+{
+  free_size_state (SR_ROUGHNESS (object));
+  G_OBJECT_CLASS (sr_roughness_parent_class)->finalize (object);
+}
+
+static void
+sr_roughness_class_init (SrRoughnessClass * klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *bt_class = GST_BASE_TRANSFORM_CLASS (klass);
+  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+      GST_PARAM_MUTABLE_PLAYING;
+
+  GST_DEBUG_CATEGORY_INIT (sr_roughness_debug, "roughness", 0,
+      "skin roughness from the height mesh");
+
+  gobject_class->set_property = sr_roughness_set_property;
+  gobject_class->get_property = sr_roughness_get_property;
+  gobject_class->finalize = sr_roughness_finalize;
+
+  gst_element_class_add_static_pad_template (element_class, &sink_template);
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+  gst_element_class_set_static_metadata (element_class,
+      "Skin roughness", "Filter/Analyzer/Video",
+      "Angle-deficit curvature and its cotangent Laplacian (roughness) of "
+      "the height mesh, with ISO 25178 statistics on the bus, as an "
+      "annotated video or a surface field (z, K, R)", "skinrough");
+
+  g_object_class_install_property (gobject_class, PROP_PIXEL_SIZE,
+      g_param_spec_double ("pixel-size", "Pixel size",
+          "Mesh spacing: the length of one pixel on the skin, in the unit "
+          "the heights are in (e.g. mm per pixel). Range 1e-12 .. 1e12, "
+          "default 1", 1e-12, 1e12, DEFAULT_PIXEL_SIZE, rw));
+  g_object_class_install_property (gobject_class, PROP_FORM_DEGREE,
+      g_param_spec_int ("form-degree", "Form degree",
+          "Total degree of the least-squares polynomial form removed from "
+          "the heights before Sa, Sq, Ssk, Sku, Sz (0 = mean only, 2 = "
+          "1, x, y, x^2, xy, y^2). Range 0 .. 4, default 2", 0,
+          SR_FORM_DEGREE_MAX, DEFAULT_FORM_DEGREE, rw));
+  g_object_class_install_property (gobject_class, PROP_ROI_X,
+      g_param_spec_int ("roi-x", "ROI x",
+          "Left edge of the region of interest, pixels of the input frame. "
+          "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
+  g_object_class_install_property (gobject_class, PROP_ROI_Y,
+      g_param_spec_int ("roi-y", "ROI y",
+          "Top edge of the region of interest, pixels of the input frame. "
+          "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
+  g_object_class_install_property (gobject_class, PROP_ROI_WIDTH,
+      g_param_spec_int ("roi-width", "ROI width",
+          "Width of the region of interest in pixels; it holds the vertices "
+          "roi-x .. roi-x + roi-width. 0 = no region. Range 0 .. 32767, "
+          "default 0", 0, 32767, 0, rw));
+  g_object_class_install_property (gobject_class, PROP_ROI_HEIGHT,
+      g_param_spec_int ("roi-height", "ROI height",
+          "Height of the region of interest in pixels; it holds the "
+          "vertices roi-y .. roi-y + roi-height. 0 = no region. Range "
+          "0 .. 32767, default 0", 0, 32767, 0, rw));
+  g_object_class_install_property (gobject_class, PROP_MESSAGE,
+      g_param_spec_boolean ("message", "Message",
+          "Post a 'roughness' element message with the statistics for "
+          "every frame. Default true", DEFAULT_MESSAGE, rw));
+  g_object_class_install_property (gobject_class, PROP_SCALE_MODE,
+      g_param_spec_enum ("scale-mode", "Scale mode",
+          "Colour scale of the roughness map: auto (per frame) or fixed "
+          "(scale-min .. scale-max, no flicker). Default auto",
+          SR_TYPE_ROUGHNESS_SCALE_MODE, DEFAULT_SCALE_MODE, rw));
+  g_object_class_install_property (gobject_class, PROP_SCALE_MIN,
+      g_param_spec_double ("scale-min", "Scale minimum",
+          "Roughness R (radians) shown at the bottom of the colour bar in "
+          "fixed mode. Default 0", -G_MAXDOUBLE, G_MAXDOUBLE,
+          DEFAULT_SCALE_MIN, rw));
+  g_object_class_install_property (gobject_class, PROP_SCALE_MAX,
+      g_param_spec_double ("scale-max", "Scale maximum",
+          "Roughness R (radians) shown at the top of the colour bar in "
+          "fixed mode. Default 0.05", -G_MAXDOUBLE, G_MAXDOUBLE,
+          DEFAULT_SCALE_MAX, rw));
+  g_object_class_install_property (gobject_class, PROP_COLORMAP,
+      g_param_spec_enum ("colormap", "Colour map",
+          "Colour map of the roughness overlay (OpenCV's). Default viridis",
+          SR_TYPE_ROUGHNESS_COLORMAP, DEFAULT_COLORMAP, rw));
+  g_object_class_install_property (gobject_class, PROP_ALPHA,
+      g_param_spec_double ("alpha", "Overlay alpha",
+          "Weight of the colour map over the source frame: 0 = frame only, "
+          "1 = map only. Range 0 .. 1, default 0.6", 0.0, 1.0,
+          DEFAULT_ALPHA, rw));
+
+  bt_class->transform_caps = GST_DEBUG_FUNCPTR (sr_roughness_transform_caps);
+  bt_class->get_unit_size = GST_DEBUG_FUNCPTR (sr_roughness_get_unit_size);
+  bt_class->set_caps = GST_DEBUG_FUNCPTR (sr_roughness_set_caps);
+  bt_class->decide_allocation =
+      GST_DEBUG_FUNCPTR (sr_roughness_decide_allocation);
+  bt_class->transform_meta = GST_DEBUG_FUNCPTR (sr_roughness_transform_meta);
+  bt_class->transform = GST_DEBUG_FUNCPTR (sr_roughness_transform);
+  bt_class->stop = GST_DEBUG_FUNCPTR (sr_roughness_stop);
+  bt_class->passthrough_on_same_caps = FALSE;
+
+  gst_type_mark_as_plugin_api (SR_TYPE_ROUGHNESS_SCALE_MODE, 0);
+  gst_type_mark_as_plugin_api (SR_TYPE_ROUGHNESS_COLORMAP, 0);
+}
+
+static void
+sr_roughness_init (SrRoughness * self)
+{
+  self->pixel_size = DEFAULT_PIXEL_SIZE;
+  self->form_degree = DEFAULT_FORM_DEGREE;
+  self->message = DEFAULT_MESSAGE;
+  self->scale_mode = DEFAULT_SCALE_MODE;
+  self->scale_min = DEFAULT_SCALE_MIN;
+  self->scale_max = DEFAULT_SCALE_MAX;
+  self->colormap = DEFAULT_COLORMAP;
+  self->alpha = DEFAULT_ALPHA;
+  gst_video_info_init (&self->src_info);
+}

@@ -1,0 +1,704 @@
+/* gstskintestsrc.c: skintestsrc — synthetic skin video with ground truth.
+ *
+ * In the spirit of videotestsrc: a GstPushSrc that renders frames of a
+ * core/synth scene (furrows, pores, curvature, papules and scaling
+ * plaques) under a documented light model, optionally moving like a
+ * hand-held dermatoscope. Each lesion's bounding box travels as a
+ * GstVideoRegionOfInterestMeta of type "lesion", so roughness reports over
+ * it; ground-truth-dir writes each frame's (W+1) x (H+1) vertex heights as
+ * NumPy files. docs/synthetic-skin.md has the model.
+ *
+ *   gst-launch-1.0 skintestsrc scene=mixed num-buffers=30 ! videoconvert !
+ *       autovideosink
+ */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+#include "gstskintestsrc.h"
+#include "skinelements.h"
+#include "mesh.h"
+#include "npy.h"
+#include "ply.h"
+#include "surface.h"
+
+#include <string.h>
+#include <errno.h>
+#include <glib/gstdio.h>
+
+GST_DEBUG_CATEGORY_STATIC (sr_skin_test_src_debug);
+#define GST_CAT_DEFAULT sr_skin_test_src_debug
+
+#define DEFAULT_SEED 1
+#define DEFAULT_SCENE SR_SYNTH_SCENE_MIXED
+#define DEFAULT_LESIONS -1
+#define DEFAULT_FORM SR_SYNTH_FORM_DOME
+#define DEFAULT_CURVATURE 3.0
+#define DEFAULT_FURROW_DEPTH 1.2
+#define DEFAULT_LESION_ROUGHNESS 1.0
+#define DEFAULT_LIGHT_AZIMUTH 0.0
+#define DEFAULT_LIGHT_ELEVATION 90.0
+#define DEFAULT_SPECULAR 0.0
+#define DEFAULT_MOTION SR_SYNTH_MOTION_NONE
+#define DEFAULT_IS_LIVE FALSE
+
+enum
+{
+  PROP_0,
+  PROP_SEED,
+  PROP_SCENE,
+  PROP_LESIONS,
+  PROP_FORM,
+  PROP_CURVATURE,
+  PROP_FURROW_DEPTH,
+  PROP_LESION_ROUGHNESS,
+  PROP_LIGHT_AZIMUTH,
+  PROP_LIGHT_ELEVATION,
+  PROP_SPECULAR,
+  PROP_MOTION,
+  PROP_IS_LIVE,
+  PROP_GROUND_TRUTH_DIR
+};
+
+#define SRC_FORMATS "{ RGB, BGR, RGBx, BGRx, xRGB, xBGR, RGBA, BGRA, ARGB, " \
+  "ABGR, GRAY8 }"
+
+static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
+    GST_PAD_SRC, GST_PAD_ALWAYS,
+    GST_STATIC_CAPS ("video/x-raw, format = (string) " SRC_FORMATS ", "
+        "width = (int) [ 1, 32767 ], height = (int) [ 1, 32767 ], "
+        "framerate = (fraction) [ 0/1, MAX ]"));
+
+#define sr_skin_test_src_parent_class parent_class
+G_DEFINE_TYPE (SrSkinTestSrc, sr_skin_test_src, GST_TYPE_PUSH_SRC);
+GST_ELEMENT_REGISTER_DEFINE (skintestsrc, "skintestsrc", GST_RANK_NONE,
+    SR_TYPE_SKIN_TEST_SRC);
+
+GType
+sr_skin_test_src_scene_get_type (void)
+{
+  static GType type = 0;
+  static const GEnumValue values[] = {
+    {SR_SYNTH_SCENE_NORMAL, "Normal skin: furrows, pores, curvature",
+        "normal"},
+    {SR_SYNTH_SCENE_PAPULE, "Normal skin with papules", "papule"},
+    {SR_SYNTH_SCENE_PLAQUE, "Normal skin with scaling plaques", "plaque"},
+    {SR_SYNTH_SCENE_MIXED, "Papules and plaques, alternating", "mixed"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("SrSkinTestSrcScene", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
+GType
+sr_skin_test_src_form_get_type (void)
+{
+  static GType type = 0;
+  static const GEnumValue values[] = {
+    {SR_SYNTH_FORM_DOME, "Dome (curved both ways)", "dome"},
+    {SR_SYNTH_FORM_CYLINDER, "Cylinder (curved across a random axis)",
+        "cylinder"},
+    {SR_SYNTH_FORM_FLAT, "Flat", "flat"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("SrSkinTestSrcForm", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
+GType
+sr_skin_test_src_motion_get_type (void)
+{
+  static GType type = 0;
+  static const GEnumValue values[] = {
+    {SR_SYNTH_MOTION_NONE, "Still", "none"},
+    {SR_SYNTH_MOTION_HANDHELD, "Hand-held: slow sway and tremor "
+          "(up to 6 px, 2 degrees)", "handheld"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("SrSkinTestSrcMotion", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
+/* ---- properties -------------------------------------------------------- */
+
+static void
+sr_skin_test_src_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (object);
+
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_SEED:
+      self->seed = g_value_get_uint (value);
+      break;
+    case PROP_SCENE:
+      self->scene_kind = g_value_get_enum (value);
+      break;
+    case PROP_LESIONS:
+      self->lesions = g_value_get_int (value);
+      break;
+    case PROP_FORM:
+      self->form = g_value_get_enum (value);
+      break;
+    case PROP_CURVATURE:
+      self->curvature = g_value_get_double (value);
+      break;
+    case PROP_FURROW_DEPTH:
+      self->furrow_depth = g_value_get_double (value);
+      break;
+    case PROP_LESION_ROUGHNESS:
+      self->lesion_roughness = g_value_get_double (value);
+      break;
+    case PROP_LIGHT_AZIMUTH:
+      self->light_azimuth = g_value_get_double (value);
+      break;
+    case PROP_LIGHT_ELEVATION:
+      self->light_elevation = g_value_get_double (value);
+      break;
+    case PROP_SPECULAR:
+      self->specular = g_value_get_double (value);
+      break;
+    case PROP_MOTION:
+      self->motion = g_value_get_enum (value);
+      break;
+    case PROP_IS_LIVE:
+      GST_OBJECT_UNLOCK (self);
+      gst_base_src_set_live (GST_BASE_SRC (self), g_value_get_boolean (value));
+      return;
+    case PROP_GROUND_TRUTH_DIR:
+      g_free (self->ground_truth_dir);
+      self->ground_truth_dir = g_value_dup_string (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  if (prop_id != PROP_LIGHT_AZIMUTH && prop_id != PROP_LIGHT_ELEVATION
+      && prop_id != PROP_SPECULAR && prop_id != PROP_GROUND_TRUTH_DIR)
+    self->scene_dirty = TRUE;
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_skin_test_src_get_property (GObject * object, guint prop_id,
+    GValue * value, GParamSpec * pspec)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (object);
+
+  if (prop_id == PROP_IS_LIVE) {
+    g_value_set_boolean (value, gst_base_src_is_live (GST_BASE_SRC (self)));
+    return;
+  }
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_SEED:
+      g_value_set_uint (value, self->seed);
+      break;
+    case PROP_SCENE:
+      g_value_set_enum (value, self->scene_kind);
+      break;
+    case PROP_LESIONS:
+      g_value_set_int (value, self->lesions);
+      break;
+    case PROP_FORM:
+      g_value_set_enum (value, self->form);
+      break;
+    case PROP_CURVATURE:
+      g_value_set_double (value, self->curvature);
+      break;
+    case PROP_FURROW_DEPTH:
+      g_value_set_double (value, self->furrow_depth);
+      break;
+    case PROP_LESION_ROUGHNESS:
+      g_value_set_double (value, self->lesion_roughness);
+      break;
+    case PROP_LIGHT_AZIMUTH:
+      g_value_set_double (value, self->light_azimuth);
+      break;
+    case PROP_LIGHT_ELEVATION:
+      g_value_set_double (value, self->light_elevation);
+      break;
+    case PROP_SPECULAR:
+      g_value_set_double (value, self->specular);
+      break;
+    case PROP_MOTION:
+      g_value_set_enum (value, self->motion);
+      break;
+    case PROP_GROUND_TRUTH_DIR:
+      g_value_set_string (value, self->ground_truth_dir);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+/* ---- negotiation ------------------------------------------------------- */
+
+static GstCaps *
+sr_skin_test_src_fixate (GstBaseSrc * bsrc, GstCaps * caps)
+{
+  GstStructure *s;
+
+  caps = gst_caps_make_writable (caps);
+  caps = gst_caps_truncate (caps);
+  s = gst_caps_get_structure (caps, 0);
+  gst_structure_fixate_field_nearest_int (s, "width", 320);
+  gst_structure_fixate_field_nearest_int (s, "height", 240);
+  gst_structure_fixate_field_nearest_fraction (s, "framerate", 30, 1);
+  if (gst_structure_has_field (s, "format"))
+    gst_structure_fixate_field (s, "format");
+  return GST_BASE_SRC_CLASS (parent_class)->fixate (bsrc, caps);
+}
+
+static void
+free_frame_work (SrSkinTestSrc * self)
+{
+  g_clear_pointer (&self->scene, sr_synth_scene_free);
+  g_clear_pointer (&self->vertex_h, g_free);
+  g_clear_pointer (&self->pix_h, g_free);
+  g_clear_pointer (&self->pix_gx, g_free);
+  g_clear_pointer (&self->pix_gy, g_free);
+  g_clear_pointer (&self->pix_pig, g_free);
+  g_clear_pointer (&self->gt_f32, g_free);
+  g_clear_pointer (&self->gt_surface, sr_surface_free);
+}
+
+/* The scene depends on the size and on the scene properties: built here
+ * and again only when one of them changes. Call without the object lock. */
+static gboolean
+build_scene (SrSkinTestSrc * self)
+{
+  SrSynthParams p;
+  char err[256];
+  SrSynthScene *scene;
+
+  sr_synth_params_init (&p, GST_VIDEO_INFO_WIDTH (&self->info),
+      GST_VIDEO_INFO_HEIGHT (&self->info));
+  GST_OBJECT_LOCK (self);
+  p.seed = self->seed;
+  p.scene = self->scene_kind;
+  p.n_lesions = self->lesions;
+  p.form = self->form;
+  p.curvature = self->curvature;
+  p.furrow_depth = self->furrow_depth;
+  p.lesion_roughness = self->lesion_roughness;
+  p.motion = self->motion;
+  self->scene_dirty = FALSE;
+  GST_OBJECT_UNLOCK (self);
+
+  scene = sr_synth_scene_new (&p, err, sizeof err);
+  if (!scene) {
+    GST_ELEMENT_ERROR (self, LIBRARY, SETTINGS,
+        ("Could not build the synthetic skin scene: %s.", err), (NULL));
+    return FALSE;
+  }
+  g_clear_pointer (&self->scene, sr_synth_scene_free);
+  self->scene = scene;
+  return TRUE;
+}
+
+static gboolean
+sr_skin_test_src_set_caps (GstBaseSrc * bsrc, GstCaps * caps)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (bsrc);
+  GstVideoInfo info;
+  gsize npix, nvert;
+
+  if (!gst_video_info_from_caps (&info, caps)) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("Could not parse the video caps %" GST_PTR_FORMAT ".", caps), (NULL));
+    return FALSE;
+  }
+  free_frame_work (self);
+  self->info = info;
+  npix = (gsize) info.width * info.height;
+  nvert = (gsize) (info.width + 1) * (info.height + 1);
+  self->vertex_h = g_try_new (gdouble, nvert);
+  self->pix_h = g_try_new (gdouble, npix);
+  self->pix_gx = g_try_new (gdouble, npix);
+  self->pix_gy = g_try_new (gdouble, npix);
+  self->pix_pig = g_try_new (gdouble, npix);
+  self->gt_f32 = g_try_new (gfloat, 3 * nvert);
+  if (!self->vertex_h || !self->pix_h || !self->pix_gx || !self->pix_gy
+      || !self->pix_pig || !self->gt_f32) {
+    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
+        ("Out of memory for %dx%d synthetic frames.", info.width,
+            info.height), (NULL));
+    free_frame_work (self);
+    return FALSE;
+  }
+  return build_scene (self);
+}
+
+static gboolean
+sr_skin_test_src_decide_allocation (GstBaseSrc * bsrc, GstQuery * query)
+{
+  GstBufferPool *pool = NULL;
+  GstStructure *config;
+  GstCaps *caps = NULL;
+  GstVideoInfo info;
+  guint size, min = 0, max = 0;
+  gboolean update;
+
+  gst_query_parse_allocation (query, &caps, NULL);
+  if (!caps || !gst_video_info_from_caps (&info, caps))
+    return FALSE;
+  update = gst_query_get_n_allocation_pools (query) > 0;
+  if (update) {
+    gst_query_parse_nth_allocation_pool (query, 0, &pool, &size, &min, &max);
+    size = MAX (size, info.size);
+  } else {
+    size = info.size;
+  }
+  if (pool == NULL)
+    pool = gst_video_buffer_pool_new ();
+  config = gst_buffer_pool_get_config (pool);
+  gst_buffer_pool_config_set_params (config, caps, size, min, max);
+  if (gst_query_find_allocation_meta (query, GST_VIDEO_META_API_TYPE, NULL))
+    gst_buffer_pool_config_add_option (config,
+        GST_BUFFER_POOL_OPTION_VIDEO_META);
+  if (!gst_buffer_pool_set_config (pool, config)) {
+    /* A pool that refuses our config: fall back to a plain video pool. */
+    gst_object_unref (pool);
+    pool = gst_video_buffer_pool_new ();
+    config = gst_buffer_pool_get_config (pool);
+    gst_buffer_pool_config_set_params (config, caps, info.size, min, max);
+    gst_buffer_pool_set_config (pool, config);
+    size = info.size;
+  }
+  if (update)
+    gst_query_set_nth_allocation_pool (query, 0, pool, size, min, max);
+  else
+    gst_query_add_allocation_pool (query, pool, size, min, max);
+  gst_object_unref (pool);
+  return GST_BASE_SRC_CLASS (parent_class)->decide_allocation (bsrc, query);
+}
+
+static gboolean
+sr_skin_test_src_start (GstBaseSrc * bsrc)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (bsrc);
+  self->n_frames = 0;
+  self->running_time = 0;
+  gst_video_info_init (&self->info);
+  return TRUE;
+}
+
+static gboolean
+sr_skin_test_src_stop (GstBaseSrc * bsrc)
+{
+  free_frame_work (SR_SKIN_TEST_SRC (bsrc));
+  return TRUE;
+}
+
+/* ---- frames ------------------------------------------------------------ */
+
+/* Ground truth of frame n: height, its curvature and roughness (core/
+ * surface.c, as the roughness element computes them, pixel size 1) and
+ * the mesh with quality = R. */
+static gboolean
+write_ground_truth (SrSkinTestSrc * self, const gchar * dir, guint64 n)
+{
+  static const char *what[3] = { "height", "curvature", "roughness" };
+  gint W = GST_VIDEO_INFO_WIDTH (&self->info);
+  gint H = GST_VIDEO_INFO_HEIGHT (&self->info);
+  gsize i, nv = (gsize) (W + 1) * (H + 1);
+  size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
+  gfloat *z = self->gt_f32, *K = z + nv, *R = z + 2 * nv;
+  SrSurfStats st;
+  SrMesh mesh;
+  gchar name[64], *path = NULL;
+  char err[256];
+  int rc = 0, k;
+
+  if (g_mkdir_with_parents (dir, 0755) != 0) {
+    GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE,
+        ("Could not create the ground-truth folder '%s': %s.", dir,
+            g_strerror (errno)), (NULL));
+    return FALSE;
+  }
+  /* Once a size: the surface work is only needed when writing. */
+  if (!self->gt_surface)
+    self->gt_surface = sr_surface_new (W + 1, H + 1, 2);
+  for (i = 0; i < nv; i++)
+    z[i] = (gfloat) self->vertex_h[i];
+  if (!self->gt_surface || sr_surface_compute (self->gt_surface, z, W + 1,
+          1.0, NULL, K, R, &st) != 0) {
+    GST_ELEMENT_ERROR (self, LIBRARY, FAILED,
+        ("Could not compute the ground-truth roughness of a %dx%d frame.",
+            W, H), (NULL));
+    return FALSE;
+  }
+  for (k = 0; k < 3 && rc == 0; k++) {
+    g_snprintf (name, sizeof name, "%s-%06" G_GUINT64_FORMAT ".npy", what[k],
+        n);
+    g_free (path);
+    path = g_build_filename (dir, name, NULL);
+    rc = sr_npy_write (path, z + k * nv, 2, shape, err, sizeof err);
+  }
+  if (rc == 0) {
+    g_snprintf (name, sizeof name, "mesh-%06" G_GUINT64_FORMAT ".ply", n);
+    g_free (path);
+    path = g_build_filename (dir, name, NULL);
+    sr_mesh_init (&mesh);
+    rc = sr_mesh_from_grid (&mesh, z, R, W + 1, H + 1, 1.0, err, sizeof err);
+    if (rc == 0)
+      rc = sr_ply_write (path, &mesh, err, sizeof err);
+    sr_mesh_clear (&mesh);
+  }
+  if (rc != 0)
+    GST_ELEMENT_ERROR (self, RESOURCE, WRITE,
+        ("Could not write the ground truth '%s': %s.", path, err), (NULL));
+  g_free (path);
+  return rc == 0;
+}
+
+/* Byte offsets of R, G, B and a padding/alpha byte in a packed pixel. */
+static void
+pixel_layout (const GstVideoInfo * info, gint * r, gint * g, gint * b,
+    gint * x)
+{
+  const GstVideoFormatInfo *f = info->finfo;
+  gint ps = GST_VIDEO_FORMAT_INFO_PSTRIDE (f, 0);
+
+  if (GST_VIDEO_FORMAT_INFO_IS_GRAY (f)) {
+    *r = *g = *b = *x = -1;
+    return;
+  }
+  *r = GST_VIDEO_FORMAT_INFO_POFFSET (f, 0);
+  *g = GST_VIDEO_FORMAT_INFO_POFFSET (f, 1);
+  *b = GST_VIDEO_FORMAT_INFO_POFFSET (f, 2);
+  *x = -1;
+  if (ps == 4)                  /* the byte that is none of R, G, B */
+    *x = 6 - (*r + *g + *b);
+}
+
+static GstFlowReturn
+sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (psrc);
+  GstVideoInfo *info = &self->info;
+  GstVideoFrame frame;
+  SrSynthLight light;
+  SrSynthRect rects[64];
+  gboolean dirty;
+  gchar *gt_dir;
+  gint r, g, b, x, i, n_les;
+  gdouble az, el, spec;
+  GstClockTime next;
+
+  if (GST_VIDEO_INFO_FORMAT (info) == GST_VIDEO_FORMAT_UNKNOWN
+      || !self->vertex_h) {
+    GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
+        ("No video format was negotiated before the first frame."), (NULL));
+    return GST_FLOW_NOT_NEGOTIATED;
+  }
+  /* A still image (framerate 0/1) is one frame. */
+  if (info->fps_n == 0 && self->n_frames == 1)
+    return GST_FLOW_EOS;
+
+  GST_OBJECT_LOCK (self);
+  dirty = self->scene_dirty;
+  az = self->light_azimuth;
+  el = self->light_elevation;
+  spec = self->specular;
+  gt_dir = g_strdup (self->ground_truth_dir);
+  GST_OBJECT_UNLOCK (self);
+
+  if (dirty && !build_scene (self)) {
+    g_free (gt_dir);
+    return GST_FLOW_ERROR;
+  }
+
+  sr_synth_sample (self->scene, (int64_t) self->n_frames, self->vertex_h,
+      self->pix_h, self->pix_gx, self->pix_gy, self->pix_pig);
+  sr_synth_light_init (&light);
+  sr_synth_light_set_direction (&light, az, el);
+  light.specular = spec;
+
+  if (!gst_video_frame_map (&frame, info, buf, GST_MAP_WRITE)) {
+    g_free (gt_dir);
+    GST_ELEMENT_ERROR (self, RESOURCE, WRITE,
+        ("Could not map the output buffer for writing."), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  pixel_layout (info, &r, &g, &b, &x);
+  sr_synth_render (&light, GST_VIDEO_FRAME_WIDTH (&frame),
+      GST_VIDEO_FRAME_HEIGHT (&frame), self->pix_h, self->pix_gx,
+      self->pix_gy, self->pix_pig, GST_VIDEO_FRAME_PLANE_DATA (&frame, 0),
+      GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0),
+      GST_VIDEO_FRAME_COMP_PSTRIDE (&frame, 0), r, g, b, x);
+  gst_video_frame_unmap (&frame);
+
+  n_les = sr_synth_lesion_rects (self->scene, (int64_t) self->n_frames,
+      rects, G_N_ELEMENTS (rects));
+  for (i = 0; i < n_les && i < (gint) G_N_ELEMENTS (rects); i++) {
+    const SrSynthLesion *L = sr_synth_scene_lesion (self->scene, i);
+    GstVideoRegionOfInterestMeta *m;
+    if (rects[i].w == 0 || rects[i].h == 0)
+      continue;
+    m = gst_buffer_add_video_region_of_interest_meta (buf, "lesion",
+        rects[i].x, rects[i].y, rects[i].w, rects[i].h);
+    m->id = i;
+    gst_video_region_of_interest_meta_add_param (m,
+        gst_structure_new ("skin-lesion", "kind", G_TYPE_STRING,
+            L->kind == SR_SYNTH_LESION_PAPULE ? "papule" : "plaque",
+            "radius", G_TYPE_DOUBLE, L->radius, NULL));
+  }
+
+  if (gt_dir && gt_dir[0] && !write_ground_truth (self, gt_dir,
+          self->n_frames)) {
+    g_free (gt_dir);
+    return GST_FLOW_ERROR;
+  }
+  g_free (gt_dir);
+
+  GST_BUFFER_PTS (buf) = self->running_time;
+  GST_BUFFER_DTS (buf) = GST_CLOCK_TIME_NONE;
+  GST_BUFFER_OFFSET (buf) = self->n_frames;
+  self->n_frames++;
+  GST_BUFFER_OFFSET_END (buf) = self->n_frames;
+  if (info->fps_n > 0) {
+    next = gst_util_uint64_scale_int (self->n_frames * GST_SECOND,
+        info->fps_d, info->fps_n);
+    GST_BUFFER_DURATION (buf) = next - self->running_time;
+    self->running_time = next;
+  } else {
+    GST_BUFFER_DURATION (buf) = GST_CLOCK_TIME_NONE;
+  }
+  return GST_FLOW_OK;
+}
+
+/* ---- type -------------------------------------------------------------- */
+
+static void
+sr_skin_test_src_finalize (GObject * object)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (object);
+  free_frame_work (self);
+  g_free (self->ground_truth_dir);
+  G_OBJECT_CLASS (parent_class)->finalize (object);
+}
+
+static void
+sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
+{
+  GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
+  GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
+  GstBaseSrcClass *bsrc_class = GST_BASE_SRC_CLASS (klass);
+  GstPushSrcClass *psrc_class = GST_PUSH_SRC_CLASS (klass);
+  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS;
+
+  gobject_class->set_property = sr_skin_test_src_set_property;
+  gobject_class->get_property = sr_skin_test_src_get_property;
+  gobject_class->finalize = sr_skin_test_src_finalize;
+
+  gst_element_class_add_static_pad_template (element_class, &src_template);
+  gst_element_class_set_static_metadata (element_class,
+      "Synthetic skin source", "Source/Video",
+      "Synthetic skin (furrows, pores, curvature, papules, scaling plaques) "
+      "with lesion regions of interest and ground-truth heights",
+      "skinrough");
+
+  g_object_class_install_property (gobject_class, PROP_SEED,
+      g_param_spec_uint ("seed", "Seed",
+          "Seed of the random scene (same seed, same frames)",
+          0, G_MAXUINT, DEFAULT_SEED, rw));
+  g_object_class_install_property (gobject_class, PROP_SCENE,
+      g_param_spec_enum ("scene", "Scene", "What the skin shows",
+          SR_TYPE_SKIN_TEST_SRC_SCENE, DEFAULT_SCENE, rw));
+  g_object_class_install_property (gobject_class, PROP_LESIONS,
+      g_param_spec_int ("lesions", "Lesions",
+          "Number of lesions (-1: the scene's default, 1 or 2; fewer when "
+          "they do not fit; normal skin has none)", -1, 64, DEFAULT_LESIONS,
+          rw));
+  g_object_class_install_property (gobject_class, PROP_FORM,
+      g_param_spec_enum ("form", "Form", "Global curvature of the skin",
+          SR_TYPE_SKIN_TEST_SRC_FORM, DEFAULT_FORM, rw));
+  g_object_class_install_property (gobject_class, PROP_CURVATURE,
+      g_param_spec_double ("curvature", "Curvature",
+          "Height of the global form at the frame centre above the corners "
+          "(dome) or the edges across the axis (cylinder), in pixels",
+          -1000, 1000, DEFAULT_CURVATURE, rw));
+  g_object_class_install_property (gobject_class, PROP_FURROW_DEPTH,
+      g_param_spec_double ("furrow-depth", "Furrow depth",
+          "Mean depth of the skin furrows, in pixels", 0, 100,
+          DEFAULT_FURROW_DEPTH, rw));
+  g_object_class_install_property (gobject_class, PROP_LESION_ROUGHNESS,
+      g_param_spec_double ("lesion-roughness", "Lesion roughness",
+          "Factor on the amplitude of the lesions' fine texture and plates "
+          "(1: papule texture 0.35 px, plates 0.4-0.9 px)", 0, 10,
+          DEFAULT_LESION_ROUGHNESS, rw));
+  g_object_class_install_property (gobject_class, PROP_LIGHT_AZIMUTH,
+      g_param_spec_double ("light-azimuth", "Light azimuth",
+          "Direction of the light in the image plane, degrees from +x "
+          "(right) towards +y (down)", 0, 360, DEFAULT_LIGHT_AZIMUTH, rw));
+  g_object_class_install_property (gobject_class, PROP_LIGHT_ELEVATION,
+      g_param_spec_double ("light-elevation", "Light elevation",
+          "Angle of the light above the skin plane, degrees (90: along the "
+          "view axis, as a dermatoscope's ring light)", 0, 90,
+          DEFAULT_LIGHT_ELEVATION, rw));
+  g_object_class_install_property (gobject_class, PROP_SPECULAR,
+      g_param_spec_double ("specular", "Specular",
+          "Strength of the Blinn-Phong highlight (shininess 30), 0..1 of "
+          "full scale", 0, 1, DEFAULT_SPECULAR, rw));
+  g_object_class_install_property (gobject_class, PROP_MOTION,
+      g_param_spec_enum ("motion", "Motion", "Frame-to-frame camera motion",
+          SR_TYPE_SKIN_TEST_SRC_MOTION, DEFAULT_MOTION, rw));
+  g_object_class_install_property (gobject_class, PROP_IS_LIVE,
+      g_param_spec_boolean ("is-live", "Is live",
+          "Act as a live source (frames paced by the clock)",
+          DEFAULT_IS_LIVE, rw));
+  g_object_class_install_property (gobject_class, PROP_GROUND_TRUTH_DIR,
+      g_param_spec_string ("ground-truth-dir", "Ground-truth folder",
+          "When set, frame N's ground truth goes to this folder: "
+          "height-N.npy ((H+1)x(W+1) vertex heights, zero mean, pixels), "
+          "curvature-N.npy and roughness-N.npy (K and R, pixel size 1) as "
+          "float32, and mesh-N.ply (quality = R); N has six digits",
+          NULL, rw));
+
+  bsrc_class->fixate = GST_DEBUG_FUNCPTR (sr_skin_test_src_fixate);
+  bsrc_class->set_caps = GST_DEBUG_FUNCPTR (sr_skin_test_src_set_caps);
+  bsrc_class->decide_allocation =
+      GST_DEBUG_FUNCPTR (sr_skin_test_src_decide_allocation);
+  bsrc_class->start = GST_DEBUG_FUNCPTR (sr_skin_test_src_start);
+  bsrc_class->stop = GST_DEBUG_FUNCPTR (sr_skin_test_src_stop);
+  psrc_class->fill = GST_DEBUG_FUNCPTR (sr_skin_test_src_fill);
+
+  gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_SCENE, 0);
+  gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_FORM, 0);
+  gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_MOTION, 0);
+
+  GST_DEBUG_CATEGORY_INIT (sr_skin_test_src_debug, "skintestsrc", 0,
+      "synthetic skin source");
+}
+
+static void
+sr_skin_test_src_init (SrSkinTestSrc * self)
+{
+  self->seed = DEFAULT_SEED;
+  self->scene_kind = DEFAULT_SCENE;
+  self->lesions = DEFAULT_LESIONS;
+  self->form = DEFAULT_FORM;
+  self->curvature = DEFAULT_CURVATURE;
+  self->furrow_depth = DEFAULT_FURROW_DEPTH;
+  self->lesion_roughness = DEFAULT_LESION_ROUGHNESS;
+  self->light_azimuth = DEFAULT_LIGHT_AZIMUTH;
+  self->light_elevation = DEFAULT_LIGHT_ELEVATION;
+  self->specular = DEFAULT_SPECULAR;
+  self->motion = DEFAULT_MOTION;
+  gst_video_info_init (&self->info);
+  gst_base_src_set_format (GST_BASE_SRC (self), GST_FORMAT_TIME);
+  gst_base_src_set_live (GST_BASE_SRC (self), DEFAULT_IS_LIVE);
+}

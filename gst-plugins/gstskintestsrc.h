@@ -1,0 +1,55 @@
+/* gstskintestsrc.h: skintestsrc, a synthetic skin video source with ground
+ * truth (core/synth.h renders it; this is the GStreamer glue). */
+#ifndef SR_SKIN_TEST_SRC_H
+#define SR_SKIN_TEST_SRC_H
+
+#include <gst/gst.h>
+#include <gst/base/gstpushsrc.h>
+#include <gst/video/video.h>
+
+#include "synth.h"
+
+G_BEGIN_DECLS
+
+#define SR_TYPE_SKIN_TEST_SRC (sr_skin_test_src_get_type ())
+G_DECLARE_FINAL_TYPE (SrSkinTestSrc, sr_skin_test_src, SR, SKIN_TEST_SRC,
+    GstPushSrc)
+
+#define SR_TYPE_SKIN_TEST_SRC_SCENE (sr_skin_test_src_scene_get_type ())
+GType sr_skin_test_src_scene_get_type (void);
+#define SR_TYPE_SKIN_TEST_SRC_FORM (sr_skin_test_src_form_get_type ())
+GType sr_skin_test_src_form_get_type (void);
+#define SR_TYPE_SKIN_TEST_SRC_MOTION (sr_skin_test_src_motion_get_type ())
+GType sr_skin_test_src_motion_get_type (void);
+
+struct _SrSkinTestSrc {
+  GstPushSrc parent;
+
+  /* properties (object lock) */
+  guint seed;
+  SrSynthSceneKind scene_kind;
+  gint lesions;
+  SrSynthForm form;
+  gdouble curvature;
+  gdouble furrow_depth;
+  gdouble lesion_roughness;
+  gdouble light_azimuth, light_elevation;
+  gdouble specular;
+  SrSynthMotion motion;
+  gchar *ground_truth_dir;
+  gboolean scene_dirty;         /* a scene property changed */
+
+  /* streaming state */
+  GstVideoInfo info;
+  SrSynthScene *scene;
+  gdouble *vertex_h, *pix_h, *pix_gx, *pix_gy, *pix_pig;
+  gfloat *gt_f32;                /* ground truth z, K, R (float32) */
+  struct SrSurface *gt_surface; /* K and R of the ground truth */
+  guint64 n_frames;
+  GstClockTime running_time;
+};
+
+GST_ELEMENT_REGISTER_DECLARE (skintestsrc);
+
+G_END_DECLS
+#endif

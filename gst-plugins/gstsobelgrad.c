@@ -1,0 +1,182 @@
+/* gstsobelgrad.c: sobelgrad element, intensity -> gradient (gx plane, then
+ * gy plane). The stencil is core/sobel.c; this file is properties and glue. */
+#include "gstsobelgrad.h"
+#include "skinelements.h"
+#include "sobel.h"
+#include "fieldpool.h"
+
+GST_DEBUG_CATEGORY_STATIC (sr_sobel_grad_debug);
+#define GST_CAT_DEFAULT sr_sobel_grad_debug
+
+#define DEFAULT_SCALE 0.125
+#define DEFAULT_SATURATION 0.0  /* off */
+
+enum {
+  PROP_0,
+  PROP_SCALE,
+  PROP_SATURATION
+};
+
+struct _SrSobelGrad {
+  SrFieldFilter parent;
+  /* properties, under the object lock */
+  gdouble scale, saturation;
+  /* per size */
+  gfloat *scratch;              /* 2 * width floats */
+};
+
+G_DEFINE_TYPE (SrSobelGrad, sr_sobel_grad, SR_TYPE_FIELD_FILTER);
+GST_ELEMENT_REGISTER_DEFINE (sobelgrad, "sobelgrad", GST_RANK_NONE,
+    SR_TYPE_SOBEL_GRAD);
+
+static gboolean
+sr_sobel_grad_setup (SrFieldFilter * filter, const SrFieldInfo * in,
+    const SrFieldInfo * out)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (filter);
+  g_free (self->scratch);
+  self->scratch = g_new (gfloat, 2 * (gsize) in->width);
+  return TRUE;
+}
+
+static GstFlowReturn
+sr_sobel_grad_process (SrFieldFilter * filter, const gfloat * in,
+    gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (filter);
+  const SrFieldInfo *info = sr_field_filter_get_in_info (filter);
+  gsize n = (gsize) info->width * info->height;
+  gdouble scale, saturation;
+  int rc;
+
+  GST_OBJECT_LOCK (self);
+  scale = self->scale;
+  saturation = self->saturation;
+  GST_OBJECT_UNLOCK (self);
+
+  rc = sr_sobel_f32 (in, info->width, info->height, scale, out, out + n,
+      self->scratch);
+  if (rc != 0) {
+    GST_ELEMENT_ERROR (self, CORE, FAILED,
+        ("Sobel gradient failed on a %dx%d field (code %d)", info->width,
+            info->height, rc), (NULL));
+    return GST_FLOW_ERROR;
+  }
+  /* Missing facets: NaN input, and saturated pixels when enabled. */
+  sr_sobel_mark_missing (in, n, saturation, out, out + n);
+  return GST_FLOW_OK;
+}
+
+static gboolean
+sr_sobel_grad_decide_allocation (GstBaseTransform * trans, GstQuery * query)
+{
+  sr_field_pool_add_if_missing (query);
+  return GST_BASE_TRANSFORM_CLASS (sr_sobel_grad_parent_class)->
+      decide_allocation (trans, query);
+}
+
+static gboolean
+sr_sobel_grad_stop (GstBaseTransform * trans)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (trans);
+  g_clear_pointer (&self->scratch, g_free);
+  return GST_BASE_TRANSFORM_CLASS (sr_sobel_grad_parent_class)->stop (trans);
+}
+
+static void
+sr_sobel_grad_finalize (GObject * object)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (object);
+  g_clear_pointer (&self->scratch, g_free);
+  G_OBJECT_CLASS (sr_sobel_grad_parent_class)->finalize (object);
+}
+
+static void
+sr_sobel_grad_set_property (GObject * object, guint prop_id,
+    const GValue * value, GParamSpec * pspec)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_SCALE:
+      self->scale = g_value_get_double (value);
+      break;
+    case PROP_SATURATION:
+      self->saturation = g_value_get_double (value);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_sobel_grad_get_property (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec)
+{
+  SrSobelGrad *self = SR_SOBEL_GRAD (object);
+  GST_OBJECT_LOCK (self);
+  switch (prop_id) {
+    case PROP_SCALE:
+      g_value_set_double (value, self->scale);
+      break;
+    case PROP_SATURATION:
+      g_value_set_double (value, self->saturation);
+      break;
+    default:
+      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+      break;
+  }
+  GST_OBJECT_UNLOCK (self);
+}
+
+static void
+sr_sobel_grad_class_init (SrSobelGradClass * klass)
+{
+  GObjectClass *oc = G_OBJECT_CLASS (klass);
+  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
+  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
+  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
+  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
+      GST_PARAM_MUTABLE_PLAYING;
+
+  GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
+      "skinrough Sobel gradients");
+  oc->set_property = sr_sobel_grad_set_property;
+  oc->get_property = sr_sobel_grad_get_property;
+  oc->finalize = sr_sobel_grad_finalize;
+
+  g_object_class_install_property (oc, PROP_SCALE,
+      g_param_spec_double ("scale", "Scale",
+          "Factor on the 3x3 Sobel sums (no unit: gradients are intensity "
+          "per pixel), -1e6 to 1e6. The default 0.125 makes a ramp "
+          "I = a*x give gx = a. Default 0.125", -1e6, 1e6, DEFAULT_SCALE,
+          flags));
+  g_object_class_install_property (oc, PROP_SATURATION,
+      g_param_spec_double ("saturation", "Saturation",
+          "Intensity (0 to 1) at or above which a pixel counts as a specular "
+          "highlight and gets NaN in gx and gy, so the surface solver leaves "
+          "it out; 0 turns this off. Default 0 (off)", 0.0, 1.0,
+          DEFAULT_SATURATION, flags));
+
+  sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_GRADIENT,
+      0);
+  fc->setup = sr_sobel_grad_setup;
+  fc->process = sr_sobel_grad_process;
+  bt->stop = sr_sobel_grad_stop;
+  bt->decide_allocation = sr_sobel_grad_decide_allocation;
+  gst_element_class_set_static_metadata (ec, "Sobel gradient",
+      "Filter/Analyzer",
+      "Gradient field of the intensity (eqs. 7-11): gx and gy by the 3x3 "
+      "Sobel kernels with reflect-101 borders, times scale; gx plane then "
+      "gy plane. NaN intensities, and saturated ones when enabled, give NaN "
+      "gradients.", "skinrough");
+}
+
+static void
+sr_sobel_grad_init (SrSobelGrad * self)
+{
+  self->scale = DEFAULT_SCALE;
+  self->saturation = DEFAULT_SATURATION;
+}

@@ -1,0 +1,33 @@
+#!/bin/bash
+# camera-live.sh: a live camera (dermatoscope) -> annotated roughness video
+# in a window, statistics on the console.
+#
+# usage: camera-live.sh [roughness-property=value ...]
+#   e.g. camera-live.sh pixel-size=0.02 roi-x=200 roi-y=150 roi-width=240 \
+#          roi-height=180
+# environment:
+#   SR_BUILD_DIR      meson build folder holding gst-plugins/ (default:
+#                     ../build next to this script)
+#   SR_CAMERA_SOURCE  source description (default
+#                     "v4l2src device=$SR_CAMERA_DEVICE", device /dev/video0)
+#   SR_CAMERA_CAPS    caps after the source, e.g.
+#                     "video/x-raw,width=640,height=480" (default: none)
+#   SR_CAMERA_SINK    sink description (default "autovideosink sync=false")
+#   SR_SFG_PROPS, SR_PRE_PROPS   as for image-to-png.sh
+#   SR_MESSAGES=1     print every 'roughness' message (gst-launch -m)
+# A test runs it without a camera:
+#   SR_CAMERA_SOURCE="videotestsrc num-buffers=5" SR_CAMERA_SINK=fakesink \
+#     camera-live.sh
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+build=${SR_BUILD_DIR:-$here/../build}
+src=${SR_CAMERA_SOURCE:-v4l2src device=${SR_CAMERA_DEVICE:-/dev/video0}}
+sink=${SR_CAMERA_SINK:-autovideosink sync=false}
+caps=${SR_CAMERA_CAPS:+! $SR_CAMERA_CAPS}
+msg=
+[ "${SR_MESSAGES:-0}" = 1 ] && msg=-m
+export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+# shellcheck disable=SC2086
+exec gst-launch-1.0 -e $msg $src $caps ! decodebin ! videoconvert ! \
+  skinstretch ! bilateral ${SR_PRE_PROPS:-} ! sobelgrad ! \
+  sfgblend ${SR_SFG_PROPS:-} ! roughness "$@" ! videoconvert ! $sink

@@ -1,0 +1,21 @@
+/* fuzz_ply.c: libFuzzer target for the PLY reader (core/ply.c). */
+#include <stdint.h>
+#include <stddef.h>
+
+#include "fuzz_common.h"
+#include "ply.h"
+
+int
+LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
+{
+  SrMesh m;
+  char err[256];
+  if (sr_ply_parse (data, size, &m, err, sizeof (err)) == SR_IO_OK) {
+    fuzz_check_mesh (&m);
+    fuzz_grid (&m);
+    sr_mesh_clear (&m);
+  } else if (m.v || m.tri || m.quality || err[0] == 0) {
+    abort ();                   /* a failure must clean up and say why */
+  }
+  return 0;
+}

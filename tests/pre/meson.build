@@ -1,0 +1,5 @@
+# tests/pre/: skinstretch, bilateral, sobelgrad (core and elements).
+core_tests += [['test_pre_core', files('test_pre_core.c'), [sr_pre_dep]]]
+element_tests += [['test_pre_elements', files('test_pre_elements.c'), []]]
+element_tests += [['test_pre_pipeline', files('test_pre_pipeline.c'), []]]
+script_tests += [['pre_pipeline_png', files('pipeline_png.sh'), []]]

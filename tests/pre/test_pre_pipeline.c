@@ -1,0 +1,175 @@
+/* test_pre_pipeline.c: a real photograph through
+ *   filesrc ! decodebin ! videoconvert ! [videoscale|videocrop] !
+ *   video/x-raw,format=RGB|GRAY8 ! skinstretch ! bilateral ! sobelgrad !
+ *   filesink
+ * The file must hold 2*W*H float32 values (gx plane, gy plane) that agree
+ * within 1e-4 with luma -> eq. (1) -> the direct bilateral sums -> the
+ * Sobel stencil evaluated here on the same decoded pixels (taken from the
+ * same decoding chain ending in an appsink). */
+#include <gst/check/gstcheck.h>
+#include <gst/video/video.h>
+#include <glib/gstdio.h>
+#include <math.h>
+#include <string.h>
+
+#include "preref.h"
+
+typedef struct {
+  const char *format;
+  const char *shape;            /* elements between videoconvert and caps */
+  const char *size_caps;        /* extra caps fields */
+} Case;
+
+static const Case cases[] = {
+  {"RGB", "", ""},
+  {"GRAY8", "", ""},
+  {"RGB", "videoscale ! ", ",width=385,height=289"},
+  {"GRAY8", "videocrop left=50 right=77 top=100 bottom=123 ! ", ""},
+};
+
+/* Runs a pipeline to EOS; fails the test on an error message. */
+static void
+run_to_eos (GstElement * pipe)
+{
+  GstBus *bus = gst_element_get_bus (pipe);
+  GstMessage *msg;
+  fail_unless (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
+      GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND,
+      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL, "pipeline timed out");
+  if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR) {
+    GError *err = NULL;
+    gchar *dbg = NULL;
+    gst_message_parse_error (msg, &err, &dbg);
+    fail ("pipeline error: %s (%s)", err->message, dbg ? dbg : "");
+  }
+  gst_message_unref (msg);
+  gst_object_unref (bus);
+  gst_element_set_state (pipe, GST_STATE_NULL);
+}
+
+/* The decoded frame as the chain sees it, by an appsink on the same
+ * decoding chain; returns its intensity g (luma, not stretched). */
+static double *
+decoded_luma (const Case * c, int *w, int *h)
+{
+  gchar *desc = g_strdup_printf ("filesrc location=\"%s\" ! decodebin ! "
+      "videoconvert ! %svideo/x-raw,format=%s%s ! appsink name=sink sync=false",
+      ref_photo_path (), c->shape, c->format, c->size_caps);
+  GError *err = NULL;
+  GstElement *pipe = gst_parse_launch (desc, &err), *sink;
+  GstSample *sample = NULL;
+  GstVideoInfo vi;
+  GstVideoFrame frame;
+  double *g;
+
+  fail_unless (pipe != NULL, "%s: %s", desc, err ? err->message : "");
+  sink = gst_bin_get_by_name (GST_BIN (pipe), "sink");
+  fail_unless (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
+      GST_STATE_CHANGE_FAILURE);
+  g_signal_emit_by_name (sink, "pull-sample", &sample);
+  fail_unless (sample != NULL, "no decoded frame from %s (is opencv-doc "
+      "installed, or SR_PRE_PHOTO set?)", ref_photo_path ());
+  fail_unless (gst_video_info_from_caps (&vi, gst_sample_get_caps (sample)));
+  fail_unless (gst_video_frame_map (&frame, &vi, gst_sample_get_buffer (sample),
+          GST_MAP_READ));
+  *w = vi.width;
+  *h = vi.height;
+  g = g_new (double, (gsize) vi.width * vi.height);
+  for (int y = 0; y < vi.height; y++) {
+    const guint8 *row = (const guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&frame, 0)
+        + (gsize) y * GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0);
+    for (int x = 0; x < vi.width; x++)
+      g[y * vi.width + x] = strcmp (c->format, "RGB") == 0 ?
+          ref_luma (row[3 * x] / 255.0, row[3 * x + 1] / 255.0,
+          row[3 * x + 2] / 255.0) : row[x] / 255.0;
+  }
+  gst_video_frame_unmap (&frame);
+  gst_sample_unref (sample);
+  gst_element_set_state (pipe, GST_STATE_NULL);
+  gst_object_unref (sink);
+  gst_object_unref (pipe);
+  g_free (desc);
+  return g;
+}
+
+GST_START_TEST (test_photo_chain)
+{
+  const Case *c = &cases[__i__];
+  gchar *dir = g_dir_make_tmp ("srpre-XXXXXX", NULL);
+  gchar *out_path = g_build_filename (dir, "g.raw", NULL);
+  gchar *desc, *contents = NULL;
+  gsize len = 0;
+  GError *err = NULL;
+  GstElement *pipe;
+  int w, h;
+  double *g = decoded_luma (c, &w, &h), *sm, *grad;
+  gsize n = (gsize) w * h;
+  double d;
+
+  if (c->shape[0] || c->size_caps[0]) {
+    fail_unless_equals_int (w, 385);
+    fail_unless_equals_int (h, 289);
+  }
+  desc = g_strdup_printf ("filesrc location=\"%s\" ! decodebin ! videoconvert "
+      "! %svideo/x-raw,format=%s%s ! skinstretch ! bilateral ! sobelgrad ! "
+      "filesink location=\"%s\"", ref_photo_path (), c->shape, c->format,
+      c->size_caps, out_path);
+  pipe = gst_parse_launch (desc, &err);
+  fail_unless (pipe != NULL, "%s: %s", desc, err ? err->message : "");
+  run_to_eos (pipe);
+  gst_object_unref (pipe);
+
+  fail_unless (g_file_get_contents (out_path, &contents, &len, NULL));
+  fail_unless_equals_uint64 (len, 2 * n * sizeof (float));
+
+  /* The independent evaluation: eq. (1), eqs. (2)-(6), eqs. (7)-(11). Each
+   * stage's float32 rounding is mirrored, as the field carries float32. */
+  ref_stretch (g, n);
+  for (gsize i = 0; i < n; i++)
+    g[i] = (float) g[i];
+  sm = g_new (double, n);
+  grad = g_new (double, 2 * n);
+  ref_bilateral (g, sm, w, h, 5, 2.0, 0.15);
+  for (gsize i = 0; i < n; i++)
+    sm[i] = (float) sm[i];
+  ref_sobel (sm, grad, grad + n, w, h, 0.125);
+  d = ref_max_diff_fd ((const float *) contents, grad, 2 * n);
+  GST_INFO ("%s %s%dx%d: max |chain - reference| = %g", c->format, c->shape,
+      w, h, d);
+  fprintf (stderr, "photo %s %s%dx%d: max |chain - reference| = %g\n",
+      c->format, c->shape, w, h, d);
+  fail_unless (d <= 1e-4, "%s %dx%d: max diff %g", c->format, w, h, d);
+  /* Not trivially zero: the photograph has texture. */
+  {
+    double mx = 0;
+    for (gsize i = 0; i < 2 * n; i++)
+      mx = fmax (mx, fabs (grad[i]));
+    fail_unless (mx > 0.05);
+  }
+
+  g_unlink (out_path);
+  g_rmdir (dir);
+  g_free (contents);
+  g_free (g);
+  g_free (sm);
+  g_free (grad);
+  g_free (desc);
+  g_free (out_path);
+  g_free (dir);
+}
+GST_END_TEST;
+
+static Suite *
+pre_pipeline_suite (void)
+{
+  Suite *s = suite_create ("pre_pipeline");
+  TCase *tc = tcase_create ("photo");
+  tcase_set_timeout (tc, 120);
+  tcase_add_loop_test (tc, test_photo_chain, 0, G_N_ELEMENTS (cases));
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+GST_CHECK_MAIN (pre_pipeline);

@@ -1,0 +1,883 @@
+/* test_dgp.c: the DGP solver (core/dgp.c) and the two baselines
+ * (core/fc.c, core/poisson.c).
+ *
+ * Expected values come from the energy of the contract written out here
+ * (a dense least-squares problem solved with LAPACK's dgelsd, whose
+ * minimum-norm solution is zero mean on each connected part), from planes
+ * and analytic surfaces, and from hand-computed local shaping targets. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dgp.h"
+#include "sfg_baselines.h"
+#include "testutil.h"
+
+extern void dgelsd_ (const int *m, const int *n, const int *nrhs, double *a,
+    const int *lda, double *b, const int *ldb, double *s, const double *rcond,
+    int *rank, double *work, const int *lwork, int *iwork, int *info);
+
+/* Corner offsets from the facet centre, TL TR BR BL (x right, y down). */
+static const double corner_dx[4] = { -0.5, 0.5, 0.5, -0.5 };
+static const double corner_dy[4] = { -0.5, -0.5, 0.5, 0.5 };
+
+static void
+facet_corners (int w, int i, int j, int v[4])
+{
+  int nx = w + 1;
+  v[0] = j * nx + i;
+  v[1] = j * nx + i + 1;
+  v[2] = (j + 1) * nx + i + 1;
+  v[3] = (j + 1) * nx + i;
+}
+
+static int
+valid (float gx, float gy)
+{
+  return isfinite (gx) && isfinite (gy);
+}
+
+/* The least-squares rows of eq. (16): for each valid facet f and corner a,
+ * z_a - mean_f z - d_fa, d_fa the corner's height on the plane of slope
+ * (gx, gy) through the facet centre. Column-major m x n. */
+static double *
+energy_rows (int w, int h, const float *gx, const float *gy, int *m_out,
+    double **d_out)
+{
+  int n = (w + 1) * (h + 1), m = 0, r = 0;
+  double *a, *d;
+  for (int f = 0; f < w * h; f++)
+    m += 4 * valid (gx[f], gy[f]);
+  a = calloc ((size_t) m * n + 1, sizeof (double));
+  d = calloc ((size_t) (m > n ? m : n) + 1, sizeof (double));
+  for (int j = 0; j < h; j++)
+    for (int i = 0; i < w; i++) {
+      int f = j * w + i, v[4];
+      if (!valid (gx[f], gy[f]))
+        continue;
+      facet_corners (w, i, j, v);
+      for (int c = 0; c < 4; c++, r++) {
+        a[(size_t) v[c] * m + r] += 1.0;
+        for (int e = 0; e < 4; e++)
+          a[(size_t) v[e] * m + r] -= 0.25;
+        d[r] = corner_dx[c] * gx[f] + corner_dy[c] * gy[f];
+      }
+    }
+  *m_out = m;
+  *d_out = d;
+  return a;
+}
+
+/* Dense minimum-norm least squares; NaN at vertices of no valid facet. */
+static void
+dense_reference (int w, int h, const float *gx, const float *gy, double *z)
+{
+  int n = (w + 1) * (h + 1), m, nrhs = 1, rank, info, lwork = -1, ldb;
+  double *d, *a = energy_rows (w, h, gx, gy, &m, &d), *s, wq, rcond = 1e-10;
+  int *iwork, *touched = calloc (n, sizeof (int));
+
+  for (int j = 0; j < h; j++)
+    for (int i = 0; i < w; i++) {
+      int v[4];
+      if (!valid (gx[j * w + i], gy[j * w + i]))
+        continue;
+      facet_corners (w, i, j, v);
+      for (int c = 0; c < 4; c++)
+        touched[v[c]] = 1;
+    }
+  if (m == 0) {
+    for (int v = 0; v < n; v++)
+      z[v] = NAN;
+    goto done;
+  }
+  ldb = m > n ? m : n;
+  s = malloc (sizeof (double) * n);
+  iwork = malloc (sizeof (int) * (size_t) (64 * n + 64 * m + 1000));
+  dgelsd_ (&m, &n, &nrhs, a, &m, d, &ldb, s, &rcond, &rank, &wq, &lwork,
+      iwork, &info);
+  lwork = (int) wq + 1;
+  {
+    double *work = malloc (sizeof (double) * lwork);
+    dgelsd_ (&m, &n, &nrhs, a, &m, d, &ldb, s, &rcond, &rank, work, &lwork,
+        iwork, &info);
+    free (work);
+  }
+  ck_assert_int_eq (info, 0);
+  for (int v = 0; v < n; v++)
+    z[v] = touched[v] ? d[v] : NAN;
+  free (s);
+  free (iwork);
+done:
+  free (a);
+  free (d);
+  free (touched);
+}
+
+static void
+random_gradients (SrTestRng * r, int n, float *gx, float *gy)
+{
+  for (int f = 0; f < n; f++) {
+    gx[f] = (float) (2.0 * sr_test_rng_uniform (r) - 1.0);
+    gy[f] = (float) (2.0 * sr_test_rng_uniform (r) - 1.0);
+  }
+}
+
+static double
+range_of (const double *z, int n)
+{
+  double lo = INFINITY, hi = -INFINITY;
+  for (int v = 0; v < n; v++)
+    if (!isnan (z[v])) {
+      lo = fmin (lo, z[v]);
+      hi = fmax (hi, z[v]);
+    }
+  return hi > lo ? hi - lo : 1.0;
+}
+
+/* Runs the DGP plan (default, and forced through CHOLMOD) and compares
+ * with the dense reference. */
+static void
+check_against_dense (int w, int h, const float *gx, const float *gy,
+    const char *what)
+{
+  int n = (w + 1) * (h + 1);
+  double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
+  float *z = malloc (sizeof (float) * n);
+  char err[256];
+
+  dense_reference (w, h, gx, gy, ref);
+  for (int forced = 0; forced <= 1; forced++) {
+    SrDgpPlan *p = sr_dgp_plan_new (w, h,
+        SR_DGP_FFTW_ESTIMATE | (forced ? SR_DGP_FORCE_CHOLMOD : 0), 1, err,
+        sizeof err);
+    double diff, tol;
+    ck_assert_msg (p != NULL, "%s", err);
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    for (int v = 0; v < n; v++)
+      zd[v] = z[v];
+    diff = sr_test_max_abs_diff_d (zd, ref, n);
+    tol = 1e-5 * range_of (ref, n);
+    printf ("dense %-28s %dx%d %s: max diff %.3g (tol %.3g)\n", what, w, h,
+        forced ? "cholmod" : "auto   ", diff, tol);
+    ck_assert_msg (diff <= tol, "%s %dx%d forced=%d: max diff %g", what, w, h,
+        forced, diff);
+    sr_dgp_plan_free (p);
+  }
+  free (ref);
+  free (zd);
+  free (z);
+}
+
+/* ---- the mathematics the solver relies on ------------------------------ */
+
+START_TEST (test_local_shaping_hand)
+{
+  double d[4];
+  /* gx = 0.3, gy = -0.2: TL -(0.1)/2, TR (0.5)/2, BR 0.1/2, BL (-0.5)/2 */
+  sr_dgp_local_shaping (0.3, -0.2, d);
+  ck_assert_double_eq_tol (d[0], -0.05, 1e-15);
+  ck_assert_double_eq_tol (d[1], 0.25, 1e-15);
+  ck_assert_double_eq_tol (d[2], 0.05, 1e-15);
+  ck_assert_double_eq_tol (d[3], -0.25, 1e-15);
+}
+END_TEST
+
+/* L = A^T A from the energy equals Dy(x)Dx - Ay(x)Ax entrywise. */
+START_TEST (test_normal_matrix_kronecker)
+{
+  static const int sizes[][2] = { {1, 1}, {1, 4}, {5, 4}, {3, 6} };
+  for (unsigned s = 0; s < sizeof sizes / sizeof sizes[0]; s++) {
+    int w = sizes[s][0], h = sizes[s][1], nx = w + 1, ny = h + 1, n = nx * ny, m;
+    float *gx = calloc (w * h, sizeof (float)), *gy = calloc (w * h, sizeof (float));
+    double *d, *a = energy_rows (w, h, gx, gy, &m, &d), worst = 0.0;
+    for (int u = 0; u < n; u++)
+      for (int v = 0; v < n; v++) {
+        int ui = u % nx, uj = u / nx, vi = v % nx, vj = v / nx;
+        double ata = 0.0, dx, dy, ax, ay;
+        for (int r = 0; r < m; r++)
+          ata += a[(size_t) u * m + r] * a[(size_t) v * m + r];
+        dx = (ui == vi) ? ((ui == 0 || ui == nx - 1) ? 1 : 2) : 0;
+        dy = (uj == vj) ? ((uj == 0 || uj == ny - 1) ? 1 : 2) : 0;
+        ax = 0.5 * (dx + (abs (ui - vi) == 1));
+        ay = 0.5 * (dy + (abs (uj - vj) == 1));
+        worst = fmax (worst, fabs (ata - (dy * dx - ay * ax)));
+      }
+    ck_assert_msg (worst < 1e-12, "%dx%d: %g", w, h, worst);
+    free (a);
+    free (d);
+    free (gx);
+    free (gy);
+  }
+}
+END_TEST
+
+/* cos(pi k i/(n-1)) are the generalised eigenvectors of (A, D) on a path
+ * with lambda_k = (1 + cos(pi k/(n-1)))/2, and their D-norms. */
+START_TEST (test_path_generalised_eigenvectors)
+{
+  for (int n = 2; n <= 9; n++)
+    for (int k = 0; k < n; k++) {
+      double lam = 0.5 * (1.0 + cos (M_PI * k / (n - 1))), dn = 0.0;
+      for (int i = 0; i < n; i++) {
+        double di = (i == 0 || i == n - 1) ? 1 : 2, av = 0.0, vi;
+        vi = cos (M_PI * k * i / (n - 1));
+        for (int q = 0; q < n; q++) {
+          double dq = (q == 0 || q == n - 1) ? 1 : 2;
+          double aiq = 0.5 * ((q == i ? dq : 0) + (abs (q - i) == 1));
+          av += aiq * cos (M_PI * k * q / (n - 1));
+        }
+        ck_assert_double_eq_tol (av, lam * di * vi, 1e-12);
+        dn += di * vi * vi;
+      }
+      ck_assert_double_eq_tol (dn, (k == 0 || k == n - 1) ? 2.0 * (n - 1) :
+          (double) (n - 1), 1e-12);
+    }
+}
+END_TEST
+
+/* b = A^T d, with a hole. */
+START_TEST (test_rhs_is_scatter_of_targets)
+{
+  int w = 6, h = 5, n = 42, m;
+  float gx[30], gy[30];
+  double b[42], *d, *a;
+  SrTestRng r;
+  sr_test_rng_seed (&r, 11);
+  random_gradients (&r, 30, gx, gy);
+  gx[7] = NAN;
+  gy[20] = INFINITY;
+  a = energy_rows (w, h, gx, gy, &m, &d);
+  ck_assert_int_eq (sr_dgp_rhs (w, h, gx, gy, b), 2);
+  for (int v = 0; v < n; v++) {
+    double atd = 0.0;
+    for (int q = 0; q < m; q++)
+      atd += a[(size_t) v * m + q] * d[q];
+    ck_assert_double_eq_tol (b[v], atd, 1e-6);
+  }
+  free (a);
+  free (d);
+}
+END_TEST
+
+/* ---- planes -------------------------------------------------------------- */
+
+static const int plane_sizes[][2] = {
+  {1, 1}, {1, 5}, {5, 1}, {5, 4}, {7, 6}, {33, 17}, {64, 48}
+};
+
+START_TEST (test_plane_exact)
+{
+  int w = plane_sizes[_i][0], h = plane_sizes[_i][1], nx = w + 1, n = nx * (h + 1);
+  const double a = 0.37, b = -0.21;
+  float *gx = malloc (sizeof (float) * w * h), *gy = malloc (sizeof (float) * w * h);
+  float *z = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
+  double mean = 0.0, tol;
+  char err[256];
+
+  for (int f = 0; f < w * h; f++) {
+    gx[f] = (float) a;
+    gy[f] = (float) b;
+  }
+  for (int v = 0; v < n; v++)
+    mean += ref[v] = a * (v % nx) + b * (v / nx);
+  mean /= n;
+  for (int v = 0; v < n; v++)
+    ref[v] -= mean;
+  /* float output: a few ulp of the range */
+  tol = 1e-6 * (range_of (ref, n) + 1.0);
+
+  for (int method = 0; method < 3; method++) {
+    double diff;
+    if (method < 2) {
+      SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
+          (method ? SR_DGP_FORCE_CHOLMOD : 0), 1, err, sizeof err);
+      ck_assert_msg (p != NULL, "%s", err);
+      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+      sr_dgp_plan_free (p);
+    } else {
+      SrPoissonPlan *p = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1,
+          err, sizeof err);
+      ck_assert_msg (p != NULL, "%s", err);
+      sr_poisson_solve (p, gx, gy, 1.0, z);
+      sr_poisson_plan_free (p);
+    }
+    for (int v = 0; v < n; v++)
+      zd[v] = z[v];
+    diff = sr_test_max_abs_diff_d (zd, ref, n);
+    ck_assert_msg (diff <= tol, "%dx%d method %d: plane off by %g", w, h,
+        method, diff);
+  }
+  free (gx);
+  free (gy);
+  free (z);
+  free (ref);
+  free (zd);
+}
+END_TEST
+
+/* 8-connected components of the valid facets (facets sharing a vertex),
+ * by flood fill; returns the component of each vertex, -1 if none. */
+static int
+facet_components (int w, int h, const float *gx, const float *gy, int *vcomp)
+{
+  int nf = w * h, nc = 0, *fc = malloc (sizeof (int) * nf), *stack =
+      malloc (sizeof (int) * nf);
+  for (int f = 0; f < nf; f++)
+    fc[f] = -1;
+  for (int v = 0; v < (w + 1) * (h + 1); v++)
+    vcomp[v] = -1;
+  for (int f0 = 0; f0 < nf; f0++) {
+    int top = 0;
+    if (fc[f0] >= 0 || !valid (gx[f0], gy[f0]))
+      continue;
+    fc[f0] = nc;
+    stack[top++] = f0;
+    while (top) {
+      int f = stack[--top], i = f % w, j = f / w;
+      for (int dj = -1; dj <= 1; dj++)
+        for (int di = -1; di <= 1; di++) {
+          int ii = i + di, jj = j + dj, g;
+          if (ii < 0 || jj < 0 || ii >= w || jj >= h)
+            continue;
+          g = jj * w + ii;
+          if (fc[g] < 0 && valid (gx[g], gy[g])) {
+            fc[g] = nc;
+            stack[top++] = g;
+          }
+        }
+    }
+    nc++;
+  }
+  for (int f = 0; f < nf; f++)
+    if (fc[f] >= 0) {
+      int v[4];
+      facet_corners (w, f % w, f / w, v);
+      for (int c = 0; c < 4; c++)
+        vcomp[v[c]] = fc[f];
+    }
+  free (fc);
+  free (stack);
+  return nc;
+}
+
+/* A plane with holes: each part is the plane minus the part's mean. */
+START_TEST (test_plane_with_holes)
+{
+  int w = 30, h = 20, nx = w + 1, n = nx * (h + 1), nc;
+  float gx[600], gy[600], z[651];
+  int vcomp[651];
+  double sum[600], cnt[600];
+  SrDgpPlan *p;
+  SrDgpStats st;
+  char err[256];
+
+  for (int f = 0; f < w * h; f++) {
+    int i = f % w;
+    gx[f] = 0.5f;
+    gy[f] = 0.25f;
+    if (i == 12 || i == 24 || (i > 20 && (f / w) % 7 == 3) || f % 37 == 5)
+      gx[f] = NAN;
+  }
+  nc = facet_components (w, h, gx, gy, vcomp);
+  ck_assert_int_gt (nc, 2);
+  memset (sum, 0, sizeof sum);
+  memset (cnt, 0, sizeof cnt);
+  for (int v = 0; v < n; v++)
+    if (vcomp[v] >= 0) {
+      sum[vcomp[v]] += 0.5 * (v % nx) + 0.25 * (v / nx);
+      cnt[vcomp[v]] += 1;
+    }
+  p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
+  ck_assert_msg (p != NULL, "%s", err);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 2.0, z), 0);
+  sr_dgp_plan_get_stats (p, &st);
+  ck_assert_int_eq (st.masked, 1);
+  ck_assert_int_eq (st.components, nc);
+  for (int v = 0; v < n; v++) {
+    if (vcomp[v] < 0) {
+      ck_assert_msg (isnan (z[v]), "vertex %d of no facet is %g", v, z[v]);
+      continue;
+    }
+    /* height-scale 2 */
+    ck_assert_double_eq_tol (z[v], 2.0 * (0.5 * (v % nx) + 0.25 * (v / nx) -
+            sum[vcomp[v]] / cnt[vcomp[v]]), 2e-5);
+  }
+  sr_dgp_plan_free (p);
+}
+END_TEST
+
+/* ---- dense least squares ------------------------------------------------- */
+
+static const int dense_sizes[][2] = { {1, 1}, {1, 5}, {5, 1}, {5, 4}, {7, 6} };
+
+START_TEST (test_dense_unmasked)
+{
+  int w = dense_sizes[_i][0], h = dense_sizes[_i][1];
+  float gx[64], gy[64];
+  SrTestRng r;
+  sr_test_rng_seed (&r, 100 + _i);
+  random_gradients (&r, w * h, gx, gy);
+  check_against_dense (w, h, gx, gy, "unmasked");
+}
+END_TEST
+
+START_TEST (test_dense_masked)
+{
+  float gx[42], gy[42];
+  SrTestRng r;
+  sr_test_rng_seed (&r, 7);
+  random_gradients (&r, 42, gx, gy);
+  /* random holes, one Inf */
+  gx[3] = NAN;
+  gy[17] = NAN;
+  gx[30] = INFINITY;
+  gy[31] = -INFINITY;
+  check_against_dense (7, 6, gx, gy, "random holes, Inf");
+  /* 5x4 with one hole */
+  check_against_dense (5, 4, gx, gy, "5x4 with holes");
+}
+END_TEST
+
+START_TEST (test_dense_components_and_isolated)
+{
+  int w = 7, h = 6, vcomp[56];
+  float gx[42], gy[42];
+  SrTestRng r;
+  sr_test_rng_seed (&r, 8);
+  random_gradients (&r, 42, gx, gy);
+  /* a missing column splits the grid in two parts */
+  for (int j = 0; j < h; j++)
+    gx[j * w + 3] = NAN;
+  /* a missing 2x2 block on the right leaves its centre vertex isolated */
+  gy[1 * w + 4] = gy[1 * w + 5] = gy[2 * w + 4] = gy[2 * w + 5] = NAN;
+  /* a single facet cut off in the corner: its own part */
+  gx[5 * w + 1] = NAN;
+  gx[4 * w + 0] = gx[4 * w + 1] = gx[4 * w + 2] = gx[5 * w + 2] = NAN;
+  ck_assert_int_eq (facet_components (w, h, gx, gy, vcomp), 3);
+  ck_assert_int_eq (vcomp[2 * (w + 1) + 5], -1);
+  check_against_dense (w, h, gx, gy, "3 parts + isolated vertex");
+
+  /* 1x5 with the middle missing: two parts; 1x1 missing: all NaN */
+  {
+    float ax[5] = { 0.1f, -0.3f, NAN, 0.4f, 0.2f }, ay[5] = { 1, 2, 3, 4, 5 };
+    check_against_dense (1, 5, ax, ay, "1x5 split");
+  }
+}
+END_TEST
+
+START_TEST (test_all_missing_is_nan)
+{
+  int w = 9, h = 4, n = 50;
+  float gx[36], gy[36], z[50];
+  char err[256];
+  SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  ck_assert_msg (p != NULL, "%s", err);
+  for (int f = 0; f < 36; f++) {
+    gx[f] = NAN;
+    gy[f] = 0.0f;
+  }
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  for (int v = 0; v < n; v++)
+    ck_assert (isnan (z[v]));
+  /* and the plan still works afterwards */
+  for (int f = 0; f < 36; f++)
+    gx[f] = 1.0f;
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_double_eq_tol (z[1] - z[0], 1.0, 1e-5);
+  sr_dgp_plan_free (p);
+}
+END_TEST
+
+START_TEST (test_bad_sizes)
+{
+  char err[256] = "";
+  ck_assert (sr_dgp_plan_new (0, 5, 0, 1, err, sizeof err) == NULL);
+  ck_assert_msg (strstr (err, "0x5") != NULL, "message: %s", err);
+  ck_assert (sr_dgp_plan_new (5, -2, 0, 1, err, sizeof err) == NULL);
+  ck_assert (sr_fc_plan_new (0, 0, 0, 1, err, sizeof err) == NULL);
+  ck_assert (sr_poisson_plan_new (40000, 2, 0, 1, err, sizeof err) == NULL);
+}
+END_TEST
+
+/* ---- masks that change slowly: cholmod_updown ---------------------------- */
+
+static void
+blob_mask (int w, int h, double cx, double cy, double rad, float *gx)
+{
+  for (int j = 0; j < h; j++)
+    for (int i = 0; i < w; i++) {
+      double dx = i + 0.5 - cx, dy = j + 0.5 - cy;
+      if (dx * dx + dy * dy < rad * rad)
+        gx[j * w + i] = NAN;
+    }
+}
+
+static void
+run_sequence (int w, int h, int frames, int with_dense, int limits)
+{
+  int nf = w * h, n = (w + 1) * (h + 1), updowns = 0, refacts = 0;
+  float *g0x = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *gx = malloc (sizeof (float) * nf);
+  float *za = malloc (sizeof (float) * n), *zb = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
+  char err[256];
+  SrTestRng r;
+  SrDgpPlan *pa, *pb;
+
+  sr_test_rng_seed (&r, 1234 + w);
+  random_gradients (&r, nf, g0x, gy);
+  pa = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
+  ck_assert_msg (pa != NULL, "%s", err);
+  pb = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_NO_UPDOWN, 1,
+      err, sizeof err);
+  ck_assert_msg (pb != NULL, "%s", err);
+  /* limits: 0 the plan's (adaptive) defaults, 1 updown always, 2 tight */
+  if (limits == 1)
+    sr_dgp_plan_set_updown_limits (pa, 100000, 1000000);
+  else if (limits == 2)
+    sr_dgp_plan_set_updown_limits (pa, 60, 150);
+
+  for (int t = 0; t < frames; t++) {
+    SrDgpStats st;
+    double diff, rng;
+    memcpy (gx, g0x, sizeof (float) * nf);
+    /* a blob drifting by a fraction of a pixel a frame, and a few random
+     * facets that come and go */
+    blob_mask (w, h, 0.3 * w + 0.4 * t, 0.4 * h + 0.15 * t, 0.12 * h, gx);
+    for (int k = 0; k < 3; k++) {
+      int f = (int) ((t * 7 + k * 131) % nf);
+      gx[f] = NAN;
+    }
+    if (t % 5 == 4)
+      gx[0] = gx[1] = gx[w] = gx[w + 1] = NAN;   /* isolates vertex (1,1) */
+    ck_assert_int_eq (sr_dgp_solve (pa, gx, gy, 1.0, za), 0);
+    sr_dgp_plan_get_stats (pa, &st);
+    ck_assert_msg (st.residual < 1e-9, "frame %d residual %g", t, st.residual);
+    updowns += st.updown_columns > 0 && !st.refactorised;
+    refacts += st.refactorised;
+    ck_assert_int_eq (sr_dgp_solve (pb, gx, gy, 1.0, zb), 0);
+    for (int v = 0; v < n; v++)
+      ref[v] = zb[v];
+    rng = range_of (ref, n);
+    diff = sr_test_max_abs_diff_f (za, zb, n);
+    ck_assert_msg (diff <= 1e-6 * rng, "frame %d: updown differs from a fresh "
+        "factorisation by %g (range %g)", t, diff, rng);
+    if (with_dense) {
+      dense_reference (w, h, gx, gy, ref);
+      for (int v = 0; v < n; v++)
+        zd[v] = za[v];
+      diff = sr_test_max_abs_diff_d (zd, ref, n);
+      ck_assert_msg (diff <= 1e-5 * rng, "frame %d: %g from dense", t, diff);
+    }
+  }
+  printf ("sequence %dx%d: %d frames, %d by updown, %d refactorised\n", w, h,
+      frames, updowns, refacts);
+  /* with the defaults the choice depends on measured timings: only the
+   * results are checked then */
+  if (limits == 1)
+    ck_assert_int_eq (updowns, frames - 1);
+  else if (limits == 2)
+    ck_assert_int_ge (updowns, frames / 2);
+  if (limits == 2)
+    ck_assert_int_ge (refacts, 2);
+  sr_dgp_plan_free (pa);
+  sr_dgp_plan_free (pb);
+  free (g0x);
+  free (gx);
+  free (gy);
+  free (za);
+  free (zb);
+  free (ref);
+  free (zd);
+}
+
+START_TEST (test_updown_small_dense)
+{
+  run_sequence (20, 15, 12, 1, 0);
+}
+END_TEST
+
+START_TEST (test_updown_vs_fresh)
+{
+  run_sequence (96, 64, 16, 0, 1);
+}
+END_TEST
+
+START_TEST (test_updown_accumulation_limit)
+{
+  run_sequence (40, 30, 16, 0, 2);
+}
+END_TEST
+
+/* ---- analytic surfaces --------------------------------------------------- */
+
+typedef struct {
+  const char *name;
+  double (*z) (double x, double y, int w, int h);
+  double (*zx) (double x, double y, int w, int h);
+  double (*zy) (double x, double y, int w, int h);
+} Surface;
+
+static double
+bump (double x, double y, int w, int h)
+{
+  double s = 0.15 * w, dx = x - 0.5 * w, dy = y - 0.5 * h;
+  return 20.0 * exp (-(dx * dx + dy * dy) / (2 * s * s));
+}
+
+static double
+bump_x (double x, double y, int w, int h)
+{
+  double s = 0.15 * w;
+  return -(x - 0.5 * w) / (s * s) * bump (x, y, w, h);
+}
+
+static double
+bump_y (double x, double y, int w, int h)
+{
+  double s = 0.15 * w;
+  return -(y - 0.5 * h) / (s * s) * bump (x, y, w, h);
+}
+
+static double
+sinus (double x, double y, int w, int h)
+{
+  return 5.0 * sin (2 * M_PI * x / 40.0) * cos (2 * M_PI * y / 55.0);
+}
+
+static double
+sinus_x (double x, double y, int w, int h)
+{
+  return 5.0 * 2 * M_PI / 40.0 * cos (2 * M_PI * x / 40.0) *
+      cos (2 * M_PI * y / 55.0);
+}
+
+static double
+sinus_y (double x, double y, int w, int h)
+{
+  return -5.0 * 2 * M_PI / 55.0 * sin (2 * M_PI * x / 40.0) *
+      sin (2 * M_PI * y / 55.0);
+}
+
+/* sphere of radius 2W, cap centred on the frame */
+static double
+cap (double x, double y, int w, int h)
+{
+  double R = 2.0 * w, dx = x - 0.5 * w, dy = y - 0.5 * h;
+  return sqrt (R * R - dx * dx - dy * dy);
+}
+
+static double
+cap_x (double x, double y, int w, int h)
+{
+  return -(x - 0.5 * w) / cap (x, y, w, h);
+}
+
+static double
+cap_y (double x, double y, int w, int h)
+{
+  return -(y - 0.5 * h) / cap (x, y, w, h);
+}
+
+static const Surface surfaces[] = {
+  {"gaussian bump", bump, bump_x, bump_y},
+  {"sinusoid", sinus, sinus_x, sinus_y},
+  {"sphere cap", cap, cap_x, cap_y},
+};
+
+/* Relative RMSE bounds (of the height range), with and without noise:
+ * dgp and poisson are consistent discretisations and must be within 1% of
+ * the range on exact gradients; FC bends non-periodic borders, so only a
+ * loose 30% sanity bound. With noise of 5% of the largest slope every
+ * method stays within 10% (integration averages the noise out). */
+START_TEST (test_analytic_rmse)
+{
+  const Surface *s = &surfaces[_i];
+  int w = 128, h = 96, nx = w + 1, n = nx * (h + 1), nf = w * h;
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *z = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n), mean = 0.0, rng, gmax = 0.0;
+  char err[256];
+  SrDgpPlan *pd = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
+      SR_DGP_LAZY_CHOLMOD, 1, err, sizeof err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  SrTestRng r;
+
+  ck_assert (pd && pf && pp);
+  for (int v = 0; v < n; v++)
+    mean += ref[v] = s->z (v % nx, v / nx, w, h);
+  mean /= n;
+  for (int v = 0; v < n; v++)
+    ref[v] -= mean;
+  rng = range_of (ref, n);
+  for (int f = 0; f < nf; f++) {
+    double x = f % w + 0.5, y = f / w + 0.5;
+    gmax = fmax (gmax, fmax (fabs (s->zx (x, y, w, h)), fabs (s->zy (x, y, w, h))));
+  }
+  sr_test_rng_seed (&r, 99);
+  for (int noisy = 0; noisy <= 1; noisy++) {
+    double rmse[3];
+    for (int f = 0; f < nf; f++) {
+      double x = f % w + 0.5, y = f / w + 0.5;
+      gx[f] = (float) (s->zx (x, y, w, h) +
+          (noisy ? 0.05 * gmax * sr_test_rng_gauss (&r) : 0.0));
+      gy[f] = (float) (s->zy (x, y, w, h) +
+          (noisy ? 0.05 * gmax * sr_test_rng_gauss (&r) : 0.0));
+    }
+    for (int m = 0; m < 3; m++) {
+      double acc = 0.0;
+      if (m == 0)
+        ck_assert_int_eq (sr_dgp_solve (pd, gx, gy, 1.0, z), 0);
+      else if (m == 1)
+        sr_fc_solve (pf, gx, gy, 1.0, z);
+      else
+        sr_poisson_solve (pp, gx, gy, 1.0, z);
+      for (int v = 0; v < n; v++)
+        acc += (z[v] - ref[v]) * (z[v] - ref[v]);
+      rmse[m] = sqrt (acc / n);
+    }
+    printf ("RMSE %-14s %s (range %.3g): dgp %.4g  fc %.4g  poisson %.4g\n",
+        s->name, noisy ? "noise 5%" : "exact   ", rng, rmse[0], rmse[1],
+        rmse[2]);
+    ck_assert_double_lt (rmse[0], (noisy ? 0.10 : 0.01) * rng);
+    ck_assert_double_lt (rmse[2], (noisy ? 0.10 : 0.01) * rng);
+    ck_assert_double_lt (rmse[1], 0.30 * rng);
+  }
+  sr_dgp_plan_free (pd);
+  sr_fc_plan_free (pf);
+  sr_poisson_plan_free (pp);
+  free (gx);
+  free (gy);
+  free (z);
+  free (ref);
+}
+END_TEST
+
+/* FC is exact for band-limited periodic data: a sinusoid with whole
+ * periods across the frame, at the pixel centres; the vertex rule then
+ * adds only its second-order error. */
+START_TEST (test_fc_periodic)
+{
+  int w = 64, h = 48, nx = w + 1, n = nx * (h + 1), nf = w * h;
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *z = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n), mean = 0.0, acc = 0.0;
+  const double kx = 2 * M_PI * 2 / w, ky = 2 * M_PI * 1 / h;
+  char err[256];
+  SrFcPlan *p = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  ck_assert_msg (p != NULL, "%s", err);
+  for (int f = 0; f < nf; f++) {
+    double x = f % w + 0.5, y = f / w + 0.5;
+    gx[f] = (float) (kx * cos (kx * x) * sin (ky * y));
+    gy[f] = (float) (ky * sin (kx * x) * cos (ky * y));
+  }
+  for (int v = 0; v < n; v++)
+    mean += ref[v] = sin (kx * (v % nx)) * sin (ky * (v / nx));
+  mean /= n;
+  sr_fc_solve (p, gx, gy, 1.0, z);
+  for (int v = 0; v < n; v++)
+    acc += (z[v] - ref[v] + mean) * (z[v] - ref[v] + mean);
+  /* second-order vertex extrapolation: |z''| / 8 ~ kx^2 / 8 = 0.005 */
+  ck_assert_double_lt (sqrt (acc / n), 0.01);
+  sr_fc_plan_free (p);
+  free (gx);
+  free (gy);
+  free (z);
+  free (ref);
+}
+END_TEST
+
+/* Missing gradients in the baselines: zero-filled, NaN where a vertex has
+ * no valid pixel, zero mean over the rest. */
+START_TEST (test_baselines_nan)
+{
+  int w = 8, h = 6, nx = 9, n = 63;
+  float gx[48], gy[48], z[63];
+  char err[256];
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  ck_assert (pp && pf);
+  for (int f = 0; f < 48; f++) {
+    gx[f] = 0.2f;
+    gy[f] = 0.1f;
+  }
+  gx[0] = NAN;                  /* vertex (0,0) has only this pixel */
+  gy[2 * w + 3] = gy[2 * w + 4] = gy[3 * w + 3] = gy[3 * w + 4] = NAN;
+  for (int m = 0; m < 2; m++) {
+    double sum = 0.0;
+    if (m == 0)
+      sr_poisson_solve (pp, gx, gy, 1.0, z);
+    else
+      sr_fc_solve (pf, gx, gy, 1.0, z);
+    ck_assert (isnan (z[0]));
+    ck_assert (isnan (z[3 * nx + 4]));
+    for (int v = 0; v < n; v++)
+      if (v != 0 && v != 3 * nx + 4) {
+        ck_assert (isfinite (z[v]));
+        sum += z[v];
+      }
+    ck_assert_double_eq_tol (sum, 0.0, 1e-4);
+  }
+  sr_poisson_plan_free (pp);
+  sr_fc_plan_free (pf);
+}
+END_TEST
+
+static Suite *
+dgp_suite (void)
+{
+  Suite *s = suite_create ("dgp");
+  TCase *tc = tcase_create ("math");
+  tcase_add_test (tc, test_local_shaping_hand);
+  tcase_add_test (tc, test_normal_matrix_kronecker);
+  tcase_add_test (tc, test_path_generalised_eigenvectors);
+  tcase_add_test (tc, test_rhs_is_scatter_of_targets);
+  suite_add_tcase (s, tc);
+
+  tc = tcase_create ("exact");
+  tcase_set_timeout (tc, 120);
+  tcase_add_loop_test (tc, test_plane_exact, 0,
+      sizeof plane_sizes / sizeof plane_sizes[0]);
+  tcase_add_test (tc, test_plane_with_holes);
+  tcase_add_loop_test (tc, test_dense_unmasked, 0,
+      sizeof dense_sizes / sizeof dense_sizes[0]);
+  tcase_add_test (tc, test_dense_masked);
+  tcase_add_test (tc, test_dense_components_and_isolated);
+  tcase_add_test (tc, test_all_missing_is_nan);
+  tcase_add_test (tc, test_bad_sizes);
+  suite_add_tcase (s, tc);
+
+  tc = tcase_create ("updown");
+  tcase_set_timeout (tc, 300);
+  tcase_add_test (tc, test_updown_small_dense);
+  tcase_add_test (tc, test_updown_vs_fresh);
+  tcase_add_test (tc, test_updown_accumulation_limit);
+  suite_add_tcase (s, tc);
+
+  tc = tcase_create ("analytic");
+  tcase_set_timeout (tc, 120);
+  tcase_add_loop_test (tc, test_analytic_rmse, 0,
+      sizeof surfaces / sizeof surfaces[0]);
+  tcase_add_test (tc, test_fc_periodic);
+  tcase_add_test (tc, test_baselines_nan);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+int
+main (void)
+{
+  SRunner *sr = srunner_create (dgp_suite ());
+  int failed;
+  srunner_run_all (sr, CK_NORMAL);
+  failed = srunner_ntests_failed (sr);
+  srunner_free (sr);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,42 @@
+/* clitest.h: helpers for the command-line tool tests: run a built tool,
+ * read NumPy and PLY headers by hand (independently of core/npy.c and
+ * core/ply.c), find numbers in JSON text, clean up. Failures abort the
+ * current Check test. */
+#ifndef SR_CLITEST_H
+#define SR_CLITEST_H
+
+#include <glib.h>
+#include <stddef.h>
+#include <stdint.h>
+
+/* Runs $SR_BUILD_ROOT/tools/TOOL with the NULL-terminated arguments;
+ * returns its exit status (-1 if it died of a signal). out/err, when not
+ * NULL, receive standard output / error (g_free them). */
+int clitest_run (gchar ** out, gchar ** err, const char *tool, ...)
+    G_GNUC_NULL_TERMINATED;
+int clitest_runv (gchar ** out, gchar ** err, const char *tool,
+    const char *const *args);
+
+gchar *clitest_path (const char *dir, const char *name, const char *suffix);
+gint64 clitest_file_size (const char *path);
+gchar *clitest_slurp (const char *path);        /* NULL if unreadable */
+
+/* Checks a .npy file is version 1.0 '<f4' C-order of shape (rows, cols)
+ * with exactly rows*cols values after the header; returns the values
+ * (g_free) when data is wanted, else NULL. */
+float *clitest_check_npy (const char *path, size_t rows, size_t cols);
+
+/* Parses a binary little-endian PLY with float x y z [quality] vertices
+ * and uchar/int triangle lists. Counts out; vertices (4 floats each, the
+ * 4th NaN without quality) and faces (3 ints each) when not NULL. */
+void clitest_ply_counts (const char *path, size_t * n_vertices,
+    size_t * n_faces, int *has_quality, float **vertices, int32_t ** faces);
+
+/* The number after "key": in json (first occurrence); NaN if absent. */
+double clitest_json_number (const char *json, const char *key);
+
+/* Fails if dir (recursively) holds a temporary file of a writer. */
+void clitest_no_temp_files (const char *dir);
+void clitest_rmtree (const char *dir);
+
+#endif

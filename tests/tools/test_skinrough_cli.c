@@ -1,0 +1,663 @@
+/* test_skinrough_cli.c: the skinrough tool on synthetic input — every file
+ * with the contract's shape (NumPy and PLY headers read here by hand), the
+ * mesh against the dumps, the first stages against their formulas written
+ * here (BT.601 + contrast stretch, the bilateral sums, Sobel), stats.json
+ * keys and the region of interest, the methods, folders and videos, and bad
+ * input. */
+#include <gst/check/gstcheck.h>
+#include <gst/check/gstharness.h>
+#include <glib/gstdio.h>
+#include <math.h>
+#include <string.h>
+
+#include "clitest.h"
+#include "cvglue.h"
+
+#define W 40
+#define H 30
+
+static gchar *synth_dir;        /* skinsynth set made once */
+
+static void
+make_synth_set (void)
+{
+  gchar *errs = NULL;
+  int rc;
+  if (synth_dir)
+    return;
+  synth_dir = g_dir_make_tmp ("skinrough-in-XXXXXX", NULL);
+  rc = clitest_run (NULL, &errs, "skinsynth", "-o", synth_dir, "--size",
+      "40x30", "--count", "3", "--scene", "mixed", NULL);
+  ck_assert_msg (rc == 0, "skinsynth failed: %s", errs);
+  g_free (errs);
+}
+
+static gchar *
+synth_png (int i)
+{
+  gchar name[32];
+  make_synth_set ();
+  g_snprintf (name, sizeof name, "sample-%04d", i);
+  return clitest_path (synth_dir, name, ".png");
+}
+
+static gchar *
+run_ok (const char *input, const char *extra1, const char *extra2)
+{
+  gchar *out = g_dir_make_tmp ("skinrough-out-XXXXXX", NULL), *errs = NULL;
+  const char *args[8] = { input, "-o", out, extra1, extra2, NULL };
+  int rc = clitest_runv (NULL, &errs, "skinrough", args);
+  ck_assert_msg (rc == 0, "skinrough %s failed (%d): %s", input, rc, errs);
+  g_free (errs);
+  return out;
+}
+
+static double
+mean_of (const float *v, size_t n, size_t * count)
+{
+  double s = 0;
+  size_t i, c = 0;
+  for (i = 0; i < n; i++)
+    if (isfinite (v[i])) {
+      s += v[i];
+      c++;
+    }
+  if (count)
+    *count = c;
+  return c ? s / c : NAN;
+}
+
+static int
+reflect101 (int i, int n)
+{
+  if (n == 1)
+    return 0;
+  while (i < 0 || i >= n)
+    i = i < 0 ? -i : 2 * (n - 1) - i;
+  return i;
+}
+
+/* Checks every file of one frame folder for a W x H input; returns the
+ * parsed stats.json text (g_free). */
+static gchar *
+check_frame_dir (const char *dir, int w, int h)
+{
+  static const char *img[] = { "intensity", "smoothed", "gx", "gy" };
+  static const char *vert[] = { "height", "curvature", "roughness" };
+  static const char *keys[] = { "width", "height", "mean", "variance", "sa",
+    "sq", "ssk", "sku", "sz"
+  };
+  gchar *p, *json;
+  size_t nv, nf, i;
+  int q;
+  float *verts, *z, *R;
+
+  for (i = 0; i < 4; i++) {
+    p = clitest_path (dir, img[i], ".npy");
+    g_free (clitest_check_npy (p, h, w));
+    g_free (p);
+  }
+  for (i = 0; i < 3; i++) {
+    p = clitest_path (dir, vert[i], ".npy");
+    g_free (clitest_check_npy (p, h + 1, w + 1));
+    g_free (p);
+  }
+  p = clitest_path (dir, "mesh", ".ply");
+  clitest_ply_counts (p, &nv, &nf, &q, &verts, NULL);
+  g_free (p);
+  ck_assert_uint_eq (nv, (size_t) (w + 1) * (h + 1));
+  ck_assert_uint_eq (nf, (size_t) 2 * w * h);
+  ck_assert (q);
+  /* Vertex (x, y) at (x, y, z) with quality R, z and R as dumped. */
+  p = clitest_path (dir, "height", ".npy");
+  z = clitest_check_npy (p, h + 1, w + 1);
+  g_free (p);
+  p = clitest_path (dir, "roughness", ".npy");
+  R = clitest_check_npy (p, h + 1, w + 1);
+  g_free (p);
+  for (i = 0; i < nv; i++) {
+    ck_assert_msg (verts[4 * i] == (float) (i % (w + 1))
+        && verts[4 * i + 1] == (float) (i / (w + 1)), "vertex %zu at (%g, %g)",
+        i, verts[4 * i], verts[4 * i + 1]);
+    ck_assert_msg (fabsf (verts[4 * i + 2] - z[i]) < 1e-5, "z %zu: %g vs %g",
+        i, verts[4 * i + 2], z[i]);
+    ck_assert_msg (fabsf (verts[4 * i + 3] - R[i]) < 1e-6, "R %zu", i);
+  }
+  p = clitest_path (dir, "roughness", ".png");
+  ck_assert (clitest_file_size (p) > 100);
+  g_free (p);
+  p = clitest_path (dir, "stats", ".json");
+  json = clitest_slurp (p);
+  ck_assert_msg (json != NULL, "no %s", p);
+  g_free (p);
+  for (i = 0; i < G_N_ELEMENTS (keys); i++)
+    ck_assert_msg (isfinite (clitest_json_number (json, keys[i])),
+        "stats.json has no number %s: %s", keys[i], json);
+  ck_assert_int_eq ((int) clitest_json_number (json, "width"), w);
+  ck_assert_int_eq ((int) clitest_json_number (json, "height"), h);
+  ck_assert (strstr (json, "\"method\": \"") != NULL);
+  /* The bus statistics describe the dumped R. */
+  {
+    double m = mean_of (R, nv, NULL);
+    ck_assert_msg (fabs (m - clitest_json_number (json, "mean"))
+        <= 1e-4 * fabs (m) + 1e-9, "mean of roughness.npy %g, stats %g", m,
+        clitest_json_number (json, "mean"));
+  }
+  g_free (verts);
+  g_free (z);
+  g_free (R);
+  return json;
+}
+
+START_TEST (test_image_outputs)
+{
+  gchar *png = synth_png (0);
+  gchar *out = run_ok (png, NULL, NULL);
+  gchar *json = check_frame_dir (out, W, H);
+  ck_assert (strstr (json, "\"method\": \"dgp\"") != NULL);
+  ck_assert (strstr (json, "\"roi\"") == NULL);
+  ck_assert (strstr (json, "roi_mean") == NULL);
+  clitest_no_temp_files (out);
+  g_free (json);
+  clitest_rmtree (out);
+  g_free (out);
+  g_free (png);
+}
+END_TEST
+
+/* intensity = stretch of BT.601 luma of the PNG; smoothed = the bilateral
+ * sums of intensity; gx, gy = Sobel of smoothed times 1/8 (contract). */
+START_TEST (test_first_stages)
+{
+  gchar *png = synth_png (1), *out = run_ok (png, NULL, NULL), *p;
+  uint8_t *rgb = NULL;
+  int iw, ih, x, y, dx, dy;
+  char err[256];
+  float *I, *S, *gx, *gy;
+  double g[W * H], lo = 1e9, hi = -1e9, worst = 0;
+
+  ck_assert (sr_cv_imread (png, 3, &rgb, &iw, &ih, err, sizeof err) == 0);
+  ck_assert (iw == W && ih == H);
+  p = clitest_path (out, "intensity", ".npy");
+  I = clitest_check_npy (p, H, W);
+  g_free (p);
+  p = clitest_path (out, "smoothed", ".npy");
+  S = clitest_check_npy (p, H, W);
+  g_free (p);
+  p = clitest_path (out, "gx", ".npy");
+  gx = clitest_check_npy (p, H, W);
+  g_free (p);
+  p = clitest_path (out, "gy", ".npy");
+  gy = clitest_check_npy (p, H, W);
+  g_free (p);
+
+  for (x = 0; x < W * H; x++) {
+    g[x] = (0.299 * rgb[3 * x] + 0.587 * rgb[3 * x + 1]
+        + 0.114 * rgb[3 * x + 2]) / 255.0;
+    lo = fmin (lo, g[x]);
+    hi = fmax (hi, g[x]);
+  }
+  for (x = 0; x < W * H; x++)
+    worst = fmax (worst, fabs ((g[x] - lo) / (hi - lo) - I[x]));
+  ck_assert_msg (worst < 1e-5, "intensity off by %g", worst);
+
+  worst = 0;
+  for (y = 0; y < H; y++)
+    for (x = 0; x < W; x++) {
+      double num = 0, den = 0, c = I[y * W + x];
+      for (dy = -5; dy <= 5; dy++)
+        for (dx = -5; dx <= 5; dx++) {
+          double v, wgt;
+          if (dx * dx + dy * dy > 25)
+            continue;
+          v = I[reflect101 (y + dy, H) * W + reflect101 (x + dx, W)];
+          wgt = exp (-(dx * dx + dy * dy) / (2.0 * 2 * 2))
+              * exp (-(v - c) * (v - c) / (2.0 * 0.15 * 0.15));
+          num += wgt * v;
+          den += wgt;
+        }
+      worst = fmax (worst, fabs (num / den - S[y * W + x]));
+    }
+  ck_assert_msg (worst < 1e-4, "smoothed off by %g", worst);
+
+  worst = 0;
+  for (y = 0; y < H; y++)
+    for (x = 0; x < W; x++) {
+#define AT(u, v) S[reflect101 ((v), H) * W + reflect101 ((u), W)]
+      double sx = (AT (x + 1, y - 1) + 2 * AT (x + 1, y) + AT (x + 1, y + 1))
+          - (AT (x - 1, y - 1) + 2 * AT (x - 1, y) + AT (x - 1, y + 1));
+      double sy = (AT (x - 1, y + 1) + 2 * AT (x, y + 1) + AT (x + 1, y + 1))
+          - (AT (x - 1, y - 1) + 2 * AT (x, y - 1) + AT (x + 1, y - 1));
+#undef AT
+      worst = fmax (worst, fabs (0.125 * sx - gx[y * W + x]));
+      worst = fmax (worst, fabs (0.125 * sy - gy[y * W + x]));
+    }
+  ck_assert_msg (worst < 1e-5, "gradient off by %g", worst);
+
+  free (rgb);
+  g_free (I);
+  g_free (S);
+  g_free (gx);
+  g_free (gy);
+  clitest_rmtree (out);
+  g_free (out);
+  g_free (png);
+}
+END_TEST
+
+/* Pushes planes (tightly packed float32) of a field kind through one
+ * element and returns its output planes (g_free). */
+static float *
+apply_element (const char *element, const char *in_kind, int w, int h,
+    const float *const *planes, int n_planes, const char *out_caps,
+    size_t out_floats)
+{
+  GstHarness *hh = gst_harness_new (element);
+  gchar *caps = g_strdup_printf ("application/x-skinfield, kind=%s, "
+      "width=%d, height=%d, framerate=0/1", in_kind, w, h);
+  size_t plane = (size_t) w * h;
+  GstBuffer *in = gst_buffer_new_allocate (NULL, plane * 4 * n_planes, NULL);
+  GstBuffer *out;
+  GstMapInfo m;
+  float *res;
+  int i;
+  gst_harness_set_src_caps_str (hh, caps);
+  if (out_caps)
+    gst_harness_set_sink_caps_str (hh, out_caps);
+  for (i = 0; i < n_planes; i++)
+    gst_buffer_fill (in, plane * 4 * i, planes[i], plane * 4);
+  GST_BUFFER_PTS (in) = 0;
+  out = gst_harness_push_and_pull (hh, in);
+  ck_assert_msg (out != NULL, "%s gave no output", element);
+  ck_assert (gst_buffer_map (out, &m, GST_MAP_READ));
+  ck_assert_uint_ge (m.size, out_floats * 4);
+  res = g_memdup2 (m.data, out_floats * 4);
+  gst_buffer_unmap (out, &m);
+  gst_buffer_unref (out);
+  gst_harness_teardown (hh);
+  g_free (caps);
+  return res;
+}
+
+static float *
+load (const char *dir, const char *name, size_t rows, size_t cols)
+{
+  gchar *p = clitest_path (dir, name, ".npy");
+  float *v = clitest_check_npy (p, rows, cols);
+  g_free (p);
+  return v;
+}
+
+static double
+max_diff (const float *a, const float *b, size_t n)
+{
+  double w = 0;
+  size_t i;
+  for (i = 0; i < n; i++) {
+    if (isnan (a[i]) && isnan (b[i]))
+      continue;
+    w = fmax (w, isnan (a[i]) != isnan (b[i]) ? INFINITY : fabs (a[i] - b[i]));
+  }
+  return w;
+}
+
+/* Each dump equals the next element applied to the previous dump. */
+START_TEST (test_dumps_match_elements)
+{
+  gchar *png = synth_png (2), *out = run_ok (png, NULL, NULL);
+  size_t np = (size_t) W * H, nv = (size_t) (W + 1) * (H + 1);
+  float *I = load (out, "intensity", H, W), *S = load (out, "smoothed", H, W);
+  float *gx = load (out, "gx", H, W), *gy = load (out, "gy", H, W);
+  float *z = load (out, "height", H + 1, W + 1);
+  float *K = load (out, "curvature", H + 1, W + 1);
+  float *R = load (out, "roughness", H + 1, W + 1);
+  float *e;
+  double d;
+  {
+    const float *pl[1] = { I };
+    e = apply_element ("bilateral", "intensity", W, H, pl, 1, NULL, np);
+    ck_assert_msg ((d = max_diff (e, S, np)) == 0, "bilateral: %g", d);
+    g_free (e);
+  }
+  {
+    const float *pl[1] = { S };
+    e = apply_element ("sobelgrad", "intensity", W, H, pl, 1, NULL, 2 * np);
+    ck_assert_msg ((d = max_diff (e, gx, np)) == 0, "sobel gx: %g", d);
+    ck_assert_msg ((d = max_diff (e + np, gy, np)) == 0, "sobel gy: %g", d);
+    g_free (e);
+  }
+  {
+    const float *pl[2] = { gx, gy };
+    e = apply_element ("sfgblend", "gradient", W, H, pl, 2, NULL, nv);
+    ck_assert_msg ((d = max_diff (e, z, nv)) < 1e-6, "sfgblend: %g", d);
+    g_free (e);
+  }
+  {
+    const float *pl[1] = { z };
+    e = apply_element ("roughness", "height", W + 1, H + 1, pl, 1,
+        "application/x-skinfield, kind=surface", 3 * nv);
+    ck_assert_msg ((d = max_diff (e, z, nv)) == 0, "surface z: %g", d);
+    ck_assert_msg ((d = max_diff (e + nv, K, nv)) == 0, "roughness K: %g", d);
+    ck_assert_msg ((d = max_diff (e + 2 * nv, R, nv)) == 0, "roughness R: %g",
+        d);
+    g_free (e);
+  }
+  g_free (I);
+  g_free (S);
+  g_free (gx);
+  g_free (gy);
+  g_free (z);
+  g_free (K);
+  g_free (R);
+  clitest_rmtree (out);
+  g_free (out);
+  g_free (png);
+}
+END_TEST
+
+START_TEST (test_roi)
+{
+  gchar *png = synth_png (0), *out = run_ok (png, "--roi", "5,4,10,12");
+  gchar *json = check_frame_dir (out, W, H), *p;
+  float *R;
+  double s = 0, s2 = 0, m, v;
+  int i, j, n = 0;
+  ck_assert_msg (strstr (json, "\"roi\": [5, 4, 10, 12]") != NULL, "%s", json);
+  p = clitest_path (out, "roughness", ".npy");
+  R = clitest_check_npy (p, H + 1, W + 1);
+  /* Vertices (i, j) with X <= i <= X+W and Y <= j <= Y+H (contract). */
+  for (j = 4; j <= 16; j++)
+    for (i = 5; i <= 15; i++) {
+      double r = R[j * (W + 1) + i];
+      if (!isfinite (r))
+        continue;
+      s += r;
+      s2 += r * r;
+      n++;
+    }
+  m = s / n;
+  v = s2 / n - m * m;
+  ck_assert_msg (fabs (m - clitest_json_number (json, "roi_mean"))
+      <= 1e-4 * m, "roi mean %g vs %g", m, clitest_json_number (json,
+          "roi_mean"));
+  ck_assert_msg (fabs (v - clitest_json_number (json, "roi_variance"))
+      <= 1e-3 * v + 1e-9, "roi variance %g vs %g", v,
+      clitest_json_number (json, "roi_variance"));
+  g_free (R);
+  g_free (p);
+  g_free (json);
+  clitest_rmtree (out);
+  g_free (out);
+  g_free (png);
+}
+END_TEST
+
+START_TEST (test_methods)
+{
+  static const char *methods[] = { "fc", "poisson" };
+  int i;
+  for (i = 0; i < 2; i++) {
+    gchar *png = synth_png (2), *out = run_ok (png, "--method", methods[i]);
+    gchar *json = check_frame_dir (out, W, H);
+    gchar *want = g_strdup_printf ("\"method\": \"%s\"", methods[i]);
+    ck_assert_msg (strstr (json, want) != NULL, "%s", json);
+    g_free (want);
+    g_free (json);
+    clitest_rmtree (out);
+    g_free (out);
+    g_free (png);
+  }
+}
+END_TEST
+
+static int
+count_lines (const char *path)
+{
+  gchar *d = clitest_slurp (path), *c;
+  int n = 0;
+  ck_assert_msg (d != NULL, "no %s", path);
+  for (c = d; *c; c++)
+    n += *c == '\n';
+  g_free (d);
+  return n;
+}
+
+START_TEST (test_folder)
+{
+  gchar *out, *p, *json;
+  int i;
+  make_synth_set ();
+  /* The folder also holds .npy, .ply and .json files: only images count. */
+  out = run_ok (synth_dir, NULL, NULL);
+  for (i = 0; i < 3; i++) {
+    gchar name[32], *d;
+    g_snprintf (name, sizeof name, "frame-%06d", i);
+    d = g_build_filename (out, name, NULL);
+    json = check_frame_dir (d, W, H);
+    g_snprintf (name, sizeof name, "sample-%04d.png", i);
+    ck_assert_msg (strstr (json, name) != NULL, "%s", json);
+    g_free (json);
+    g_free (d);
+  }
+  p = g_build_filename (out, "frame-000003", NULL);
+  ck_assert (!g_file_test (p, G_FILE_TEST_EXISTS));
+  g_free (p);
+  p = g_build_filename (out, "stats.csv", NULL);
+  ck_assert_int_eq (count_lines (p), 4);
+  g_free (p);
+  p = g_build_filename (out, "stats.jsonl", NULL);
+  ck_assert_int_eq (count_lines (p), 3);
+  g_free (p);
+  clitest_no_temp_files (out);
+  clitest_rmtree (out);
+  g_free (out);
+}
+END_TEST
+
+/* A three-frame raw-RGB Matroska file from skintestsrc. */
+START_TEST (test_video)
+{
+  gchar *dir = g_dir_make_tmp ("skinrough-vid-XXXXXX", NULL);
+  gchar *mkv = g_build_filename (dir, "clip.mkv", NULL);
+  gchar *desc = g_strdup_printf ("skintestsrc num-buffers=3 motion=handheld "
+      "! video/x-raw,format=RGB,width=%d,height=%d,framerate=10/1 ! "
+      "matroskamux ! filesink location=%s", W, H, mkv);
+  GstElement *pipe = gst_parse_launch (desc, NULL);
+  GstBus *bus = gst_element_get_bus (pipe);
+  GstMessage *m;
+  gchar *out, *errs = NULL, *p, *csv;
+  int i, rc;
+  gst_element_set_state (pipe, GST_STATE_PLAYING);
+  m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
+      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
+  gst_message_unref (m);
+  gst_element_set_state (pipe, GST_STATE_NULL);
+  gst_object_unref (bus);
+  gst_object_unref (pipe);
+
+  out = g_build_filename (dir, "out", NULL);
+  rc = clitest_run (NULL, &errs, "skinrough", mkv, "-o", out, "--progress",
+      NULL);
+  ck_assert_msg (rc == 0, "skinrough failed: %s", errs);
+  ck_assert_msg (strstr (errs, "100%") != NULL, "no progress bar: %s", errs);
+  for (i = 0; i < 3; i++) {
+    gchar name[32], *d, *json;
+    g_snprintf (name, sizeof name, "frame-%06d", i);
+    d = g_build_filename (out, name, NULL);
+    json = check_frame_dir (d, W, H);
+    ck_assert_msg (fabs (clitest_json_number (json, "timestamp") - 0.1 * i)
+        < 1e-6, "%s", json);
+    g_free (json);
+    g_free (d);
+  }
+  p = g_build_filename (out, "stats.csv", NULL);
+  ck_assert_int_eq (count_lines (p), 4);
+  csv = clitest_slurp (p);
+  ck_assert (g_str_has_prefix (csv, "frame,source,timestamp,width,height,"
+          "method,mean,variance,sa,sq,ssk,sku,sz,"));
+  g_free (csv);
+  g_free (p);
+  /* Without a terminal and without --progress: no bar. */
+  g_free (errs);
+  clitest_rmtree (out);
+  rc = clitest_run (NULL, &errs, "skinrough", mkv, "-o", out, NULL);
+  ck_assert_int_eq (rc, 0);
+  ck_assert_msg (strstr (errs, "%") == NULL, "unexpected output: %s", errs);
+  g_free (errs);
+  clitest_rmtree (dir);
+  g_free (out);
+  g_free (desc);
+  g_free (mkv);
+  g_free (dir);
+}
+END_TEST
+
+static void
+expect_failure (int want_rc, const char *needle, const char *const *args)
+{
+  gchar *errs = NULL;
+  int rc = clitest_runv (NULL, &errs, "skinrough", args);
+  ck_assert_msg (rc == want_rc, "skinrough %s: exit %d, wanted %d (%s)",
+      args[0] ? args[0] : "", rc, want_rc, errs);
+  ck_assert_msg (errs && strstr (errs, "skinrough: ") != NULL, "no message");
+  if (needle)
+    ck_assert_msg (strstr (errs, needle) != NULL, "message '%s' lacks '%s'",
+        errs, needle);
+  g_free (errs);
+}
+
+START_TEST (test_bad_input)
+{
+  gchar *dir = g_dir_make_tmp ("skinrough-bad-XXXXXX", NULL);
+  gchar *out = g_build_filename (dir, "out", NULL);
+  gchar *garbage = g_build_filename (dir, "garbage.png", NULL);
+  gchar *empty = g_build_filename (dir, "empty.png", NULL);
+  gchar *text = g_build_filename (dir, "notes.jpg", NULL);
+  gchar *missing = g_build_filename (dir, "missing.png", NULL);
+  gchar *nodir = g_build_filename (dir, "noimages", NULL);
+  gchar *mixed = g_build_filename (dir, "mixed", NULL);
+  gchar junk[4096], *p, *good;
+  int i;
+  for (i = 0; i < (int) sizeof junk; i++)
+    junk[i] = (char) ((i * 7919) ^ (i >> 3));
+  ck_assert (g_file_set_contents (garbage, junk, sizeof junk, NULL));
+  ck_assert (g_file_set_contents (empty, "", 0, NULL));
+  ck_assert (g_file_set_contents (text, "not an image\n", -1, NULL));
+  g_mkdir (nodir, 0755);
+  p = g_build_filename (nodir, "readme.txt", NULL);
+  ck_assert (g_file_set_contents (p, "x", -1, NULL));
+  g_free (p);
+
+  {
+    const char *a[] = { missing, "-o", out, NULL };
+    expect_failure (1, "missing.png", a);
+  }
+  {
+    const char *a[] = { garbage, "-o", out, NULL };
+    expect_failure (1, "garbage.png", a);
+  }
+  {
+    const char *a[] = { empty, "-o", out, NULL };
+    expect_failure (1, "empty.png", a);
+  }
+  {
+    const char *a[] = { text, "-o", out, NULL };
+    expect_failure (1, "notes.jpg", a);
+  }
+  {
+    const char *a[] = { nodir, "-o", out, NULL };
+    expect_failure (1, "no image files", a);
+  }
+  {
+    const char *a[] = { garbage, "-o", out, "--method", "magic", NULL };
+    expect_failure (2, "magic", a);
+  }
+  {
+    const char *a[] = { garbage, "-o", out, "--roi", "1,2,3", NULL };
+    expect_failure (2, "--roi", a);
+  }
+  {
+    const char *a[] = { garbage, NULL };
+    expect_failure (2, "-o DIR", a);
+  }
+  /* A folder with a bad image and a good one: the good one is done, the
+   * exit status says something failed. */
+  g_mkdir (mixed, 0755);
+  p = g_build_filename (mixed, "a-bad.png", NULL);
+  ck_assert (g_file_set_contents (p, junk, sizeof junk, NULL));
+  g_free (p);
+  good = synth_png (0);
+  {
+    gchar *d = NULL;
+    gsize len;
+    ck_assert (g_file_get_contents (good, &d, &len, NULL));
+    p = g_build_filename (mixed, "b-good.png", NULL);
+    ck_assert (g_file_set_contents (p, d, len, NULL));
+    g_free (p);
+    g_free (d);
+  }
+  {
+    const char *a[] = { mixed, "-o", out, NULL };
+    expect_failure (1, "a-bad.png", a);
+  }
+  p = g_build_filename (out, "frame-000001", "stats.json", NULL);
+  ck_assert (g_file_test (p, G_FILE_TEST_EXISTS));
+  g_free (p);
+  p = g_build_filename (out, "frame-000000", "stats.json", NULL);
+  ck_assert (!g_file_test (p, G_FILE_TEST_EXISTS));
+  g_free (p);
+  clitest_no_temp_files (out);
+
+  clitest_rmtree (dir);
+  g_free (good);
+  g_free (out);
+  g_free (garbage);
+  g_free (empty);
+  g_free (text);
+  g_free (missing);
+  g_free (nodir);
+  g_free (mixed);
+  g_free (dir);
+}
+END_TEST
+
+START_TEST (test_help)
+{
+  gchar *out = NULL;
+  ck_assert_int_eq (clitest_run (&out, NULL, "skinrough", "--help", NULL), 0);
+  ck_assert (strstr (out, "SYNOPSIS") && strstr (out, "OPTIONS")
+      && strstr (out, "EXIT STATUS") && strstr (out, "--roi X,Y,W,H"));
+  g_free (out);
+}
+END_TEST
+
+static void
+teardown_set (void)
+{
+  if (synth_dir)
+    clitest_rmtree (synth_dir);
+  g_clear_pointer (&synth_dir, g_free);
+}
+
+static Suite *
+skinrough_suite (void)
+{
+  Suite *s = suite_create ("skinrough");
+  TCase *tc = tcase_create ("cli");
+  tcase_set_timeout (tc, 300);
+  tcase_add_unchecked_fixture (tc, make_synth_set, teardown_set);
+  tcase_add_test (tc, test_image_outputs);
+  tcase_add_test (tc, test_first_stages);
+  tcase_add_test (tc, test_dumps_match_elements);
+  tcase_add_test (tc, test_roi);
+  tcase_add_test (tc, test_methods);
+  tcase_add_test (tc, test_folder);
+  tcase_add_test (tc, test_video);
+  tcase_add_test (tc, test_bad_input);
+  tcase_add_test (tc, test_help);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+GST_CHECK_MAIN (skinrough);
