@@ -9,6 +9,7 @@
 struct SrAnnotator {
   int w, h, fw, fh;
   uint8_t *map;                 /* w x h RGB: the colour-mapped R */
+  float *clean;                 /* fw x fh: R with NaN replaced (holes) */
   float *bar;                   /* bar_h x 1 gradient of the colour bar */
   int bar_x, bar_y, bar_w, bar_h, label_x;
   double font;
@@ -25,7 +26,7 @@ sr_annotate_params_init (SrAnnotateParams * p)
   p->alpha = 0.6;
   p->auto_scale = 1;
   p->scale_min = 0.0;
-  p->scale_max = 0.05;
+  p->scale_max = 0.005;
   p->draw_bar = p->draw_text = p->draw_roi = 1;
 }
 
@@ -70,7 +71,8 @@ sr_annotator_new (int out_w, int out_h, int fw, int fh)
   a->label_x = a->bar_x + a->bar_w + 6;
   a->map = malloc ((size_t) out_w * out_h * 3);
   a->bar = malloc ((size_t) (a->bar_h > 0 ? a->bar_h : 1) * sizeof (float));
-  if (!a->map || !a->bar) {
+  a->clean = malloc ((size_t) fw * fh * sizeof (float));
+  if (!a->map || !a->bar || !a->clean) {
     sr_annotator_free (a);
     return NULL;
   }
@@ -84,6 +86,7 @@ sr_annotator_free (SrAnnotator * a)
     return;
   free (a->map);
   free (a->bar);
+  free (a->clean);
   free (a);
 }
 
@@ -189,10 +192,35 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     *lo_out = lo;
   if (hi_out)
     *hi_out = hi;
-  if (sr_cv_colormap_f32 (R, (size_t) a->fw * sizeof (float), a->fw, a->fh,
-          (float) lo, (float) hi, p->cmap, nan_grey, a->map,
-          (size_t) a->w * 3, a->w, a->h) != 0)
-    return -2;
+  /* Holes: the colour map gets R with NaN replaced by lo (NaN would spread
+   * through the bilinear resize), then the pixels whose nearest vertex is
+   * missing are painted grey. */
+  {
+    size_t i, n = (size_t) a->fw * a->fh, nnan = 0;
+    const float *src = R;
+    for (i = 0; i < n; i++)
+      nnan += isnan (R[i]);
+    if (nnan) {
+      for (i = 0; i < n; i++)
+        a->clean[i] = isnan (R[i]) ? (float) lo : R[i];
+      src = a->clean;
+    }
+    if (sr_cv_colormap_f32 (src, (size_t) a->fw * sizeof (float), a->fw,
+            a->fh, (float) lo, (float) hi, p->cmap, nan_grey, a->map,
+            (size_t) a->w * 3, a->w, a->h) != 0)
+      return -2;
+    if (nnan) {
+      int x, y;
+      for (y = 0; y < a->h; y++) {
+        int sy = (int) ((long) y * a->fh / a->h);
+        for (x = 0; x < a->w; x++) {
+          int sx = (int) ((long) x * a->fw / a->w);
+          if (isnan (R[(size_t) sy * a->fw + sx]))
+            memcpy (a->map + ((size_t) y * a->w + x) * 3, nan_grey, 3);
+        }
+      }
+    }
+  }
   alpha = p->alpha < 0.0 ? 0.0 : p->alpha > 1.0 ? 1.0 : p->alpha;
   if (sr_cv_blend_rgb (rgb, stride, a->map, (size_t) a->w * 3, a->w, a->h,
           alpha) != 0)

@@ -39,8 +39,9 @@ sr_mesh_work_new (int width, int height)
   nh = (size_t) (width - 1) * height;
   nv = (size_t) width * (height - 1);
   nd = (size_t) (width - 1) * (height - 1);
-  /* two rows of corner cotangents, two rows of heights as doubles */
-  nc = (size_t) 2 * NCOT * (width > 1 ? width - 1 : 1) + 2 * (size_t) width;
+  /* two rows of corner cotangents, two rows of heights as doubles, three
+   * rows of angle products (re, im, turns) */
+  nc = (size_t) 2 * NCOT * (width > 1 ? width - 1 : 1) + 5 * (size_t) width;
   mw->width = width;
   mw->height = height;
   mw->w_h = malloc ((nh ? nh : 1) * sizeof (double));
@@ -200,39 +201,65 @@ nz (double c)
   return fabs (c) < INFINITY ? c : 0.0;
 }
 
-/* arg (re + i im) in (-pi, pi]. Most inner vertices of a skin surface
- * have small deficits, so the product lies near the positive real axis:
- * there the Taylor series of atan (|t| <= tan (pi/12), 14 terms, relative
- * error below 1e-17) is exact to double precision and cheaper than atan2. */
+/* Most inner vertices of a skin surface have small deficits, so the
+ * product lies near the positive real axis, |im/re| <= tan (pi/12). There
+ * the Taylor series of atan (14 terms, relative error below 1e-17) is exact
+ * to double precision and, unlike atan2, vectorises. */
+#define ARG_SERIES_MAX 0.2679491924311227
+
 static const double atan_c[14] = {
   1.0, -1.0 / 3, 1.0 / 5, -1.0 / 7, 1.0 / 9, -1.0 / 11, 1.0 / 13, -1.0 / 15,
   1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23, 1.0 / 25, -1.0 / 27
 };
 
-static inline double
-arg (double re, double im)
+/* Running product of (cot + i) over the six corners of each vertex and the
+ * number of passages from the lower to the upper half-plane. */
+static void
+inner_products (const double *restrict c0, const double *restrict c1,
+    const double *restrict c2, const double *restrict c3,
+    const double *restrict c4, const double *restrict c5, int n,
+    double *restrict pre, double *restrict pim, double *restrict ptn)
 {
-  if (re > 0.0 && fabs (im) <= 0.2679491924311227 * re) {
-    /* Estrin's scheme: a short dependency chain */
-    const double *c = atan_c;
-    double t = im / re, x = t * t, x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
-    double s0 = (c[0] + c[1] * x) + x2 * (c[2] + c[3] * x);
-    double s1 = (c[4] + c[5] * x) + x2 * (c[6] + c[7] * x);
-    double s2 = (c[8] + c[9] * x) + x2 * (c[10] + c[11] * x);
-    double s3 = c[12] + c[13] * x;
-    return t * ((s0 + x4 * s1) + x8 * (s2 + x4 * s3));
+  for (int x = 0; x < n; x++) {
+    double re = c0[x], im = 1.0, t = 0.0, nre, nim;
+#define TURN(c) \
+    nre = re * (c) - im; \
+    nim = re + im * (c); \
+    t += (im < 0.0 && nim >= 0.0) ? 1.0 : 0.0; \
+    re = nre; \
+    im = nim;
+    TURN (c1[x]);
+    TURN (c2[x]);
+    TURN (c3[x]);
+    TURN (c4[x]);
+    TURN (c5[x]);
+#undef TURN
+    pre[x] = re;
+    pim[x] = im;
+    ptn[x] = t;
   }
-  return atan2 (im, re);
 }
 
-static inline void
-turn (double *re, double *im, int *t, double c)
+/* K = |flat - (2 pi turns + arg)| with arg by the series; entries outside
+ * the series' range are redone by the caller. */
+static void
+inner_deficits (const double *restrict pre, const double *restrict pim,
+    const double *restrict ptn, int n, double *restrict K)
 {
-  double nre = *re * c - *im;
-  double nim = *re + *im * c;
-  *t += (*im < 0.0) & (nim >= 0.0);
-  *re = nre;
-  *im = nim;
+  const double *c = atan_c;
+  for (int x = 0; x < n; x++) {
+    /* Estrin's scheme: a short dependency chain */
+    double t = pim[x] / pre[x], q = t * t, q2 = q * q, q4 = q2 * q2;
+    double q8 = q4 * q4;
+    double s0 = (c[0] + c[1] * q) + q2 * (c[2] + c[3] * q);
+    double s1 = (c[4] + c[5] * q) + q2 * (c[6] + c[7] * q);
+    double s2 = (c[8] + c[9] * q) + q2 * (c[10] + c[11] * q);
+    double s3 = c[12] + c[13] * q;
+    double a = t * ((s0 + q4 * s1) + q8 * (s2 + q4 * s3));
+    double tn = ptn[x] + (pim[x] < 0.0 ? 1.0 : 0.0);
+    /* flat - 2 pi tn is exact, so small deficits keep their digits */
+    K[x] = fabs ((TWO_PI - TWO_PI * tn) - a);
+  }
 }
 
 int
@@ -240,7 +267,7 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
     double *K)
 {
   int w, h, x, y, n;
-  double *prev, *cur, *zd0, *zd1;
+  double *prev, *cur, *zd0, *zd1, *pre, *pim, *ptn;
 
   if (!mw || !z || !K || !(p > 0.0) || !isfinite (p) || zs < (size_t) mw->width)
     return -1;
@@ -261,6 +288,9 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
   cur = mw->rows + NCOT * n;
   zd0 = mw->rows + 2 * NCOT * n;
   zd1 = zd0 + w;
+  pre = zd1 + w;
+  pim = pre + w;
+  ptn = pim + w;
   row_to_double (z, w, zd1);
 
   for (y = 0; y + 1 < h; y++) {
@@ -288,26 +318,27 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
     wv[n] = 0.5 * nz (cur[AA * n + n - 1]);
 
     /* Inner vertices of row y: corners A.a, B.a of cell (x,y), A.b of
-     * (x-1,y), A.c, B.c of (x-1,y-1), B.d of (x,y-1). */
+     * (x-1,y), A.c, B.c of (x-1,y-1), B.d of (x,y-1). Three passes: the
+     * products (branch-free), the deficits by the series (branch-free), then
+     * the few vertices outside the series' range or with a hole. */
     if (y > 0) {
+      inner_products (cur + AA * n + 1, cur + BA * n + 1, cur + AB * n,
+          prev + AC * n, prev + BC * n, prev + BD * n + 1, n - 1, pre + 1,
+          pim + 1, ptn + 1);
+      inner_deficits (pre + 1, pim + 1, ptn + 1, n - 1, Kr + 1);
       for (x = 1; x < n; x++) {
-        double re = cur[AA * n + x], im = 1.0, a;
-        int tn = 0;
-        turn (&re, &im, &tn, cur[BA * n + x]);
-        turn (&re, &im, &tn, cur[AB * n + x - 1]);
-        turn (&re, &im, &tn, prev[AC * n + x - 1]);
-        turn (&re, &im, &tn, prev[BC * n + x - 1]);
-        turn (&re, &im, &tn, prev[BD * n + x]);
+        double re = pre[x], im = pim[x];
+        if (re > 0.0 && re < INFINITY && fabs (im) <= ARG_SERIES_MAX * re)
+          continue;             /* done by the series */
         if (isnan (re) || isnan (im) || isinf (re) || isinf (im)) {
           Kr[x] = vertex_deficit (z, zs, w, h, x, y, p);
           continue;
         }
         im += 0.0;              /* no -0: atan2 (-0, -1) is -pi */
-        a = arg (re, im);
-        tn += im < 0.0;
         /* sum = 2 pi tn + a; flat - 2 pi tn is exact, so small deficits
          * keep their digits */
-        Kr[x] = fabs ((TWO_PI - TWO_PI * tn) - a);
+        Kr[x] = fabs ((TWO_PI - TWO_PI * (ptn[x] + (im < 0.0))) -
+            atan2 (im, re));
       }
     }
     Kr[0] = vertex_deficit (z, zs, w, h, 0, y, p);

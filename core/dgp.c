@@ -540,6 +540,20 @@ residual (SrDgpPlan * p, const double *b, const double *x, double *r)
   return bn > 0.0 ? sqrt (rn / bn) : sqrt (rn);
 }
 
+/* With a simplicial factor, cholmod_solve2 asks for a 4 x n workspace Y
+ * but leaves it shaped 1 x n, so the next call would reallocate it. Give
+ * it back the shape it asks for; the storage is already there. */
+static void
+reshape_workspace (SrDgpPlan * p)
+{
+  cholmod_dense *Y = p->Y;
+  if (Y && !p->L->is_super && Y->nzmax >= 4 * (size_t) p->nv) {
+    Y->nrow = 4;
+    Y->ncol = p->nv;
+    Y->d = 4;
+  }
+}
+
 static int
 sparse_solve_once (SrDgpPlan * p, double *res)
 {
@@ -547,6 +561,7 @@ sparse_solve_once (SrDgpPlan * p, double *res)
   const double *b = p->B->x;
   double *x, *r = p->R->x;
 
+  reshape_workspace (p);
   if (!cholmod_l_solve2 (CHOLMOD_A, p->L, p->B, NULL, &p->X, NULL, &p->Y,
           &p->E, c))
     return sparse_fail (p, "solve the normal equations");
@@ -554,6 +569,7 @@ sparse_solve_once (SrDgpPlan * p, double *res)
   *res = residual (p, b, x, r);
   for (int it = 0; it < MAX_REFINE && *res > RESIDUAL_REFINE; it++) {
     double *dx;
+    reshape_workspace (p);
     if (!cholmod_l_solve2 (CHOLMOD_A, p->L, p->R, NULL, &p->DX, NULL, &p->Y,
             &p->E, c))
       return sparse_fail (p, "refine the solution");

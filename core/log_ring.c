@@ -2,6 +2,7 @@
 #include "log_ring.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 bool
 sr_log_ring_init (SrLogRing * r, size_t capacity)
@@ -9,7 +10,11 @@ sr_log_ring_init (SrLogRing * r, size_t capacity)
   size_t cap = 2;
   while (cap < capacity)
     cap <<= 1;
-  r->rows = calloc (cap, sizeof (SrLogRow));
+  /* malloc + memset, not calloc: the pages are touched here, so the
+   * producer (a real-time thread) never takes a page fault on them */
+  r->rows = malloc (cap * sizeof (SrLogRow));
+  if (r->rows)
+    memset (r->rows, 0, cap * sizeof (SrLogRow));
   r->mask = cap - 1;
   atomic_init (&r->head, 0);
   atomic_init (&r->tail, 0);

@@ -57,6 +57,23 @@ sr_bilateral_process (SrFieldFilter * filter, const gfloat * in, gfloat * out,
   return GST_FLOW_OK;
 }
 
+/* Radius 0 is the identity (eq. 3 has only the centre): passthrough. The
+ * switch is made here, in the streaming thread before each buffer, not in
+ * set_property: GstBaseTransform reads its passthrough flag twice per
+ * buffer (to prepare the output, then to transform it), so a flip from
+ * another thread in between would send out an untransformed pool buffer. */
+static void
+sr_bilateral_before_transform (GstBaseTransform * trans, GstBuffer * buffer)
+{
+  SrBilateral *self = SR_BILATERAL (trans);
+  gboolean identity;
+  GST_OBJECT_LOCK (self);
+  identity = self->radius == 0;
+  GST_OBJECT_UNLOCK (self);
+  if (identity != gst_base_transform_is_passthrough (trans))
+    gst_base_transform_set_passthrough (trans, identity);
+}
+
 static gboolean
 sr_bilateral_decide_allocation (GstBaseTransform * trans, GstQuery * query)
 {
@@ -71,15 +88,11 @@ sr_bilateral_set_property (GObject * object, guint prop_id,
 {
   SrBilateral *self = SR_BILATERAL (object);
   switch (prop_id) {
-    case PROP_RADIUS:{
-      gint r = g_value_get_int (value);
+    case PROP_RADIUS:
       GST_OBJECT_LOCK (self);
-      self->radius = r;
+      self->radius = g_value_get_int (value);
       GST_OBJECT_UNLOCK (self);
-      /* Radius 0 is the identity (eq. 3 has only the centre). */
-      gst_base_transform_set_passthrough (GST_BASE_TRANSFORM (self), r == 0);
       break;
-    }
     case PROP_SIGMA_SPACE:
       GST_OBJECT_LOCK (self);
       self->sigma_space = g_value_get_double (value);
@@ -154,6 +167,8 @@ sr_bilateral_class_init (SrBilateralClass * klass)
   fc->process = sr_bilateral_process;
   GST_BASE_TRANSFORM_CLASS (klass)->decide_allocation =
       sr_bilateral_decide_allocation;
+  GST_BASE_TRANSFORM_CLASS (klass)->before_transform =
+      sr_bilateral_before_transform;
   gst_element_class_set_static_metadata (ec, "Bilateral filter",
       "Filter/Effect",
       "Edge-preserving smoothing of the intensity field (eqs. 2-6): each "

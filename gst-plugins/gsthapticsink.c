@@ -105,6 +105,7 @@ typedef struct {
   guint64 skipped;              /* deadlines given up to catch up */
   gboolean contact;
   gboolean frozen;
+  gboolean final;               /* the last, partial window at stop */
 } HapticStats;
 
 struct _SrHapticSink {
@@ -296,6 +297,25 @@ servo_take_exchange (SrHapticSink * self)
   }
 }
 
+/* Page faults in the servo loop wait for the process's memory map lock,
+ * which a busy streaming thread may hold; fault in the stack and the
+ * rendering code once before the first deadline. */
+static void __attribute__ ((noinline))
+servo_warm_up (SrHapticSink * self)
+{
+  volatile char stack[64 * 1024];
+  static const float z[4] = { 0.0f, 0.0f, 0.0f, 1.0f }, R[4] = { 0 };
+  const SrHapticSurface s = { 2, 2, z, R };
+  const double probe[3] = { 0.0, 0.0, -1e-3 };
+  SrHapticState st;
+  SrHapticOutput out;
+  for (size_t i = 0; i < sizeof stack; i += 512)
+    stack[i] = 0;
+  sr_haptic_state_init (&st);
+  sr_haptics_render (&st, &self->servo.params, &s, probe, FALSE, 1e-3, &out);
+  sr_haptics_render (&st, &self->servo.params, &s, probe, TRUE, 1e-3, &out);
+}
+
 static gpointer
 servo_loop (gpointer data)
 {
@@ -322,6 +342,7 @@ servo_loop (gpointer data)
           "priority %d: %s", self->servo_priority, g_strerror (r));
   }
 
+  servo_warm_up (self);
   start = mono_ns ();
   log0 = self->start_ns;
   prev = start - period;
@@ -451,6 +472,7 @@ servo_loop (gpointer data)
     st.skipped = skipped;
     st.contact = sv->out.contact;
     st.frozen = atomic_load (&self->fs_frozen);
+    st.final = TRUE;
     stats_publish (self, &st);
   }
 
@@ -511,6 +533,7 @@ house_loop (gpointer data)
           "peak-force", G_TYPE_DOUBLE, st.peak_force,
           "contact", G_TYPE_BOOLEAN, st.contact,
           "frozen", G_TYPE_BOOLEAN, st.frozen,
+          "final", G_TYPE_BOOLEAN, st.final,
           "dropped-log-rows", G_TYPE_UINT64,
           (guint64) atomic_load (&self->ring.dropped), NULL);
       posted = seq;

@@ -29,7 +29,7 @@ GST_DEBUG_CATEGORY_STATIC (sr_roughness_debug);
 #define DEFAULT_MESSAGE TRUE
 #define DEFAULT_SCALE_MODE SR_ROUGHNESS_SCALE_AUTO
 #define DEFAULT_SCALE_MIN 0.0
-#define DEFAULT_SCALE_MAX 0.05
+#define DEFAULT_SCALE_MAX 0.005
 #define DEFAULT_COLORMAP SR_CMAP_VIRIDIS
 #define DEFAULT_ALPHA 0.6
 
@@ -793,7 +793,8 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   g_object_class_install_property (gobject_class, PROP_SCALE_MAX,
       g_param_spec_double ("scale-max", "Scale maximum",
           "Roughness R (radians) shown at the top of the colour bar in "
-          "fixed mode. Default 0.05", -G_MAXDOUBLE, G_MAXDOUBLE,
+          "fixed mode. Default 0.005 (suits the uncalibrated chain, pixel-size = "
+          "height-scale = 1)", -G_MAXDOUBLE, G_MAXDOUBLE,
           DEFAULT_SCALE_MAX, rw));
   g_object_class_install_property (gobject_class, PROP_COLORMAP,
       g_param_spec_enum ("colormap", "Colour map",

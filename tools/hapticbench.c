@@ -33,7 +33,7 @@ count_frame (GstPad * pad, GstPadProbeInfo * info, gpointer user)
 
 typedef struct {
   guint64 ticks, missed, skipped, windows;
-  gdouble max_late_us, worst_window, peak, min_rate;
+  gdouble max_late_us, worst_window, peak, min_rate, sum_rate;
 } Totals;
 
 static gboolean verbose;
@@ -43,8 +43,10 @@ take_stats (GstMessage * m, Totals * t)
 {
   const GstStructure *s = gst_message_get_structure (m);
   gdouble late_us, frac, peak, rate;
+  gboolean final = FALSE;
   if (!s || !gst_structure_has_name (s, "haptic-stats"))
     return;
+  gst_structure_get_boolean (s, "final", &final);
   if (verbose) {
     gchar *str = gst_structure_to_string (s);
     fprintf (stderr, "%s\n", str);
@@ -59,10 +61,12 @@ take_stats (GstMessage * m, Totals * t)
     t->worst_window = MAX (t->worst_window, frac);
   if (gst_structure_get_double (s, "peak-force", &peak))
     t->peak = MAX (t->peak, peak);
-  if (gst_structure_get_double (s, "rate", &rate) && rate > 0.0 &&
-      t->windows > 0)
-    t->min_rate = t->windows == 1 ? rate : MIN (t->min_rate, rate);
-  t->windows++;
+  /* full one-second windows only (the last one at stop is partial) */
+  if (!final && gst_structure_get_double (s, "rate", &rate) && rate > 0.0) {
+    t->min_rate = t->windows == 0 ? rate : MIN (t->min_rate, rate);
+    t->sum_rate += rate;
+    t->windows++;
+  }
 }
 
 /* An empty servo: clock_nanosleep on absolute deadlines, counting ticks
@@ -211,7 +215,8 @@ main (int argc, char **argv)
     gst_message_unref (m);
   }
   t1 = g_get_monotonic_time ();
-  gst_element_set_state (pipe, GST_STATE_NULL);
+  /* READY stops the servo, which posts its totals; NULL would flush them */
+  gst_element_set_state (pipe, GST_STATE_READY);
   {
     GstMessage *m;
     while ((m = gst_bus_pop (bus))) {
@@ -220,6 +225,7 @@ main (int argc, char **argv)
       gst_message_unref (m);
     }
   }
+  gst_element_set_state (pipe, GST_STATE_NULL);
   {
     gdouble el = (t1 - t0) * 1e-6;
     printf ("{\"spin\": %d, \"seconds\": %.2f, \"size\": \"%dx%d\", "
@@ -228,7 +234,7 @@ main (int argc, char **argv)
         "\"skipped\": %" G_GUINT64_FORMAT ", \"worst_window_late_fraction\": "
         "%.5f, \"min_window_rate\": %.1f, \"max_lateness_us\": %.0f, "
         "\"peak_force\": %.3f}\n", spin, el, w, h, priority, frames / el,
-        t.ticks / el, t.ticks, t.missed,
+        t.windows ? t.sum_rate / t.windows : 0.0, t.ticks, t.missed,
         t.ticks ? (gdouble) t.missed / t.ticks : 0.0, t.skipped,
         t.worst_window, t.min_rate, t.max_late_us, t.peak);
   }

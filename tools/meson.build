@@ -36,4 +36,14 @@ skinhidtest = executable('skinhidtest', 'hidtest.c',
 skinhapticbench = executable('skinhapticbench', 'hapticbench.c',
   c_args : ['-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
   dependencies : [gst_dep])
+skinlaunch = executable('skinlaunch', 'skinlaunch.c',
+  c_args : ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(meson.current_build_dir()),
+            '-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+  dependencies : [gst_dep], install : true)
+# the whole chain in a pipeline, and the one-command benchmark. Owner: bench.
+bench_chain = executable('bench-chain', 'bench-chain.c',
+  c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+  dependencies : [gst_dep, gstapp_dep, m_dep])
+configure_file(input : 'skinbench.py', output : 'skinbench',
+  configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
 #@TOOLS@

@@ -632,6 +632,17 @@ typedef struct {
   gboolean linked;
 } PadCtx;
 
+/* All streams are known: without a video one nothing would ever reach the
+ * chain, so say so instead of waiting. */
+static void
+on_no_more_pads (GstElement * dec, gpointer user_data)
+{
+  PadCtx *pc = user_data;
+  if (!pc->linked)
+    gst_element_post_message (dec, gst_message_new_application (GST_OBJECT
+            (dec), gst_structure_new_empty ("skinrough-no-video")));
+}
+
 /* The first video stream feeds the chain; any other stream (audio,
  * subtitles, a second video) goes to a fakesink so that it cannot stop
  * the pipeline as not-linked. */
@@ -776,6 +787,7 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
   }
   pc.convert = conv;
   g_signal_connect (dec, "pad-added", G_CALLBACK (on_pad_added), &pc);
+  g_signal_connect (dec, "no-more-pads", G_CALLBACK (on_no_more_pads), &pc);
   for (i = 0; i < N_STAGES; i++) {
     GstPad *p = gst_element_get_static_pad (el[i], "src");
     g_object_set_data (G_OBJECT (p), "sr-run", r);
@@ -801,7 +813,7 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
   }
   while (!done) {
     GstMessage *m = gst_bus_timed_pop_filtered (bus, 200 * GST_MSECOND,
-        GST_MESSAGE_ERROR | GST_MESSAGE_EOS);
+        GST_MESSAGE_ERROR | GST_MESSAGE_EOS | GST_MESSAGE_APPLICATION);
     if (o->progress) {
       gint64 pos = -1;
       if (dur <= 0)
@@ -820,6 +832,11 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
     if (GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS) {
       done = 1;
       rc = 0;
+    } else if (GST_MESSAGE_TYPE (m) == GST_MESSAGE_APPLICATION) {
+      if (gst_message_has_name (m, "skinrough-no-video")) {
+        *msg = g_strdup ("no video stream in the input");
+        done = 1;
+      }
     } else {
       GError *e = NULL;
       gchar *dbg = NULL;
@@ -1038,6 +1055,10 @@ main (int argc, char **argv)
       GString *j = g_string_new (NULL);
       int W = g_array_index (r.frame_w, int, i);
       int H = g_array_index (r.frame_h, int, i);
+      if (i == 0 && o.has_roi && (o.roi[0] > W || o.roi[1] > H))
+        fprintf (stderr, "skinrough: warning: the region %d,%d,%d,%d lies "
+            "outside the %dx%d image; roi_mean and roi_variance are null\n",
+            o.roi[0], o.roi[1], o.roi[2], o.roi[3], W, H);
       stats_json (j, &o, st, W, H, src, (int) i, pts);
       g_string_append_c (j, '\n');
       if (sr_io_write_file (p, j->str, j->len, err, sizeof err)) {

@@ -202,7 +202,7 @@ START_TEST (test_sim_log)
   GArray *rows;
   GstMessage *m;
   GList *stats = NULL, *status = NULL;
-  int n_contact = 0, enter = 0, leave = 0;
+  int n_contact = 0, enter = 0, leave = 0, n_final = 0;
   double max_f = 0.0, rate;
 
   rig_start (&r, sink, SURFACE_CAPS);
@@ -277,9 +277,19 @@ START_TEST (test_sim_log)
       const GstStructure *s = gst_message_get_structure (msg);
       gdouble srate, peak, late;
       guint64 ticks, missed;
+      gboolean final;
       if (!gst_structure_has_name (s, "haptic-stats"))
         continue;
       status = g_list_append (status, msg);
+      fail_unless (gst_structure_get_boolean (s, "final", &final));
+      if (final) {
+        /* the totals at stop: every logged row was a tick */
+        fail_unless (gst_structure_get_uint64 (s, "ticks", &ticks));
+        fail_unless (ticks == rows->len, "%" G_GUINT64_FORMAT " ticks, %u "
+            "rows", ticks, rows->len);
+        n_final++;
+        continue;
+      }
       fail_unless (gst_structure_get_double (s, "rate", &srate));
       fail_unless (gst_structure_get_double (s, "peak-force", &peak));
       fail_unless (gst_structure_get_double (s, "late-fraction", &late));
@@ -293,7 +303,8 @@ START_TEST (test_sim_log)
   }
   fail_unless_equals_int (enter, 1);
   fail_unless_equals_int (leave, 1);
-  fail_unless (g_list_length (status) >= 1);
+  fail_unless (g_list_length (status) >= 2);
+  fail_unless_equals_int (n_final, 1);
   g_list_free (status);
   g_list_free_full (stats, (GDestroyNotify) gst_message_unref);
   rig_free (&r);

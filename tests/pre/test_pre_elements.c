@@ -4,6 +4,7 @@
 #include <gst/check/gstharness.h>
 #include <gst/video/video.h>
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "skinmeta.h"
@@ -353,10 +354,10 @@ GST_START_TEST (test_bilateral_sizes_and_live_properties)
 
     /* Radius 0: passthrough, the very same buffer comes out. */
     g_object_set (hs->element, "radius", 0, NULL);
-    fail_unless (gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
-            (hs->element)));
     b = random_field (&rng, w, h, in);
     out = gst_harness_push_and_pull (hs, gst_buffer_ref (b));
+    fail_unless (gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
+            (hs->element)));
     fail_unless (out == b);
     fail_unless (max_diff_buffer (out, in, n) == 0.0);
     gst_buffer_unref (out);
@@ -364,10 +365,10 @@ GST_START_TEST (test_bilateral_sizes_and_live_properties)
 
     /* And back on. */
     g_object_set (hs->element, "radius", 3, NULL);
-    fail_unless (!gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
-            (hs->element)));
     b = random_field (&rng, w, h, in);
     out = gst_harness_push_and_pull (hs, b);
+    fail_unless (!gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
+            (hs->element)));
     ref_bilateral (in, ref, w, h, 3, 0.8, 0.4);
     fail_unless (max_diff_buffer (out, ref, n) <= 1e-4);
     gst_buffer_unref (out);
@@ -376,6 +377,59 @@ GST_START_TEST (test_bilateral_sizes_and_live_properties)
     g_free (ref);
     gst_harness_teardown (hs);
   }
+}
+GST_END_TEST;
+
+/* Properties set from another thread while frames flow: every frame is
+ * filtered with one consistent set (radius 0 identity, or 4/1.5/0.2). */
+static gpointer
+toggle_thread (gpointer data)
+{
+  GstElement *el = data;
+  for (int i = 0; i < 400; i++) {
+    if (i % 2)
+      g_object_set (el, "radius", 0, "sigma-space", 9.0, "sigma-range", 0.9,
+          NULL);
+    else
+      g_object_set (el, "sigma-space", 1.5, "sigma-range", 0.2, "radius", 4,
+          NULL);
+    g_usleep (50);
+  }
+  g_object_set (el, "sigma-space", 1.5, "sigma-range", 0.2, "radius", 4, NULL);
+  return NULL;
+}
+
+GST_START_TEST (test_bilateral_properties_from_other_thread)
+{
+  const int w = 16, h = 12, n = 16 * 12;
+  GstHarness *hs = gst_harness_new ("bilateral");
+  double in[16 * 12], ref[16 * 12];
+  SrTestRng rng;
+  GThread *th;
+  int filtered = 0, identity = 0;
+
+  sr_test_rng_seed (&rng, 77);
+  g_object_set (hs->element, "radius", 4, "sigma-space", 1.5, "sigma-range",
+      0.2, NULL);
+  gst_harness_set_src_caps (hs, field_caps ("intensity", w, h));
+  th = g_thread_new ("toggle", toggle_thread, hs->element);
+  for (int f = 0; f < 200; f++) {
+    GstBuffer *out = gst_harness_push_and_pull (hs, random_field (&rng, w, h,
+            in));
+    double d_id = max_diff_buffer (out, in, n);
+    ref_bilateral (in, ref, w, h, 4, 1.5, 0.2);
+    if (d_id == 0.0)
+      identity++;
+    else {
+      fail_unless (max_diff_buffer (out, ref, n) <= 1e-4, "frame %d: "
+          "neither the input nor filtered with one property set", f);
+      filtered++;
+    }
+    gst_buffer_unref (out);
+  }
+  g_thread_join (th);
+  fail_unless (filtered > 0);
+  gst_harness_teardown (hs);
 }
 GST_END_TEST;
 
@@ -627,6 +681,7 @@ pre_elements_suite (void)
   tcase_set_timeout (tc, 120);
   tcase_add_test (tc, test_bilateral_sizes_and_live_properties);
   tcase_add_test (tc, test_bilateral_nan_and_errors);
+  tcase_add_test (tc, test_bilateral_properties_from_other_thread);
   suite_add_tcase (s, tc);
   tc = tcase_create ("sobelgrad");
   tcase_add_test (tc, test_sobel_ramp_quadratic_stencil);

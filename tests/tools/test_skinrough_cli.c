@@ -570,6 +570,27 @@ START_TEST (test_bad_input)
     expect_failure (1, "no image files", a);
   }
   {
+    /* A decodable file without video (WAV audio). */
+    gchar *wav = g_build_filename (dir, "tone.wav", NULL);
+    gchar *desc = g_strdup_printf ("audiotestsrc num-buffers=5 ! wavenc ! "
+        "filesink location=%s", wav);
+    GstElement *pipe = gst_parse_launch (desc, NULL);
+    GstBus *bus = gst_element_get_bus (pipe);
+    GstMessage *m;
+    const char *a[] = { wav, "-o", out, NULL };
+    gst_element_set_state (pipe, GST_STATE_PLAYING);
+    m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
+        GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+    ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
+    gst_message_unref (m);
+    gst_element_set_state (pipe, GST_STATE_NULL);
+    gst_object_unref (bus);
+    gst_object_unref (pipe);
+    expect_failure (1, "no video stream", a);
+    g_free (desc);
+    g_free (wav);
+  }
+  {
     const char *a[] = { garbage, "-o", out, "--method", "magic", NULL };
     expect_failure (2, "magic", a);
   }

@@ -4,6 +4,7 @@
 #include <gst/check/gstcheck.h>
 #include <gst/check/gstharness.h>
 #include <gst/video/video.h>
+#include <gst/base/gstbasesrc.h>
 #include <glib/gstdio.h>
 #include <math.h>
 #include <string.h>
@@ -369,6 +370,34 @@ START_TEST (test_roi_reaches_roughness)
 }
 END_TEST
 
+/* is-live makes a live source whose frames keep their timestamps. */
+START_TEST (test_is_live)
+{
+  GstElement *pipe = gst_parse_launch ("skintestsrc name=s is-live=true "
+      "num-buffers=3 ! video/x-raw,width=16,height=12,framerate=50/1 ! "
+      "fakesink sync=true", NULL);
+  GstElement *src = gst_bin_get_by_name (GST_BIN (pipe), "s");
+  GstBus *bus = gst_element_get_bus (pipe);
+  GstMessage *m;
+  gboolean live = FALSE;
+  g_object_get (src, "is-live", &live, NULL);
+  ck_assert (live);
+  ck_assert (gst_base_src_is_live (GST_BASE_SRC (src)));
+  ck_assert_int_eq (gst_element_set_state (pipe, GST_STATE_PLAYING),
+      GST_STATE_CHANGE_NO_PREROLL);
+  m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
+      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
+  gst_message_unref (m);
+  gst_element_set_state (pipe, GST_STATE_NULL);
+  g_object_set (src, "is-live", FALSE, NULL);
+  ck_assert (!gst_base_src_is_live (GST_BASE_SRC (src)));
+  gst_object_unref (src);
+  gst_object_unref (bus);
+  gst_object_unref (pipe);
+}
+END_TEST
+
 static Suite *
 skintestsrc_suite (void)
 {
@@ -383,6 +412,7 @@ skintestsrc_suite (void)
   tcase_add_test (tc, test_ground_truth_dir);
   tcase_add_test (tc, test_ground_truth_dir_unwritable);
   tcase_add_test (tc, test_roi_reaches_roughness);
+  tcase_add_test (tc, test_is_live);
   suite_add_tcase (s, tc);
   return s;
 }

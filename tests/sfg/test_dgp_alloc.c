@@ -1,0 +1,151 @@
+/* test_dgp_alloc.c: steady-state frames of every solver allocate nothing.
+ *
+ * This program defines malloc, calloc and realloc itself. The dynamic
+ * linker binds every library's calls (CHOLMOD, FFTW, libc) to these, and
+ * they count and forward to glibc's implementation. */
+#include <check.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dgp.h"
+#include "sfg_baselines.h"
+
+extern void *__libc_malloc (size_t);
+extern void *__libc_calloc (size_t, size_t);
+extern void *__libc_realloc (void *, size_t);
+
+static volatile long n_alloc;
+
+void *
+malloc (size_t n)
+{
+  n_alloc++;
+  return __libc_malloc (n);
+}
+
+void *
+calloc (size_t a, size_t b)
+{
+  n_alloc++;
+  return __libc_calloc (a, b);
+}
+
+void *
+realloc (void *p, size_t n)
+{
+  n_alloc++;
+  return __libc_realloc (p, n);
+}
+
+#define W 96
+#define H 64
+
+static float gx[W * H], gy[W * H], z[(W + 1) * (H + 1)];
+
+static void
+fill (void)
+{
+  for (int f = 0; f < W * H; f++) {
+    gx[f] = 0.01f * (f % 13);
+    gy[f] = -0.02f * (f % 7);
+  }
+}
+
+START_TEST (test_dgp_steady_state)
+{
+  char err[256];
+  long before;
+  SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  ck_assert_msg (p != NULL, "%s", err);
+  fill ();
+
+  /* full grid: DCT */
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  before = n_alloc;
+  for (int k = 0; k < 5; k++)
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (n_alloc - before, 0);
+
+  /* same mask, supernodal factor */
+  for (int f = 0; f < W * H; f += 37)
+    gx[f] = NAN;
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  before = n_alloc;
+  for (int k = 0; k < 5; k++)
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (n_alloc - before, 0);
+
+  /* after an updown (simplicial factor), then more updown frames */
+  sr_dgp_plan_set_updown_limits (p, 100000, 1000000);
+  gx[5] = NAN;
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  before = n_alloc;
+  for (int k = 0; k < 5; k++) {
+    SrDgpStats st;
+    gx[200 + 3 * k] = NAN;
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    sr_dgp_plan_get_stats (p, &st);
+    ck_assert_int_gt (st.updown_columns, 0);
+    ck_assert_int_eq (st.refactorised, 0);
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  }
+  ck_assert_int_eq (n_alloc - before, 0);
+  sr_dgp_plan_free (p);
+}
+END_TEST
+
+START_TEST (test_baselines_steady_state)
+{
+  char err[256];
+  long before;
+  SrFcPlan *f = sr_fc_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  SrPoissonPlan *q = sr_poisson_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  ck_assert (f && q);
+  fill ();
+  gy[17] = NAN;
+  sr_fc_solve (f, gx, gy, 1.0, z);
+  sr_poisson_solve (q, gx, gy, 1.0, z);
+  before = n_alloc;
+  for (int k = 0; k < 5; k++) {
+    sr_fc_solve (f, gx, gy, 1.0, z);
+    sr_poisson_solve (q, gx, gy, 1.0, z);
+  }
+  ck_assert_int_eq (n_alloc - before, 0);
+  sr_fc_plan_free (f);
+  sr_poisson_plan_free (q);
+}
+END_TEST
+
+/* the counter works: a plan does allocate */
+START_TEST (test_counter_counts)
+{
+  char err[256];
+  long before = n_alloc;
+  SrDgpPlan *p = sr_dgp_plan_new (8, 8, SR_DGP_FFTW_ESTIMATE, 1, err,
+      sizeof err);
+  ck_assert (p != NULL);
+  ck_assert_int_gt (n_alloc - before, 0);
+  sr_dgp_plan_free (p);
+}
+END_TEST
+
+int
+main (void)
+{
+  Suite *s = suite_create ("dgp_alloc");
+  TCase *tc = tcase_create ("steady");
+  SRunner *sr;
+  int failed;
+  tcase_add_test (tc, test_counter_counts);
+  tcase_add_test (tc, test_dgp_steady_state);
+  tcase_add_test (tc, test_baselines_steady_state);
+  suite_add_tcase (s, tc);
+  sr = srunner_create (s);
+  srunner_run_all (sr, CK_NORMAL);
+  failed = srunner_ntests_failed (sr);
+  srunner_free (sr);
+  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
