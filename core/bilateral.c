@@ -96,7 +96,7 @@ sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
       for (int k = 0; k < n_off; k++) {
         int qx = x + odx[k], qy = y + ody[k];
         float iq;
-        double diff, w;
+        double diff, e, w;
         if (!inner) {
           qx = sr_reflect101 (qx, width);
           qy = sr_reflect101 (qy, height);
@@ -105,7 +105,13 @@ sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
         if (!isfinite (iq))
           continue;
         diff = (double) ip - (double) iq;
-        w = ows[k] * exp (diff * diff * gr);
+        e = diff * diff * gr;
+        /* exp(-40) < 5e-18: such neighbours cannot move the mean (the
+         * centre weighs 1), and skipping the exp makes a small sigma-range
+         * fast. */
+        if (e < -40.0)
+          continue;
+        w = ows[k] * exp (e);
         num += w * iq;
         wsum += w;
       }

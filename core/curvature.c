@@ -7,12 +7,13 @@
  * how often the running product passes from the lower to the upper
  * half-plane (each factor turns it by less than pi, so that is exactly a
  * crossing of the positive real axis) gives the exact angle sum in double
- * precision with one atan2 per vertex instead of one per corner.
+ * precision with one argument per vertex instead of one atan2 per corner.
  *
  * Per cell row the six corner cotangents (three per triangle) go into a
  * two-row buffer; vertex row y is finished as soon as cell rows y-1 and y
- * are known. Border vertices, vertices next to a left-out triangle and NaN
- * vertices take a direct per-vertex route (few of them).
+ * are known. The row loops are branch-free so the compiler vectorises them.
+ * Border vertices, vertices next to a left-out triangle, NaN vertices and
+ * large deficits take a scalar route (few of them).
  */
 #include "curvature.h"
 

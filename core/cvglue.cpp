@@ -145,10 +145,19 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     return -1;
   try {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
-    cv::Mat nanmask = (s != s);           // 255 where NaN
-    cv::Mat clean;
-    s.copyTo (clean);
-    clean.setTo (lo, nanmask);
+    // OpenCV's vectorised comparisons do not flag NaN, so mark it by hand.
+    cv::Mat nanmask (height, width, CV_8UC1);
+    cv::Mat clean (height, width, CV_32FC1);
+    for (int y = 0; y < height; y++) {
+      const float *in = s.ptr<float> (y);
+      float *c = clean.ptr<float> (y);
+      uint8_t *m = nanmask.ptr<uint8_t> (y);
+      for (int x = 0; x < width; x++) {
+        bool bad = !std::isfinite (in[x]);
+        m[x] = bad ? 255 : 0;
+        c[x] = bad ? lo : in[x];
+      }
+    }
     cv::Mat resized, nanr;
     if (out_w != width || out_h != height) {
       cv::resize (clean, resized, cv::Size (out_w, out_h), 0, 0, cv::INTER_LINEAR);

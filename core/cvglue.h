@@ -45,7 +45,7 @@ typedef enum {
 } SrColormap;
 
 /* Maps a float32 plane through a colour map after scaling [lo, hi] to
- * [0, 255] (clamped). NaN maps to the colour given in nan_rgb.
+ * [0, 255] (clamped). NaN and +-Inf map to the colour given in nan_rgb.
  * Output is 8-bit RGB, rgb_stride bytes a row. The output size may differ
  * from the input: the plane is resized bilinearly to out_w x out_h. */
 int sr_cv_colormap_f32 (const float *src, size_t src_stride, int width,

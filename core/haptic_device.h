@@ -7,8 +7,9 @@
  *
  * Backends: "sim" (a probe on a documented scan path, docs/haptics.md) and
  * "hid" (the raw-HID protocol of hid_protocol.h over a transport, hidapi by
- * default, a fake one in the tests). read and write never block longer
- * than a poll, so the servo loop keeps its deadlines.
+ * default, a fake one in the tests). read only polls and write is one
+ * system call (a HID device that stops taking reports can block a write
+ * up to the kernel's USB timeout: docs/haptics.md).
  */
 #ifndef SR_HAPTIC_DEVICE_H
 #define SR_HAPTIC_DEVICE_H

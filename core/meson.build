@@ -28,11 +28,12 @@ sr_synth_dep = declare_dependency(link_with : sr_synth_lib,
 core_libs += sr_synth_lib
 # Roughness (eqs. 17-19): angle-deficit curvature, cotangent Laplacian,
 # statistics (ROI, ISO 25178 after form removal); annotated frame drawing.
-# -O3 and no errno from sqrt let GCC vectorise the per-row loops (about
-# 1.3x on the surface field, tools/bench-rough).
+# -O3, no errno from sqrt and no FP traps (nothing here uses them) let GCC
+# vectorise the per-row loops (tools/bench-rough measures the effect).
 sr_rough_lib = static_library('sr_rough', files('curvature.c', 'roughness.c',
   'surfstats.c', 'surface.c'), dependencies : [m_dep], pic : true,
-  c_args : ['-fno-math-errno'], override_options : ['optimization=3'])
+  c_args : ['-fno-math-errno', '-fno-trapping-math'],
+  override_options : ['optimization=3'])
 sr_rough_dep = declare_dependency(link_with : sr_rough_lib,
   include_directories : core_inc, dependencies : [m_dep])
 core_libs += sr_rough_lib

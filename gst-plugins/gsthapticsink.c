@@ -143,6 +143,7 @@ struct _SrHapticSink {
   /* stream side */
   gboolean is_video;
   gint field_width, field_height;
+  gboolean warned_no_finite;    /* streaming thread: warned of a NaN frame */
   SrSurfaceExchange *writer_ex; /* the streaming thread's current exchange */
   GPtrArray *retired;           /* exchanges the servo may still read */
 
@@ -316,6 +317,20 @@ servo_warm_up (SrHapticSink * self)
   sr_haptics_render (&st, &self->servo.params, &s, probe, TRUE, 1e-3, &out);
 }
 
+/* The window's figures into st (servo_loop's locals). */
+#define STATS_FILL(is_final) G_STMT_START { \
+  st.rate = win_ticks * 1e9 / (now - win_start); \
+  st.late_fraction = win_ticks ? (gdouble) win_late / win_ticks : 0.0; \
+  st.max_lateness_us = win_max_late; \
+  st.peak_force = win_peak; \
+  st.ticks = ticks; \
+  st.missed = missed; \
+  st.skipped = skipped; \
+  st.contact = sv->out.contact; \
+  st.frozen = atomic_load (&self->fs_frozen); \
+  st.final = (is_final); \
+} G_STMT_END
+
 static gpointer
 servo_loop (gpointer data)
 {
@@ -427,15 +442,7 @@ servo_loop (gpointer data)
     }
 
     if (now - win_start >= 1000000000) {
-      st.rate = win_ticks * 1e9 / (now - win_start);
-      st.late_fraction = win_ticks ? (gdouble) win_late / win_ticks : 0.0;
-      st.max_lateness_us = win_max_late;
-      st.peak_force = win_peak;
-      st.ticks = ticks;
-      st.missed = missed;
-      st.skipped = skipped;
-      st.contact = sv->out.contact;
-      st.frozen = atomic_load (&self->fs_frozen);
+      STATS_FILL (FALSE);
       stats_publish (self, &st);
       win_start = now;
       win_ticks = win_late = 0;
@@ -463,16 +470,7 @@ servo_loop (gpointer data)
 
   /* the last, partial window, so totals reach the bus on stop */
   if (now > win_start) {
-    st.rate = win_ticks * 1e9 / (now - win_start);
-    st.late_fraction = win_ticks ? (gdouble) win_late / win_ticks : 0.0;
-    st.max_lateness_us = win_max_late;
-    st.peak_force = win_peak;
-    st.ticks = ticks;
-    st.missed = missed;
-    st.skipped = skipped;
-    st.contact = sv->out.contact;
-    st.frozen = atomic_load (&self->fs_frozen);
-    st.final = TRUE;
+    STATS_FILL (TRUE);
     stats_publish (self, &st);
   }
 
@@ -708,6 +706,18 @@ render_surface (SrHapticSink * self, GstBuffer * buf)
   memcpy (sr_surface_exchange_back_z (self->writer_ex), map.data, plane);
   memcpy (sr_surface_exchange_back_R (self->writer_ex), map.data + 2 * plane,
       plane);
+  {
+    /* a frame with no finite height renders zero force (docs/haptics.md,
+     * H9); say so once per run of such frames */
+    const gfloat *z = (const gfloat *) map.data;
+    gsize i, n = (gsize) w * h;
+    for (i = 0; i < n && !isfinite (z[i]); i++);
+    if (i == n && !self->warned_no_finite)
+      GST_ELEMENT_WARNING (self, STREAM, FORMAT,
+          ("The %dx%d surface has no finite height (all NaN or Inf): the "
+              "force is zero until a valid frame arrives.", w, h), (NULL));
+    self->warned_no_finite = (i == n);
+  }
   gst_buffer_unmap (surf, &map);
   sr_surface_exchange_publish (self->writer_ex);
   return GST_FLOW_OK;

@@ -531,10 +531,10 @@ sr_roughness_transform (GstBaseTransform * trans, GstBuffer * inbuf,
   if (!gst_buffer_map (inbuf, &in, GST_MAP_READ))
     return GST_FLOW_ERROR;
   if (in.size < plane) {
-    GST_ELEMENT_ERROR (self, STREAM, FORMAT, (NULL),
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT,
         ("height buffer of %" G_GSIZE_FORMAT " bytes, a %dx%d field needs %"
             G_GSIZE_FORMAT, in.size, self->in_info.width,
-            self->in_info.height, plane));
+            self->in_info.height, plane), (NULL));
     gst_buffer_unmap (inbuf, &in);
     return GST_FLOW_ERROR;
   }

@@ -67,6 +67,8 @@ free_plans (SrSfgBlend * self)
   g_clear_pointer (&self->poisson, sr_poisson_plan_free);
 }
 
+static const gchar *const method_names[] = { "dgp", "fc", "poisson" };
+
 /* Makes the plan of `method` for the current size if it is missing. */
 static gboolean
 ensure_plan (SrSfgBlend * self, SrSfgMethod method)
@@ -93,8 +95,7 @@ ensure_plan (SrSfgBlend * self, SrSfgMethod method)
   if (!ok) {
     GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
         ("Cannot prepare the %s surface solver for a %dx%d gradient field: "
-            "%s", g_enum_get_value (g_type_class_peek (SR_TYPE_SFG_METHOD),
-                method)->value_nick, w, h, err), (NULL));
+            "%s", method_names[method], w, h, err), (NULL));
   }
   return ok;
 }

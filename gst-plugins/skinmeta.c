@@ -36,7 +36,11 @@ sr_source_frame_meta_api_get_type (void)
   static GType type = 0;
   static const gchar *tags[] = { NULL };
   if (g_once_init_enter (&type)) {
-    GType t = gst_meta_api_type_register ("SrSourceFrameMetaAPI", tags);
+    /* A test program and the plugin may each carry a copy of this code:
+     * the first to run registers the type, the other finds it. */
+    GType t = g_type_from_name ("SrSourceFrameMetaAPI");
+    if (!t)
+      t = gst_meta_api_type_register ("SrSourceFrameMetaAPI", tags);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -47,7 +51,9 @@ sr_source_frame_meta_get_info (void)
 {
   static const GstMetaInfo *info = NULL;
   if (g_once_init_enter ((GstMetaInfo **) & info)) {
-    const GstMetaInfo *mi = gst_meta_register (SR_SOURCE_FRAME_META_API_TYPE,
+    const GstMetaInfo *mi = gst_meta_get_info ("SrSourceFrameMeta");
+    if (!mi)
+      mi = gst_meta_register (SR_SOURCE_FRAME_META_API_TYPE,
         "SrSourceFrameMeta", sizeof (SrSourceFrameMeta), source_frame_init,
         source_frame_free, source_frame_transform);
     g_once_init_leave ((GstMetaInfo **) & info, (GstMetaInfo *) mi);
@@ -106,7 +112,11 @@ sr_surface_meta_api_get_type (void)
   static GType type = 0;
   static const gchar *tags[] = { NULL };
   if (g_once_init_enter (&type)) {
-    GType t = gst_meta_api_type_register ("SrSurfaceMetaAPI", tags);
+    /* A test program and the plugin may each carry a copy of this code:
+     * the first to run registers the type, the other finds it. */
+    GType t = g_type_from_name ("SrSurfaceMetaAPI");
+    if (!t)
+      t = gst_meta_api_type_register ("SrSurfaceMetaAPI", tags);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -117,7 +127,9 @@ sr_surface_meta_get_info (void)
 {
   static const GstMetaInfo *info = NULL;
   if (g_once_init_enter ((GstMetaInfo **) & info)) {
-    const GstMetaInfo *mi = gst_meta_register (SR_SURFACE_META_API_TYPE,
+    const GstMetaInfo *mi = gst_meta_get_info ("SrSurfaceMeta");
+    if (!mi)
+      mi = gst_meta_register (SR_SURFACE_META_API_TYPE,
         "SrSurfaceMeta", sizeof (SrSurfaceMeta), surface_init, surface_free,
         surface_transform);
     g_once_init_leave ((GstMetaInfo **) & info, (GstMetaInfo *) mi);

@@ -23,7 +23,12 @@
  *     child process, so the peaks are separate.
  *
  *   bench-chain [--sizes WxH,...] [--frames N] [--warmup N] [--paced N]
- *               [--paced-fps F] [--queue N] [--priority P] [--csv]
+ *               [--paced-fps F] [--queue N] [--priority P]
+ *               [--cv-threads N] [--csv]
+ *
+ * --priority gives hapticsink's servo thread SCHED_FIFO (0: leave it);
+ * --cv-threads sets OpenCV's thread count for the process (default: keep
+ * OpenCV's own choice).
  *
  * --csv prints rows stage,size,median,p95,unit,baseline,baseline_median,
  * ratio,peak_mib (no baseline for the chain: the stages' baselines come from
@@ -42,13 +47,15 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "cvglue.h"
+
 #define N_ELEM 5
 static const char *elem_names[N_ELEM] = {
   "skinstretch", "bilateral", "sobelgrad", "sfgblend", "roughness"
 };
 
 typedef struct {
-  int w, h, frames, warmup, paced, queue, priority, csv, n_render;
+  int w, h, frames, warmup, paced, queue, priority, csv, n_render, cv_threads;
   double paced_fps;
 } Config;
 
@@ -118,6 +125,74 @@ stat_of (const double *v, int n)
   }
   free (c);
   return s;
+}
+
+/* CPU time of this process's threads, summed by thread name, from
+ * /proc/self/task/N/stat (utime + stime, in clock ticks). */
+#define MAX_COMM 64
+typedef struct {
+  char comm[32];
+  double ms;
+} CommCpu;
+
+static int
+snapshot_threads (CommCpu * out)
+{
+  GDir *d = g_dir_open ("/proc/self/task", 0, NULL);
+  const gchar *tid;
+  int n = 0;
+  double tick_ms = 1e3 / sysconf (_SC_CLK_TCK);
+  if (!d)
+    return 0;
+  while ((tid = g_dir_read_name (d))) {
+    gchar *path = g_strdup_printf ("/proc/self/task/%s/stat", tid), *txt;
+    if (g_file_get_contents (path, &txt, NULL, NULL)) {
+      char *l = strchr (txt, '('), *r = strrchr (txt, ')');
+      unsigned long ut, st;
+      if (l && r && r > l && sscanf (r + 2, "%*c %*d %*d %*d %*d %*d %*u "
+              "%*u %*u %*u %*u %lu %lu", &ut, &st) == 2) {
+        char comm[32];
+        int k;
+        g_strlcpy (comm, l + 1, MIN ((size_t) (r - l), sizeof comm));
+        for (k = 0; k < n && strcmp (out[k].comm, comm); k++);
+        if (k == n && n < MAX_COMM) {
+          g_strlcpy (out[n].comm, comm, sizeof out[n].comm);
+          out[n++].ms = 0;
+        }
+        if (k < n)
+          out[k].ms += (ut + st) * tick_ms;
+      }
+      g_free (txt);
+    }
+    g_free (path);
+  }
+  g_dir_close (d);
+  return n;
+}
+
+/* CPU ms of threads named comm between two snapshots (a thread that ended
+ * in between is lost, one that started counts from zero). */
+static double
+comm_cpu (const CommCpu * a, int na, const CommCpu * b, int nb,
+    const char *comm)
+{
+  double x = 0, y = 0;
+  for (int k = 0; k < na; k++)
+    if (!strcmp (a[k].comm, comm))
+      x = a[k].ms;
+  for (int k = 0; k < nb; k++)
+    if (!strcmp (b[k].comm, comm))
+      y = b[k].ms;
+  return y - x;
+}
+
+static double
+process_cpu_ms (void)
+{
+  struct rusage ru;
+  getrusage (RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec * 1e3 + ru.ru_utime.tv_usec * 1e-3 +
+      ru.ru_stime.tv_sec * 1e3 + ru.ru_stime.tv_usec * 1e-3;
 }
 
 static int
@@ -330,8 +405,9 @@ run_one (const Config * c)
   double *tmp = malloc (sizeof (double) * total);
   int k, i;
   guint64 s0_ticks, s0_missed, s0_skipped;
-  double s0_time;
-  int s0_n;
+  double s0_time, cpu0, cpu1, load[3] = { NAN, NAN, NAN };
+  int s0_n, n_th0, n_th1;
+  CommCpu th0[MAX_COMM], th1[MAX_COMM];
 
   memset (&run, 0, sizeof run);
   g_mutex_init (&run.lock);
@@ -348,15 +424,20 @@ run_one (const Config * c)
     run.out_cpu[k] = calloc (total, sizeof (double));
   }
 
-#define Q "queue max-size-buffers=%d max-size-bytes=0 max-size-time=0"
+  /* queue qK's streaming thread (named "qK:src") runs element eK, so
+   * per-thread CPU from /proc names the stage; worker threads an element
+   * starts (OpenCV, FFTW) inherit that name. */
+#define Q(k) "queue name=q" #k " max-size-buffers=%d max-size-bytes=0 " \
+    "max-size-time=0"
   desc = g_strdup_printf ("appsrc name=src format=time block=true "
       "max-buffers=%d caps=video/x-raw,format=RGB,width=%d,height=%d,"
-      "framerate=30/1 ! " Q " ! skinstretch name=e0 ! " Q " ! bilateral "
-      "name=e1 ! " Q " ! sobelgrad name=e2 ! " Q " ! sfgblend name=e3 ! " Q
-      " ! roughness name=e4 ! tee name=t ! " Q " ! hapticsink name=hs "
-      "device=sim sync=false priority=%d t. ! " Q " ! fakesink name=fs "
-      "sync=false", c->queue, c->w, c->h, c->queue, c->queue, c->queue,
-      c->queue, c->queue, c->queue, c->priority, c->queue);
+      "framerate=30/1 ! " Q (0) " ! skinstretch name=e0 ! " Q (1)
+      " ! bilateral name=e1 ! " Q (2) " ! sobelgrad name=e2 ! " Q (3)
+      " ! sfgblend name=e3 ! " Q (4) " ! roughness name=e4 ! tee name=t ! "
+      Q (5) " ! hapticsink name=hs device=sim sync=false priority=%d t. ! "
+      Q (6) " ! fakesink name=fs sync=false", c->queue, c->w, c->h, c->queue,
+      c->queue, c->queue, c->queue, c->queue, c->queue, c->priority,
+      c->queue);
 #undef Q
   pipe = gst_parse_launch (desc, &err);
   if (!pipe) {
@@ -399,12 +480,17 @@ run_one (const Config * c)
   g_mutex_unlock (&run.lock);
 
   /* throughput: as fast as the chain takes them */
+  getloadavg (load, 3);
+  n_th0 = snapshot_threads (th0);
+  cpu0 = process_cpu_ms ();
   a0 = c->warmup;
   a1 = a0 + c->frames;
   for (i = a0; i < a1; i++)
     push_frame (GST_APP_SRC (src), frames[i % c->n_render], i);
   if (!wait_arrived (a1, 300000))
     goto failed;
+  cpu1 = process_cpu_ms ();
+  n_th1 = snapshot_threads (th1);
   t_first = run.arrive[a0 - 1];
   t_last = run.arrive[a1 - 1];
   fps = c->frames / ((t_last - t_first) / 1e3);
@@ -438,6 +524,8 @@ run_one (const Config * c)
 
   {
     Stat lat, lat_full, lat_fake, el[N_ELEM], cpu[N_ELEM];
+    double stage_cpu[N_ELEM], cpu_frame, bound_fps, max_stage = 0;
+    long ncpu = sysconf (_SC_NPROCESSORS_ONLN);
     double per_frame_ms, peak_mib, late_pct, late_skip_pct, servo_rate;
     guint64 dt, dm, ds;
     double span_s;
@@ -459,6 +547,17 @@ run_one (const Config * c)
         tmp[i] = run.out_cpu[k][a0 + i] - run.in_cpu[k][a0 + i];
       cpu[k] = stat_of (tmp, c->frames);
     }
+    for (k = 0; k < N_ELEM; k++) {
+      char comm[16];
+      g_snprintf (comm, sizeof comm, "q%d:src", k);
+      stage_cpu[k] = comm_cpu (th0, n_th0, th1, n_th1, comm) / c->frames;
+      max_stage = fmax (max_stage, stage_cpu[k]);
+    }
+    cpu_frame = (cpu1 - cpu0) / c->frames;
+    /* what two idle cores could sustain: all the work spread over the
+     * cores, and no faster than the busiest stage */
+    bound_fps = fmin (1e3 * (ncpu > 0 ? ncpu : 1) / cpu_frame,
+        max_stage > 0 ? 1e3 / max_stage : INFINITY);
     g_mutex_lock (&run.lock);
     dt = run.st_ticks - s0_ticks;
     dm = run.st_missed - s0_missed;
@@ -479,7 +578,10 @@ run_one (const Config * c)
           "in %.0f ms, before timing), queues of %d buffers\n", c->w, c->h,
           c->n_render, render_ms, c->queue);
       printf ("  throughput      %7.2f fps over %d frames after %d warm-up "
-          "(%.1f ms a frame)\n", fps, c->frames, c->warmup, per_frame_ms);
+          "(%.1f ms a frame); load average %.2f at the start\n", fps,
+          c->frames, c->warmup, per_frame_ms, load[0]);
+      printf ("  process CPU     %7.2f ms a frame; %ld idle cores would "
+          "sustain at most %.1f fps\n", cpu_frame, ncpu, bound_fps);
       printf ("  latency         median %7.1f ms  p95 %7.1f ms  push -> "
           "hapticsink, paced at %.1f fps, %d frames\n", lat.median, lat.p95,
           paced_fps, c->paced);
@@ -493,6 +595,15 @@ run_one (const Config * c)
         printf ("    %-12s wall median %7.2f ms  p95 %7.2f ms   thread cpu "
             "median %7.2f ms  p95 %7.2f ms\n", elem_names[k], el[k].median,
             el[k].p95, cpu[k].median, cpu[k].p95);
+      printf ("  CPU a frame by thread name, all threads (throughput phase):"
+          "\n   ");
+      for (k = 0; k < n_th1; k++) {
+        double ms = comm_cpu (th0, n_th0, th1, n_th1, th1[k].comm);
+        if (ms / c->frames >= 0.05)
+          printf (" %s %.2f;", th1[k].comm, ms / c->frames);
+      }
+      printf ("\n    (q0..q4 run skinstretch, bilateral, sobelgrad, "
+          "sfgblend, roughness; q5 hapticsink, q6 fakesink)\n");
       printf ("  servo           %.1f Hz achieved over %.1f s, %" G_GUINT64_FORMAT
           " ticks, %" G_GUINT64_FORMAT " late by more than one period "
           "(%.3f%%), %" G_GUINT64_FORMAT " deadlines skipped "
@@ -503,6 +614,10 @@ run_one (const Config * c)
     } else {
       row (c, "chain fps", fps, NAN, "fps", peak_mib);
       row (c, "chain frame time", per_frame_ms, NAN, "ms", peak_mib);
+      row (c, "chain process cpu a frame", cpu_frame, NAN, "ms", peak_mib);
+      row (c, "chain fps bound (idle cores)", bound_fps, NAN, "fps",
+          peak_mib);
+      row (c, "load average at start", load[0], NAN, "-", peak_mib);
       row (c, "chain latency (paced)", lat.median, lat.p95, "ms", peak_mib);
       row (c, "chain latency (full load)", lat_full.median, lat_full.p95,
           "ms", peak_mib);
@@ -512,6 +627,9 @@ run_one (const Config * c)
         row (c, name, el[k].median, el[k].p95, "ms", peak_mib);
         g_snprintf (name, sizeof name, "in-chain %s cpu", elem_names[k]);
         row (c, name, cpu[k].median, cpu[k].p95, "ms", peak_mib);
+        g_snprintf (name, sizeof name, "in-chain %s cpu all threads",
+            elem_names[k]);
+        row (c, name, stage_cpu[k], NAN, "ms", peak_mib);
       }
       row (c, "servo rate", servo_rate, NAN, "Hz", peak_mib);
       row (c, "servo ticks late >1 period", late_pct, NAN, "%", peak_mib);
@@ -540,14 +658,15 @@ static void
 usage (const char *argv0)
 {
   fprintf (stderr, "usage: %s [--sizes WxH,...] [--frames N] [--warmup N] "
-      "[--paced N] [--paced-fps F] [--queue N] [--priority P] [--csv]\n",
+      "[--paced N] [--paced-fps F] [--queue N] [--priority P] "
+      "[--cv-threads N] [--csv]\n",
       argv0);
 }
 
 int
 main (int argc, char **argv)
 {
-  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, 30.0 };
+  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, -1, 30.0 };
   const char *sizes = "320x240,640x480,1280x720", *one = NULL;
   int status = 0;
 
@@ -578,6 +697,8 @@ main (int argc, char **argv)
       c.queue = atoi (v);
     else if (!strcmp (a, "--priority"))
       c.priority = atoi (v);
+    else if (!strcmp (a, "--cv-threads"))
+      c.cv_threads = atoi (v);
     else {
       usage (argv[0]);
       return 2;
@@ -600,6 +721,9 @@ main (int argc, char **argv)
 #ifdef SR_PLUGIN_DIR
     gst_registry_scan_path (gst_registry_get (), SR_PLUGIN_DIR);
 #endif
+    /* OpenCV's thread pool is per process, so this reaches the plugin */
+    if (c.cv_threads >= 0)
+      sr_cv_threads (c.cv_threads);
     return run_one (&c);
   }
 
@@ -611,7 +735,7 @@ main (int argc, char **argv)
           "peak_mib\n");
     for (tok = strtok_r (copy, ",", &save); tok;
         tok = strtok_r (NULL, ",", &save)) {
-      char fr[16], wu[16], pa[16], pf[32], qu[16], pr[16];
+      char fr[16], wu[16], pa[16], pf[32], qu[16], pr[16], ct[16];
       int w, h, st;
       pid_t pid;
       if (sscanf (tok, "%dx%d", &w, &h) != 2) {
@@ -624,12 +748,13 @@ main (int argc, char **argv)
       g_snprintf (pf, sizeof pf, "%g", c.paced_fps);
       g_snprintf (qu, sizeof qu, "%d", c.queue);
       g_snprintf (pr, sizeof pr, "%d", c.priority);
+      g_snprintf (ct, sizeof ct, "%d", c.cv_threads);
       fflush (stdout);
       pid = fork ();
       if (pid == 0) {
         char *args[] = { argv[0], "--one", tok, "--frames", fr, "--warmup",
           wu, "--paced", pa, "--paced-fps", pf, "--queue", qu, "--priority",
-          pr, c.csv ? "--csv" : NULL, NULL
+          pr, "--cv-threads", ct, c.csv ? "--csv" : NULL, NULL
         };
         execv ("/proc/self/exe", args);
         _exit (127);

@@ -43,7 +43,20 @@ skinlaunch = executable('skinlaunch', 'skinlaunch.c',
 # the whole chain in a pipeline, and the one-command benchmark. Owner: bench.
 bench_chain = executable('bench-chain', 'bench-chain.c',
   c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  dependencies : [gst_dep, gstapp_dep, m_dep])
+  link_with : [sr_cv_lib], include_directories : core_inc,
+  dependencies : [gst_dep, gstapp_dep, opencv_dep, m_dep])
 configure_file(input : 'skinbench.py', output : 'skinbench',
   configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
+# the study's experiments on the synthetic set, one command. Owner: eval.
+skineval_helper = executable('skineval-helper', 'skineval-helper.c',
+  dependencies : [sr_sfg_dep, sr_rough_dep, sr_io_dep, glib_dep, m_dep])
+skineval_plot = executable('skineval-plot', 'skineval-plot.c',
+  dependencies : [sr_toolio_dep, sr_io_dep])
+configure_file(input : 'skineval.py', output : 'skineval',
+  configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
+# soak: 10,000 frames through the chain, RSS slope and frame counts. Owner:
+# robust (docs/reliability.md).
+skinsoak = executable('skinsoak', 'soak.c',
+  c_args : ['-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+  dependencies : [gst_dep])
 #@TOOLS@

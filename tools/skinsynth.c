@@ -46,8 +46,11 @@ static const char help_text[] =
     "                          skinrough --roi) and ground-truth statistics\n"
     "\n"
     "    NAME is sample-NNNN, or sample-NNNN-fFFFF with --frames > 1.\n"
-    "    DIR/index.json lists every NAME. Every file is written atomically\n"
-    "    (a temporary file renamed into place).\n"
+    "    DIR/index.json lists every NAME; DIR/samples.csv has one row a\n"
+    "    sample (name, seed, frame, scene, form, curvature, width, height,\n"
+    "    lesions, and the ground-truth mean, variance, sa, sq, ssk, sku,\n"
+    "    sz). Every file is written atomically (a temporary file renamed\n"
+    "    into place).\n"
     "\n"
     "OPTIONS\n"
     "    -o, --output DIR      folder to write into (created if missing)\n"
@@ -349,7 +352,7 @@ work_clear (Work * w)
 }
 
 static int
-write_json_file (const char *path, GString * j, char *err, size_t errlen)
+write_text_file (const char *path, GString * j, char *err, size_t errlen)
 {
   return sr_io_write_file (path, j->str, j->len, err, errlen);
 }
@@ -357,7 +360,8 @@ write_json_file (const char *path, GString * j, char *err, size_t errlen)
 /* One frame of one sample. */
 static int
 write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
-    const char *name, GString * index, char *err, size_t errlen)
+    const char *name, GString * index, GString * csv, char *err,
+    size_t errlen)
 {
   int W = w->W, H = w->H, i, n_les, f = 1;
   size_t nv = (size_t) (W + 1) * (H + 1);
@@ -467,13 +471,20 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
       "\"roughness\": \"%s.roughness.npy\", \"mesh\": \"%s.ply\"}\n}\n",
       name, name, name, name, name);
   OUT (".json");
-  rc = write_json_file (path, j, err, errlen);
+  rc = write_text_file (path, j, err, errlen);
   g_string_free (j, TRUE);
   g_free (path);
 #undef OUT
   if (index->len > 1)
     g_string_append (index, ", ");
   sr_json_string (index, name);
+  g_string_append_printf (csv, "%s,%" G_GUINT64_FORMAT ",%ld,%s,%s,%.10g,"
+      "%d,%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", name,
+      (guint64) sr_synth_scene_params (scene)->seed, frame,
+      scene_names[sr_synth_scene_params (scene)->scene],
+      form_names[sr_synth_scene_params (scene)->form],
+      sr_synth_scene_params (scene)->curvature, W, H, n_les, st.mean,
+      st.variance, st.sa, st.sq, st.ssk, st.sku, st.sz);
   return rc;
 }
 
@@ -482,7 +493,7 @@ main (int argc, char **argv)
 {
   Options o;
   Work w;
-  GString *index;
+  GString *index, *csv;
   char err[512];
   long i, fr;
   gchar *path;
@@ -499,6 +510,8 @@ main (int argc, char **argv)
     return 1;
   }
   index = g_string_new ("[");
+  csv = g_string_new ("name,seed,frame,scene,form,curvature,width,height,"
+      "lesions,mean,variance,sa,sq,ssk,sku,sz\n");
   for (i = 0; i < o.count; i++) {
     SrSynthParams p = o.p;
     SrSynthScene *scene;
@@ -513,7 +526,8 @@ main (int argc, char **argv)
       gchar *name = o.frames > 1 ?
           g_strdup_printf ("sample-%04ld-f%04ld", i, fr) :
           g_strdup_printf ("sample-%04ld", i);
-      int rc = write_frame (&o, scene, &w, fr, name, index, err, sizeof err);
+      int rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
+          sizeof err);
       g_free (name);
       if (rc) {
         fprintf (stderr, "skinsynth: %s\n", err);
@@ -526,12 +540,20 @@ main (int argc, char **argv)
   }
   g_string_append (index, "]\n");
   path = g_build_filename (o.out, "index.json", NULL);
-  if (write_json_file (path, index, err, sizeof err)) {
+  if (write_text_file (path, index, err, sizeof err)) {
     fprintf (stderr, "skinsynth: %s\n", err);
     work_clear (&w);
     return 1;
   }
   g_free (path);
+  path = g_build_filename (o.out, "samples.csv", NULL);
+  if (write_text_file (path, csv, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
+    work_clear (&w);
+    return 1;
+  }
+  g_free (path);
+  g_string_free (csv, TRUE);
   g_string_free (index, TRUE);
   work_clear (&w);
   return 0;

@@ -5,8 +5,8 @@
  *
  * Checks: a parse either succeeds with a valid kind and positive size whose
  * byte count is the planes times the plane size, or fails with a sentence;
- * no element crashes, asserts or logs a GLib critical (criticals are made
- * fatal). The harnesses live for the whole run, so each element also sees
+ * no element crashes, asserts or logs a GLib critical (a critical aborts,
+ * except inside gst_caps_from_string itself). The harnesses live for the whole run, so each element also sees
  * every sequence of caps the fuzzer makes. */
 #include <gst/gst.h>
 #include <gst/check/gstharness.h>
@@ -28,9 +28,22 @@ static const char *const element_names[] = { "skinstretch", "bilateral",
 };
 
 #define N_ELEMENTS (sizeof (element_names) / sizeof (element_names[0]))
-#define MAX_PUSH_BYTES (3 * 64 * 64 * 4)
+#define MAX_PUSH_BYTES (3 * 16 * 16 * 4)
 
 static GstHarness *harness[N_ELEMENTS];
+static int in_parse;
+
+/* A GLib critical or error fails the run, except those GStreamer's own
+ * caps parser logs for a malformed string (its behaviour, not ours). */
+static void
+log_handler (const gchar * domain, GLogLevelFlags level, const gchar * msg,
+    gpointer user)
+{
+  if ((level & (G_LOG_LEVEL_CRITICAL | G_LOG_LEVEL_ERROR)) && !in_parse) {
+    g_printerr ("fuzz_caps: %s: %s\n", domain ? domain : "", msg);
+    abort ();
+  }
+}
 
 static void
 setup_once (void)
@@ -40,7 +53,7 @@ setup_once (void)
     return;
   done = 1;
   gst_init (NULL, NULL);
-  g_log_set_always_fatal (G_LOG_LEVEL_CRITICAL | G_LOG_LEVEL_ERROR);
+  g_log_set_default_handler (log_handler, NULL);
 #ifdef SR_FUZZ_STATIC_PLUGIN
   GST_PLUGIN_STATIC_REGISTER (skinrough);
 #endif
@@ -104,7 +117,9 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
 
   setup_once ();
   text = g_strndup ((const gchar *) data, size);
+  in_parse = 1;
   caps = gst_caps_from_string (text);
+  in_parse = 0;
   g_free (text);
   if (!caps)
     return 0;

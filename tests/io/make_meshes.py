@@ -3,9 +3,10 @@
 the MeshLab cross-check (docs/evaluation-tools.md).
 
   truth.ply   N x N bumpy height grid (binary PLY, quality = 0.25)
-  noisy.ply   the same grid with deterministic height noise (+-0.05) and a
-              coarser spacing-2 resampling of half the rows removed, so the
-              two meshes differ in shape and extent (quality = 0.75)
+  noisy.ply   the same surface sampled at spacing 2, offset by half a
+              pixel, over three quarters of its rows, with deterministic
+              height noise (+-0.05): the two meshes differ in shape and
+              extent (quality = 0.75)
   moved.ply   truth moved by 4 degrees about z and (0.5, -0.3, 0.2)
   hausdorff.mlx  MeshLab script: Hausdorff Distance, vertex sampling, both
               directions, MaxDist = 100% of the bounding-box diagonal

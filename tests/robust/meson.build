@@ -10,7 +10,7 @@ fuzz_caps_driver = executable('fuzz_caps_driver',
   [files('../fuzz/fuzz_caps.c'), files('../fuzz/driver.c')],
   dependencies : [gst_dep, gstvideo_dep, gstcheck_dep, plugin_common_dep])
 test('fuzz_caps_short', fuzz_caps_driver,
-  args : [robust_fuzz_dir / 'corpus' / 'caps', '3000', '1'],
+  args : [robust_fuzz_dir / 'corpus' / 'caps', '10000', '1'],
   env : test_env, timeout : 600, suite : 'fuzz', depends : [gstskinrough])
 fuzz_hid_driver = executable('fuzz_hid_driver',
   [files('../fuzz/fuzz_hid.c'), files('../fuzz/driver.c')],
@@ -39,3 +39,13 @@ if get_option('fuzzing')
     include_directories : core_inc,
     dependencies : [hidapi_dep, thread_dep, m_dep])
 endif
+element_tests += [['test_robust_pipeline', files('test_robust_pipeline.c'),
+  [gstapp_dep]]]
+core_tests += [['test_robust_haptic', files('test_robust_haptic.c'), [sr_haptics_dep]]]
+script_tests += [['tools_badinput', files('tools_badinput.sh'),
+  [skinrough_tool, skincompare, skineval_helper]]]
+# the short soak: 500 frames; a leak of one 64x48 buffer a frame would be
+# about 12000 KiB per 1000 frames
+test('soak_short', skinsoak,
+  args : ['--frames', '500', '--every', '25', '--max-slope', '3000', '--quiet'],
+  env : test_env, timeout : 600, suite : 'scripts', depends : [gstskinrough])

@@ -14,6 +14,13 @@
 #include <gst/video/video.h>
 #include <math.h>
 #include <string.h>
+#include <unistd.h>
+#include <glib/gstdio.h>
+
+/* Check's fail_unless marks every passing point over a pipe; per-sample
+ * loops use this, which costs nothing until it fails. */
+#define EXPECT(cond, ...) do { if (!(cond)) ck_abort_msg (__VA_ARGS__); } \
+  while (0)
 
 typedef struct {
   const gchar *name;
@@ -164,37 +171,38 @@ check_output (const Stage * s, GstBuffer * out, int w, int h, FillFunc fill)
      * unchanged (Inf stays Inf), but K and R must be NaN. */
     gsize first = g_str_equal (s->name, "roughness") ? n : 0;
     for (gsize i = first; i < n * s->out_planes; i++)
-      fail_unless (isnan (p[i]), "%s %dx%d %s: sample %zu is %g", s->name,
+      EXPECT (isnan (p[i]), "%s %dx%d %s: sample %zu is %g", s->name,
           w, h, fill == fill_nan ? "NaN" : "Inf", i, p[i]);
   } else if (fill == fill_const && g_str_equal (s->name, "bilateral")) {
     for (gsize i = 0; i < n; i++)
-      fail_unless (fabsf (p[i] - 0.37f) < 1e-6f, "%g", p[i]);
+      EXPECT (fabsf (p[i] - 0.37f) < 1e-6f, "%g", p[i]);
   } else if (fill == fill_const && g_str_equal (s->name, "sobelgrad")) {
     for (gsize i = 0; i < 2 * n; i++)
-      fail_unless (fabsf (p[i]) < 1e-6f, "%g", p[i]);
+      EXPECT (fabsf (p[i]) < 1e-6f, "%g", p[i]);
   } else if (fill == fill_const_grad && g_str_equal (s->name, "sfgblend")) {
     /* z = a i + b j over the (w+1) x (h+1) vertices, zero mean */
     double mean = 0.2 * w / 2.0 - 0.1 * h / 2.0;
     for (int j = 0; j < oh; j++)
       for (int i = 0; i < ow; i++) {
         double z = 0.2 * i - 0.1 * j - mean;
-        fail_unless (fabs (p[j * ow + i] - z) < 1e-4, "%dx%d (%d,%d) %g vs "
+        EXPECT (fabs (p[j * ow + i] - z) < 1e-4, "%dx%d (%d,%d) %g vs "
             "%g", w, h, i, j, p[j * ow + i], z);
       }
   } else if (fill == fill_const && g_str_equal (s->name, "roughness")) {
     gboolean line = w < 2 || h < 2;     /* no triangles: K, R missing */
     for (gsize i = 0; i < n; i++) {
-      fail_unless (fabsf (p[i] - 0.37f) < 1e-6f, "z %g", p[i]);
+      EXPECT (fabsf (p[i] - 0.37f) < 1e-6f, "z %g", p[i]);
       if (line)
-        fail_unless (isnan (p[n + i]) && isnan (p[2 * n + i]));
+        EXPECT (isnan (p[n + i]) && isnan (p[2 * n + i]),
+            "K, R not NaN on a line grid");
       else
-        fail_unless (fabsf (p[n + i]) < 1e-5f && fabsf (p[2 * n + i]) < 1e-5f,
+        EXPECT (fabsf (p[n + i]) < 1e-5f && fabsf (p[2 * n + i]) < 1e-5f,
             "%dx%d K %g R %g", w, h, p[n + i], p[2 * n + i]);
     }
   } else {
     for (gsize i = 0; i < n * s->out_planes; i++)
       if (!g_str_equal (s->name, "roughness") || w > 1 || h > 1)
-        fail_unless (!isinf (p[i]), "%s: Inf out of finite input", s->name);
+        EXPECT (!isinf (p[i]), "%s: Inf out of finite input", s->name);
   }
   gst_buffer_unmap (out, &m);
 }
@@ -254,7 +262,7 @@ START_TEST (test_nan_then_finite)
   fail_unless (ma.size == mb.size);
   for (gsize i = 0; i < ma.size / 4; i++) {
     float x = ((float *) ma.data)[i], y = ((float *) mb.data)[i];
-    fail_unless ((isnan (x) && isnan (y)) || x == y, "%s sample %zu: %g then "
+    EXPECT ((isnan (x) && isnan (y)) || x == y, "%s sample %zu: %g then "
         "%g", s->name, i, x, y);
   }
   gst_buffer_unmap (a, &ma);
@@ -387,11 +395,13 @@ START_TEST (test_wrong_caps_pipeline)
   GstMessage *m;
   GError *err = NULL;
   gchar *dbg = NULL;
+  GstBuffer *b = field_buffer (2, 8, 6, fill_wave, 0);
+  GstFlowReturn fr;
   fail_unless (p != NULL && e == NULL);
   src = gst_bin_get_by_name (GST_BIN (p), "src");
   gst_element_set_state (p, GST_STATE_PLAYING);
-  g_signal_emit_by_name (src, "push-buffer", field_buffer (2, 8, 6, fill_wave,
-          0), NULL);
+  g_signal_emit_by_name (src, "push-buffer", b, &fr);
+  gst_buffer_unref (b);
   m = gst_bus_timed_pop_filtered (GST_ELEMENT_BUS (p), 5 * GST_SECOND,
       GST_MESSAGE_ERROR);
   fail_unless (m != NULL, "no error");
@@ -471,7 +481,7 @@ check_stretch (GstBuffer * out, int w, int h)
       double want;
       rgb_of (x, y, &r, &g, &b);
       want = d > c ? (luma (r, g, b) - c) / (d - c) : 0.0;
-      fail_unless (fabs (p[y * w + x] - want) < 1e-5, "%dx%d (%d,%d): %g vs "
+      EXPECT (fabs (p[y * w + x] - want) < 1e-5, "%dx%d (%d,%d): %g vs "
           "%g", w, h, x, y, p[y * w + x], want);
     }
   gst_buffer_unmap (out, &m);
@@ -550,7 +560,7 @@ START_TEST (test_stretch_formats_renegotiate)
       gst_buffer_map (out, &m, GST_MAP_READ);
       fail_unless_equals_uint64 (m.size, (gsize) w * h * 4);
       for (gsize i = 0; i < m.size / 4; i++)
-        fail_unless (((float *) m.data)[i] == 0.0f, "%s %dx%d: %g",
+        EXPECT (((float *) m.data)[i] == 0.0f, "%s %dx%d: %g",
             gst_video_format_to_string (fmts[f]), w, h,
             ((float *) m.data)[i]);
       gst_buffer_unmap (out, &m);
@@ -583,6 +593,93 @@ START_TEST (test_stretch_wrong_caps)
 }
 END_TEST
 
+/* ---- hapticsink: a stream that turns to NaN -------------------------------- */
+
+static float
+fill_surface (int plane, int x, int y, int w, int h)
+{
+  /* z: a raised plateau the sim probe presses into; K = 0; R small */
+  return plane == 0 ? 1.0f : plane == 1 ? 0.0f : 0.05f;
+}
+
+/* Surfaces with contact, then frames of NaN: the force is zero once the NaN
+ * frame is in (and the ramp has run), never beyond max-force, and the bus
+ * gets a warning naming the frame's problem. */
+START_TEST (test_hapticsink_nan)
+{
+  gchar *log = g_strdup_printf ("%s/robust-nan-%d.csv", g_get_tmp_dir (),
+      (int) getpid ());
+  GstElement *sink = gst_element_factory_make ("hapticsink", NULL);
+  GstBus *bus = gst_bus_new ();
+  GstHarness *hh;
+  GstMessage *m;
+  gint64 t_start, t_nan;
+  FILE *f;
+  char line[512];
+  int rows = 0, after = 0, contact = 0;
+  fail_unless (sink != NULL);
+  g_object_set (sink, "log-file", log, "max-force", 1.0, "stiffness", 4000.0,
+      "ramp-time", 10, "watchdog", 0, NULL);
+  gst_element_set_bus (sink, bus);
+  t_start = g_get_monotonic_time ();
+  hh = gst_harness_new_with_element (sink, "sink", NULL);
+  gst_harness_set_src_caps_str (hh, "application/x-skinfield, kind=surface, "
+      "width=33, height=25, framerate=30/1");
+  for (int k = 0; k < 25; k++) {
+    fail_unless_equals_int (gst_harness_push (hh, field_buffer (3, 33, 25,
+                fill_surface, GST_CLOCK_TIME_NONE)), GST_FLOW_OK);
+    g_usleep (20000);
+  }
+  t_nan = g_get_monotonic_time ();
+  for (int k = 0; k < 25; k++) {
+    fail_unless_equals_int (gst_harness_push (hh, field_buffer (3, 33, 25,
+                fill_nan, GST_CLOCK_TIME_NONE)), GST_FLOW_OK);
+    g_usleep (20000);
+  }
+  m = gst_bus_pop_filtered (bus, GST_MESSAGE_WARNING | GST_MESSAGE_ERROR);
+  fail_unless (m != NULL, "no warning for a frame of NaN");
+  if (m) {
+    GError *err = NULL;
+    if (GST_MESSAGE_TYPE (m) == GST_MESSAGE_WARNING)
+      gst_message_parse_warning (m, &err, NULL);
+    else
+      gst_message_parse_error (m, &err, NULL);
+    fail_unless (strstr (err->message, "finite") != NULL ||
+        strstr (err->message, "NaN") != NULL, "%s", err->message);
+    g_clear_error (&err);
+    gst_message_unref (m);
+  }
+  gst_harness_teardown (hh);
+  gst_element_set_bus (sink, NULL);
+  gst_object_unref (bus);
+  f = fopen (log, "r");
+  fail_unless (f != NULL);
+  fail_unless (fgets (line, sizeof line, f) != NULL);
+  while (fgets (line, sizeof line, f)) {
+    double t, x, y, z, fx, fy, fz, mag;
+    fail_unless_equals_int (sscanf (line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &t,
+            &x, &y, &z, &fx, &fy, &fz), 7);
+    mag = sqrt (fx * fx + fy * fy + fz * fz);
+    EXPECT (mag <= 1.0 + 1e-9, "force %g beyond max-force 1", mag);
+    rows++;
+    if (mag > 0.05)
+      contact++;
+    /* 60 ms after the first NaN frame was pushed: past its arrival and
+     * the 10 ms ramp, with margin for the servo's start time */
+    if (t * 1e6 > (t_nan - t_start) + 60000.0) {
+      after++;
+      EXPECT (mag == 0.0, "force %g at t=%g s after a NaN frame", mag, t);
+    }
+  }
+  fclose (f);
+  fail_unless (rows > 500, "%d rows", rows);
+  fail_unless (contact > 50, "the probe never touched (%d rows)", contact);
+  fail_unless (after > 200, "%d rows after NaN", after);
+  g_unlink (log);
+  g_free (log);
+}
+END_TEST
+
 static Suite *
 robust_suite (void)
 {
@@ -603,6 +700,7 @@ robust_suite (void)
   tcase_add_test (tc, test_stretch_strides);
   tcase_add_test (tc, test_stretch_formats_renegotiate);
   tcase_add_test (tc, test_stretch_wrong_caps);
+  tcase_add_test (tc, test_hapticsink_nan);
   return s;
 }
 

@@ -2,7 +2,8 @@
  *
  * This program defines malloc, calloc and realloc itself. The dynamic
  * linker binds every library's calls (CHOLMOD, FFTW, libc) to these, and
- * they count and forward to glibc's implementation. */
+ * they count and forward to glibc's implementation. Check's assertions
+ * allocate too, so none runs inside a counted stretch. */
 #include <check.h>
 #include <math.h>
 #include <stdlib.h>
@@ -55,7 +56,8 @@ fill (void)
 START_TEST (test_dgp_steady_state)
 {
   char err[256];
-  long before;
+  long before, used;
+  int rc = 0, cols = 0, refs = 0;
   SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE, 1, err,
       sizeof err);
   ck_assert_msg (p != NULL, "%s", err);
@@ -65,8 +67,10 @@ START_TEST (test_dgp_steady_state)
   ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
   before = n_alloc;
   for (int k = 0; k < 5; k++)
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
-  ck_assert_int_eq (n_alloc - before, 0);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+  used = n_alloc - before;
+  ck_assert_int_eq (rc, 0);
+  ck_assert_int_eq (used, 0);
 
   /* same mask, supernodal factor */
   for (int f = 0; f < W * H; f += 37)
@@ -74,8 +78,10 @@ START_TEST (test_dgp_steady_state)
   ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
   before = n_alloc;
   for (int k = 0; k < 5; k++)
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
-  ck_assert_int_eq (n_alloc - before, 0);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+  used = n_alloc - before;
+  ck_assert_int_eq (rc, 0);
+  ck_assert_int_eq (used, 0);
 
   /* after an updown (simplicial factor), then more updown frames */
   sr_dgp_plan_set_updown_limits (p, 100000, 1000000);
@@ -85,13 +91,17 @@ START_TEST (test_dgp_steady_state)
   for (int k = 0; k < 5; k++) {
     SrDgpStats st;
     gx[200 + 3 * k] = NAN;
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
     sr_dgp_plan_get_stats (p, &st);
-    ck_assert_int_gt (st.updown_columns, 0);
-    ck_assert_int_eq (st.refactorised, 0);
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    cols += st.updown_columns > 0;
+    refs += st.refactorised;
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
   }
-  ck_assert_int_eq (n_alloc - before, 0);
+  used = n_alloc - before;
+  ck_assert_int_eq (rc, 0);
+  ck_assert_int_eq (cols, 5);
+  ck_assert_int_eq (refs, 0);
+  ck_assert_int_eq (used, 0);
   sr_dgp_plan_free (p);
 }
 END_TEST
@@ -99,7 +109,7 @@ END_TEST
 START_TEST (test_baselines_steady_state)
 {
   char err[256];
-  long before;
+  long before, used;
   SrFcPlan *f = sr_fc_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
   SrPoissonPlan *q = sr_poisson_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err,
       sizeof err);
@@ -113,7 +123,8 @@ START_TEST (test_baselines_steady_state)
     sr_fc_solve (f, gx, gy, 1.0, z);
     sr_poisson_solve (q, gx, gy, 1.0, z);
   }
-  ck_assert_int_eq (n_alloc - before, 0);
+  used = n_alloc - before;
+  ck_assert_int_eq (used, 0);
   sr_fc_plan_free (f);
   sr_poisson_plan_free (q);
 }

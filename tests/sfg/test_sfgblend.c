@@ -21,24 +21,32 @@ valid (float gx, float gy)
   return isfinite (gx) && isfinite (gy);
 }
 
-/* y = L x over the valid facets: sum_f S_f^T (x_f - mean x_f). */
-static void
+/* y = L x over the valid facets: sum_f S_f^T (x_f - mean x_f); returns
+ * x^T L x = sum_f ||x_f - mean x_f||^2. */
+static double
 apply_l (int w, int h, const uint8_t * ok, const double *x, double *y)
 {
   int nx = w + 1;
+  double xlx = 0.0;
   memset (y, 0, sizeof (double) * (size_t) nx * (h + 1));
   for (int j = 0; j < h; j++)
     for (int i = 0; i < w; i++) {
       size_t a = (size_t) j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-      double m;
+      double m, ea, eb, ec, ed;
       if (!ok[(size_t) j * w + i])
         continue;
       m = 0.25 * (x[a] + x[b] + x[c] + x[d]);
-      y[a] += x[a] - m;
-      y[b] += x[b] - m;
-      y[c] += x[c] - m;
-      y[d] += x[d] - m;
+      ea = x[a] - m;
+      eb = x[b] - m;
+      ec = x[c] - m;
+      ed = x[d] - m;
+      y[a] += ea;
+      y[b] += eb;
+      y[c] += ec;
+      y[d] += ed;
+      xlx += ea * ea + eb * eb + ec * ec + ed * ed;
     }
+  return xlx;
 }
 
 static double
@@ -83,8 +91,7 @@ cg_reference (int w, int h, const float *gx, const float *gy, double *z)
   bn = sqrt (rs);
   for (it = 0; it < 50000 && bn > 0 && sqrt (rs) > 1e-12 * bn; it++) {
     double alpha, rs2;
-    apply_l (w, h, ok, p, ap);
-    alpha = rs / dot (p, ap, n);
+    alpha = rs / apply_l (w, h, ok, p, ap);
     rs2 = 0.0;
     for (size_t v = 0; v < n; v++) {
       z[v] += alpha * p[v];
@@ -406,6 +413,27 @@ GST_START_TEST (test_renegotiation)
 }
 GST_END_TEST;
 
+/* odd and degenerate sizes, every method that is exact on planes */
+GST_START_TEST (test_sizes_planes)
+{
+  static const int sizes[][2] = { {1, 1}, {1, 5}, {5, 1}, {2, 3}, {37, 23} };
+  static const char *const methods[] = { "dgp", "poisson" };
+  for (guint s = 0; s < G_N_ELEMENTS (sizes); s++)
+    for (guint m = 0; m < G_N_ELEMENTS (methods); m++) {
+      int w = sizes[s][0], h = sizes[s][1];
+      GstHarness *hs = gst_harness_new ("sfgblend");
+      GstBuffer *out;
+      gst_util_set_object_arg (G_OBJECT (hs->element), "method", methods[m]);
+      gst_harness_set_src_caps (hs, grad_caps (w, h));
+      out = gst_harness_push_and_pull (hs, plane_buffer (w, h, 0.7f, -0.3f));
+      fail_unless (out != NULL);
+      check_plane (out, w, h, 0.7, -0.3, 1.0);
+      gst_buffer_unref (out);
+      gst_harness_teardown (hs);
+    }
+}
+GST_END_TEST;
+
 /* method and height-scale changed while PLAYING */
 GST_START_TEST (test_properties_while_playing)
 {
@@ -502,9 +530,13 @@ sfgblend_suite (void)
   TCase *tc = tcase_create ("element");
   tcase_set_timeout (tc, 600);
   tcase_add_test (tc, test_renegotiation);
+  tcase_add_test (tc, test_sizes_planes);
   tcase_add_test (tc, test_properties_while_playing);
   tcase_add_test (tc, test_all_missing);
   tcase_add_test (tc, test_plan_failure_is_an_error);
+  suite_add_tcase (s, tc);
+  tc = tcase_create ("exact");
+  tcase_set_timeout (tc, 600);
   tcase_add_test (tc, test_exact_128x96);
   tcase_add_test (tc, test_exact_640x480);
   suite_add_tcase (s, tc);

@@ -10,3 +10,6 @@ sr_cv_test_dep = declare_dependency(link_with : sr_cv_lib,
   include_directories : core_inc, dependencies : [opencv_dep])
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
   [clitest_dep, sr_cv_test_dep]]]
+# skineval --quick: the report, the CSVs and the numbers in them. Owner: eval.
+script_tests += [['skineval_quick', files('skineval_quick.sh'),
+  [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]

@@ -56,6 +56,15 @@ START_TEST (test_writes_files)
   json = clitest_path (dir, "index", ".json");
   ck_assert (clitest_file_size (json) > 0);
   g_free (json);
+  json = clitest_path (dir, "samples", ".csv");
+  {
+    gchar *csv = clitest_slurp (json);
+    ck_assert (csv != NULL);
+    ck_assert (g_str_has_prefix (csv, "name,seed,frame,scene,form,"));
+    ck_assert (strstr (csv, "\nsample-0001,2,0,mixed,dome,") != NULL);
+    g_free (csv);
+  }
+  g_free (json);
   clitest_no_temp_files (dir);
   clitest_rmtree (dir);
   g_free (dir);

@@ -383,8 +383,11 @@ START_TEST (test_is_live)
   g_object_get (src, "is-live", &live, NULL);
   ck_assert (live);
   ck_assert (gst_base_src_is_live (GST_BASE_SRC (src)));
-  ck_assert_int_eq (gst_element_set_state (pipe, GST_STATE_PLAYING),
+  /* A live source does not preroll. */
+  ck_assert_int_eq (gst_element_set_state (pipe, GST_STATE_PAUSED),
       GST_STATE_CHANGE_NO_PREROLL);
+  ck_assert (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
+      GST_STATE_CHANGE_FAILURE);
   m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
       GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
   ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);

@@ -1,0 +1,288 @@
+/* test_robust_haptic.c: haptic faults on a fake HID transport, through the
+ * servo tick the hapticsink thread runs (core/haptic_servo.h): a servo
+ * overrun (the device's write blocks past the period, its answer is lost),
+ * a stalled input stream, an unplug in the middle of contact, and a frame
+ * of NaN. Each must end in zero force with an error sentence, and no tick
+ * may command more than max-force.
+ *
+ * The fake models a device that answers each output report with one input
+ * report, unless the write took longer than a servo period (the host
+ * overran): then the answer is lost. The
+ * probe is pressed 1 mm into a flat surface, so the force is in contact and
+ * large (stiffness 400 N/m: 0.4 N) until the fault. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "haptic_servo.h"
+#include "hid_protocol.h"
+
+#define N 16
+
+typedef struct {
+  SrHidTransport t;
+  int pending;                  /* an input report is queued */
+  int stall;                    /* the device stops answering */
+  int unplugged;
+  int block_us;                 /* each write blocks this long */
+  uint32_t seq;
+  double last_force_N[3];       /* decoded from the last output report */
+  unsigned last_flags;
+  int writes;
+} Fake;
+
+static double
+wall (void)
+{
+  struct timespec ts;
+  clock_gettime (CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static int
+fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
+{
+  Fake *f = (Fake *) t;
+  SrHidOutput o;
+  if (f->unplugged) {
+    snprintf (t->error, sizeof t->error, "fake: No such device");
+    return -1;
+  }
+  ck_assert_int_eq (sr_hid_decode_output (buf, len, &o), 0);
+  for (int a = 0; a < 3; a++)
+    f->last_force_N[a] = o.force_mN[a] * 1e-3;
+  f->last_flags = o.flags;
+  f->writes++;
+  if (f->block_us)
+    usleep (f->block_us);
+  /* a write that took longer than a servo period (1 ms) overran: the
+   * device's answer to it is lost */
+  f->pending = !f->stall && f->block_us <= 1000;
+  return (int) len;
+}
+
+static int
+fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
+{
+  Fake *f = (Fake *) t;
+  SrHidInput in = { 0 };
+  if (f->unplugged) {
+    snprintf (t->error, sizeof t->error, "fake: No such device");
+    return -1;
+  }
+  if (!f->pending && f->writes > 0)
+    return 0;
+  f->pending = 0;
+  in.status = SR_HID_STATUS_FORCE_ON;
+  in.seq = f->seq++;
+  in.pos_um[2] = -1000;         /* 1 mm below height 0 */
+  return (int) sr_hid_encode_input (&in, buf);
+}
+
+static void
+fake_close (SrHidTransport * t)
+{
+}
+
+static SrHidTransport *
+fake_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
+{
+  Fake *f = user;
+  f->t.write_report = fake_write;
+  f->t.read_report = fake_read;
+  f->t.close = fake_close;
+  snprintf (f->t.name, sizeof f->t.name, "fake");
+  return &f->t;
+}
+
+typedef struct {
+  Fake fake;
+  SrHapticDevice *dev;
+  SrHapticServo sv;
+  SrHapticParams p;
+  float z[N * N], R[N * N];
+  SrHapticSurface s;
+  double t;
+} Rig;
+
+static void
+rig_init (Rig * r, double max_force)
+{
+  SrHidConfig c;
+  memset (r, 0, sizeof *r);
+  sr_hid_config_init (&c);
+  c.max_force = max_force;
+  r->dev = sr_haptic_device_new_hid (&c, fake_open, &r->fake);
+  ck_assert_ptr_nonnull (r->dev);
+  ck_assert_int_eq (sr_haptic_device_open (r->dev), SR_HAPTIC_OK);
+  sr_haptic_params_init (&r->p);
+  r->p.max_force = max_force;
+  r->p.ramp_time = 0.0;
+  r->p.slew_rate = 0.0;
+  r->p.origin_mm[0] = r->p.origin_mm[1] = 0.0;
+  r->p.origin_mm[2] = 0.0;
+  sr_haptic_servo_init (&r->sv, r->dev, &r->p);
+  r->s.width = r->s.height = N;
+  r->s.z = r->z;
+  r->s.R = r->R;
+}
+
+static void
+rig_free (Rig * r)
+{
+  sr_haptic_device_free (r->dev);
+}
+
+/* One tick at the wall clock; checks the force limit. */
+static int
+tick (Rig * r, const SrHapticSurface * s)
+{
+  static double t0;
+  double now = wall (), dt;
+  int st;
+  if (r->t == 0.0)
+    t0 = now - 1e-3;
+  dt = now - t0 - r->t;
+  r->t = now - t0;
+  st = sr_haptic_servo_tick (&r->sv, s, r->t, dt > 0 ? dt : 1e-3, false);
+  ck_assert (r->sv.out.magnitude <= r->p.max_force + 1e-12);
+  for (int a = 0; a < 3; a++)
+    ck_assert (isfinite (r->sv.out.force[a]));
+  ck_assert (fabs (r->fake.last_force_N[2]) <= r->p.max_force + 1e-3);
+  return st;
+}
+
+/* runs `n` ticks one period apart; returns the first error */
+static int
+run (Rig * r, const SrHapticSurface * s, int n)
+{
+  for (int k = 0; k < n; k++) {
+    int st = tick (r, s);
+    if (st != SR_HAPTIC_OK)
+      return st;
+    usleep (1000);
+  }
+  return SR_HAPTIC_OK;
+}
+
+static void
+expect_zero_end (Rig * r)
+{
+  ck_assert (r->sv.out.magnitude == 0.0);
+  ck_assert (r->fake.last_force_N[0] == 0.0 && r->fake.last_force_N[1] == 0.0
+      && r->fake.last_force_N[2] == 0.0);
+  ck_assert ((r->fake.last_flags & SR_HID_FLAG_ENABLE) == 0);
+  ck_assert (r->dev->error[0] != 0);
+}
+
+/* In contact before every fault: a real force, within the limit. */
+static void
+press (Rig * r)
+{
+  ck_assert_int_eq (run (r, &r->s, 50), SR_HAPTIC_OK);
+  ck_assert_msg (r->sv.out.magnitude > 0.1, "no contact force: %g",
+      r->sv.out.magnitude);
+}
+
+START_TEST (test_overrun)
+{
+  Rig r;
+  int st;
+  rig_init (&r, 3.3);
+  press (&r);
+  /* every write now blocks 40 ms (40 periods): answers are lost */
+  r.fake.block_us = 40000;
+  st = run (&r, &r.s, 20);
+  ck_assert_int_eq (st, SR_HAPTIC_ETIMEDOUT);
+  ck_assert_ptr_nonnull (strstr (r.dev->error, "no input report"));
+  expect_zero_end (&r);
+  /* and it stays failed, without touching the device */
+  r.fake.block_us = 0;
+  int w = r.fake.writes;
+  ck_assert_int_eq (tick (&r, &r.s), SR_HAPTIC_ETIMEDOUT);
+  ck_assert_int_eq (r.fake.writes, w);
+  rig_free (&r);
+}
+END_TEST
+
+START_TEST (test_stall)
+{
+  Rig r;
+  rig_init (&r, 3.3);
+  press (&r);
+  r.fake.stall = 1;
+  ck_assert_int_eq (run (&r, &r.s, 1000), SR_HAPTIC_ETIMEDOUT);
+  expect_zero_end (&r);
+  rig_free (&r);
+}
+END_TEST
+
+START_TEST (test_unplug_in_contact)
+{
+  Rig r;
+  rig_init (&r, 3.3);
+  press (&r);
+  r.fake.unplugged = 1;
+  ck_assert_int_eq (run (&r, &r.s, 10), SR_HAPTIC_EIO);
+  ck_assert_ptr_nonnull (strstr (r.dev->error, "unplugged"));
+  ck_assert (r.sv.out.magnitude == 0.0);
+  rig_free (&r);
+}
+END_TEST
+
+/* A frame of NaN under the probe: zero force on that tick (the contract's
+ * missing vertices), the fault flag set; finite again: force comes back,
+ * never beyond max-force, even with a huge stiffness. */
+START_TEST (test_nan_frame)
+{
+  Rig r;
+  float zn[N * N];
+  SrHapticSurface sn;
+  rig_init (&r, 0.5);
+  r.p.stiffness = 10000.0;      /* 10 N at 1 mm: the clamp must hold */
+  sr_haptic_servo_init (&r.sv, r.dev, &r.p);
+  ck_assert_int_eq (run (&r, &r.s, 50), SR_HAPTIC_OK);
+  ck_assert (fabs (r.sv.out.magnitude - 0.5) < 1e-9);
+  for (int i = 0; i < N * N; i++)
+    zn[i] = NAN;
+  sn = r.s;
+  sn.z = zn;
+  for (int k = 0; k < 20; k++) {
+    ck_assert_int_eq (tick (&r, &sn), SR_HAPTIC_OK);
+    ck_assert (r.sv.out.magnitude == 0.0);
+    ck_assert (r.fake.last_force_N[2] == 0.0);
+    usleep (1000);
+  }
+  ck_assert_int_eq (run (&r, &r.s, 50), SR_HAPTIC_OK);
+  ck_assert (r.sv.out.magnitude > 0.1);
+  rig_free (&r);
+}
+END_TEST
+
+static Suite *
+robust_haptic_suite (void)
+{
+  Suite *s = suite_create ("robust_haptic");
+  TCase *tc = tcase_create ("faults");
+  tcase_set_timeout (tc, 60);
+  tcase_add_test (tc, test_overrun);
+  tcase_add_test (tc, test_stall);
+  tcase_add_test (tc, test_unplug_in_contact);
+  tcase_add_test (tc, test_nan_frame);
+  suite_add_tcase (s, tc);
+  return s;
+}
+
+int
+main (void)
+{
+  SRunner *sr = srunner_create (robust_haptic_suite ());
+  int nf;
+  srunner_run_all (sr, CK_NORMAL);
+  nf = srunner_ntests_failed (sr);
+  srunner_free (sr);
+  return nf == 0 ? 0 : 1;
+}

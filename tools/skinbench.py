@@ -1,0 +1,207 @@
+#!/usr/bin/env python3
+"""skinbench: every stage against its baseline, and the whole chain, in one run.
+
+    skinbench [--csv PATH] [--sizes WxH,...] [--sfg-sizes WxH,...] [--quick]
+
+Runs bench-pre (640x480, the size it measures), bench-sfg (by default at
+320x240 and 640x480: its CHOLMOD baseline and masked paths take minutes at
+1280x720; --sfg-sizes adds it) and bench-rough once per size, and
+bench-chain (one child process per size, servo at SCHED_FIFO 50, OpenCV on
+one thread), each in its own process so its peak resident memory
+(ru_maxrss) is its own. Prints one table
+and writes it as CSV (default skinbench.csv in the current folder).
+
+The stage benchmarks print lines "NAME median X ms p95 Y ms ..."; the table
+takes those and pairs each stage with the baseline measured in the same
+process on the same data. ratio = stage median / baseline median, so below 1
+is faster than the baseline."""
+
+import argparse
+import csv
+import os
+import re
+import subprocess
+import sys
+import time
+
+TOOLS = os.environ.get("SR_TOOLS_DIR", "@SR_TOOLS_DIR@")
+if TOOLS.startswith("@"):
+    TOOLS = os.path.dirname(os.path.abspath(__file__))
+
+LINE = re.compile(r"^\s*(?P<name>\S.*?)\s+median\s+(?P<med>[-\d.]+)\s*ms"
+                  r"\s+p95\s+(?P<p95>[-\d.]+)\s*ms")
+SIZE = re.compile(r"^(\d+)x(\d+)\b")
+
+# (benchmark, pattern of a stage's name) -> pattern of its baseline's name.
+# The first pattern that matches a row decides; None: the row has no baseline.
+PAIRS = [
+    ("bench-pre", r"^bilateral \(sr_", r"^cv::bilateralFilter"),
+    ("bench-pre", r"^bilateral element", r"^cv::bilateralFilter"),
+    ("bench-pre", r"^bilateral direct", r"^cv::bilateralFilter"),
+    ("bench-pre", r"^sobel \(sr_", r"^cv::Sobel"),
+    ("bench-pre", r"^sobelgrad element", r"^cv::Sobel"),
+    ("bench-pre", r"^cv::", None),
+    ("bench-pre", r".", None),
+    ("bench-sfg", r"^dgp", r"^CHOLMOD per-frame"),
+    ("bench-sfg", r"^masked", r"^CHOLMOD per-frame"),
+    ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full"),
+    ("bench-sfg", r".", None),
+    ("bench-rough", r"^surface field", r"^baseline double loop"),
+    ("bench-rough", r".", None),
+]
+
+
+def run(cmd, timeout):
+    """Runs cmd; returns (stdout, peak MiB of that process, seconds)."""
+    t0 = time.monotonic()
+    try:
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True)
+    except OSError as e:
+        print("skinbench: cannot run %s: %s" % (cmd[0], e), file=sys.stderr)
+        return None, float("nan"), 0.0
+    out = p.stdout.read()
+    _, status, ru = os.wait4(p.pid, 0)
+    p.returncode = os.waitstatus_to_exitcode(status)
+    dt = time.monotonic() - t0
+    print("skinbench: %s took %.0f s" % (" ".join(
+        [os.path.basename(cmd[0])] + cmd[1:]), dt), file=sys.stderr)
+    if p.returncode != 0:
+        print("skinbench: %s exited with %d" % (" ".join(cmd), p.returncode),
+              file=sys.stderr)
+    return out, ru.ru_maxrss / 1024.0, dt
+
+
+def stage_rows(bench, out, size, peak):
+    """Rows from a stage benchmark's text, paired with their baselines."""
+    found = []
+    cur = size
+    for line in out.splitlines():
+        m = SIZE.match(line)
+        if m:
+            cur = "%sx%s" % m.groups()
+        m = LINE.match(line)
+        if m:
+            found.append((m.group("name").strip(), cur, float(m.group("med")),
+                          float(m.group("p95"))))
+    if not found:
+        print("skinbench: no timings in %s's output" % bench, file=sys.stderr)
+    rows = []
+    for name, sz, med, p95 in found:
+        base = None
+        for b, pat, bpat in PAIRS:
+            if b == bench and re.search(pat, name):
+                if bpat:
+                    for n2, s2, m2, _ in found:
+                        if s2 == sz and n2 != name and re.search(bpat, n2):
+                            base = (n2, m2)
+                            break
+                break
+        rows.append({"stage": "%s: %s" % (bench, name), "size": sz,
+                     "median": med, "p95": p95, "unit": "ms",
+                     "baseline": base[0] if base else "",
+                     "baseline_median": base[1] if base else "",
+                     "ratio": med / base[1] if base and base[1] > 0 else "",
+                     "peak_mib": peak})
+    return rows
+
+
+def chain_rows(out):
+    rows = []
+    for r in csv.DictReader(out.splitlines()):
+        for k in ("median", "p95", "peak_mib"):
+            try:
+                r[k] = float(r[k])
+            except (TypeError, ValueError):
+                r[k] = ""
+            if r[k] != "" and r[k] != r[k]:   # nan
+                r[k] = ""
+        r["stage"] = "bench-chain: " + r["stage"]
+        rows.append(r)
+    return rows
+
+
+def fmt(v, nd=2):
+    if v == "" or v is None:
+        return "-"
+    if isinstance(v, float):
+        return "%.*f" % (nd, v)
+    return str(v)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--csv", default="skinbench.csv",
+                    help="CSV output path (default skinbench.csv)")
+    ap.add_argument("--sizes", default="320x240,640x480,1280x720")
+    ap.add_argument("--sfg-sizes", default="320x240,640x480",
+                    help="sizes for bench-sfg (default 320x240,640x480)")
+    ap.add_argument("--priority", default="50",
+                    help="SCHED_FIFO priority of the servo in bench-chain "
+                    "(0: leave it; default 50)")
+    ap.add_argument("--cv-threads", default="1",
+                    help="OpenCV threads in bench-chain (-1: OpenCV's "
+                    "choice; default 1)")
+    ap.add_argument("--quick", action="store_true",
+                    help="fewer frames (a smoke run, figures are rougher)")
+    ap.add_argument("--tools", default=TOOLS,
+                    help="folder with the bench executables")
+    a = ap.parse_args()
+    sizes = a.sizes.split(",")
+    for s in sizes:
+        if not SIZE.match(s):
+            ap.error("size '%s' is not WxH" % s)
+    t = lambda n: os.path.join(a.tools, n)
+    q = a.quick
+    rows = []
+    t0 = time.monotonic()
+    print("skinbench: load average %.2f %.2f %.2f, %d CPUs" %
+          (os.getloadavg() + (os.cpu_count(),)))
+
+    out, peak, _ = run([t("bench-pre"), "-n", "8" if q else "20"], 300)
+    if out:
+        rows += stage_rows("bench-pre", out, "640x480", peak)
+    for s in a.sfg_sizes.split(","):
+        out, peak, _ = run([t("bench-sfg"), "--sizes", s, "--frames",
+                            "5" if q else "15", "--no-gemm"], 300)
+        if out:
+            rows += stage_rows("bench-sfg", out, s, peak)
+    for s in sizes:
+        w, h = s.split("x")
+        out, peak, _ = run([t("bench-rough"), "-w", w, "-h", h, "-n",
+                            "5" if q else "15"], 300)
+        if out:
+            rows += stage_rows("bench-rough", out, s, peak)
+    cmd = [t("bench-chain"), "--csv", "--sizes", a.sizes, "--priority",
+           a.priority, "--cv-threads", a.cv_threads]
+    if q:
+        cmd += ["--frames", "15", "--warmup", "3", "--paced", "15"]
+    out, _, _ = run(cmd, 600)
+    if out:
+        rows += chain_rows(out)
+
+    cols = ["stage", "size", "median", "p95", "unit", "baseline",
+            "baseline_median", "ratio", "peak_mib"]
+    wst = max([len(r["stage"]) for r in rows] + [5])
+    wb = max([len(str(r["baseline"])) for r in rows] + [8])
+    print("%-*s %-9s %10s %10s %-4s %-*s %10s %7s %8s" %
+          (wst, "stage", "size", "median", "p95", "unit", wb, "baseline",
+           "base med", "ratio", "peak MiB"))
+    for r in rows:
+        print("%-*s %-9s %10s %10s %-4s %-*s %10s %7s %8s" %
+              (wst, r["stage"], r["size"], fmt(r["median"], 3),
+               fmt(r["p95"], 3), r["unit"], wb, r["baseline"] or "-",
+               fmt(r["baseline_median"], 3), fmt(r["ratio"], 3),
+               fmt(r["peak_mib"], 1)))
+    with open(a.csv, "w", newline="") as f:
+        wr = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        wr.writeheader()
+        for r in rows:
+            wr.writerow({k: ("%.6g" % r[k] if isinstance(r[k], float)
+                             else r[k]) for k in cols})
+    print("skinbench: %d rows in %.0f s, CSV in %s" %
+          (len(rows), time.monotonic() - t0, a.csv))
+    return 0 if rows else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
