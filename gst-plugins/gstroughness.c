@@ -73,6 +73,7 @@ struct _SrRoughness {
   GstBuffer *rgb_scratch;       /* RGB frame when the output is not RGB */
   GstBufferPool *surface_pool;  /* surface buffers for SrSurfaceMeta */
   GstCaps *surface_caps;
+  gboolean configured;          /* the last set_caps succeeded */
   /* per source format */
   GstVideoConverter *src_conv;
   GstVideoInfo src_info;
@@ -276,6 +277,7 @@ sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
   SrFieldInfo sinfo;
 
   free_size_state (self);
+  self->configured = FALSE;
   if (!sr_field_info_from_caps (&self->in_info, incaps, &why) ||
       self->in_info.kind != SR_FIELD_HEIGHT) {
     GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
@@ -376,6 +378,7 @@ sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
       self->in_info.height, self->video_out ?
       gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&self->out_info)) :
       "surface field");
+  self->configured = TRUE;
   return TRUE;
 }
 
@@ -509,6 +512,21 @@ sr_roughness_transform (GstBaseTransform * trans, GstBuffer * inbuf,
   ap.scale_min = self->scale_min;
   ap.scale_max = self->scale_max;
   GST_OBJECT_UNLOCK (self);
+
+  /* A refused renegotiation dropped the per-size state, and
+   * GstBaseTransform does not call set_caps again when the caps come back
+   * equal to the last accepted ones: rebuild it from the pads' caps. */
+  if (!self->configured) {
+    GstCaps *ic = gst_pad_get_current_caps (GST_BASE_TRANSFORM_SINK_PAD (trans));
+    GstCaps *oc = gst_pad_get_current_caps (GST_BASE_TRANSFORM_SRC_PAD (trans));
+    gboolean ok = ic && oc && sr_roughness_set_caps (trans, ic, oc);
+    gst_clear_caps (&ic);
+    gst_clear_caps (&oc);
+    if (!ok)
+      return GST_FLOW_NOT_NEGOTIATED;
+    plane = sr_field_info_plane_size (&self->in_info);
+    n = plane / sizeof (gfloat);
+  }
 
   if (!self->surface)
     return GST_FLOW_NOT_NEGOTIATED;

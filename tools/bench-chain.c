@@ -24,11 +24,15 @@
  *
  *   bench-chain [--sizes WxH,...] [--frames N] [--warmup N] [--paced N]
  *               [--paced-fps F] [--queue N] [--priority P]
- *               [--cv-threads N] [--csv]
+ *               [--cv-threads N] [--surface] [--pre N] [--csv]
  *
  * --priority gives hapticsink's servo thread SCHED_FIFO (0: leave it);
  * --cv-threads sets OpenCV's thread count for the process (default: keep
- * OpenCV's own choice).
+ * OpenCV's own choice); --surface has roughness send the surface field
+ * instead of the annotated video (a chain that only palpates); --pre N
+ * first times bilateral and sobel against cv::bilateralFilter and cv::Sobel
+ * on the size's first frame, N iterations (bench-pre measures 640x480
+ * only).
  *
  * --csv prints rows stage,size,median,p95,unit,baseline,baseline_median,
  * ratio,peak_mib (no baseline for the chain: the stages' baselines come from
@@ -48,6 +52,9 @@
 #include <unistd.h>
 
 #include "cvglue.h"
+#include "stretch.h"
+#include "bilateral.h"
+#include "sobel.h"
 
 #define N_ELEM 5
 static const char *elem_names[N_ELEM] = {
@@ -56,6 +63,7 @@ static const char *elem_names[N_ELEM] = {
 
 typedef struct {
   int w, h, frames, warmup, paced, queue, priority, csv, n_render, cv_threads;
+  int surface, pre_iters;
   double paced_fps;
 } Config;
 
@@ -276,6 +284,7 @@ bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
         run.st_rate = rate;
         if (late > run.st_max_late)
           run.st_max_late = late;
+        g_cond_broadcast (&run.cond);
       }
       g_mutex_unlock (&run.lock);
     }
@@ -391,6 +400,91 @@ row (const Config * c, const char *stage, double median, double p95,
         unit, peak_mib);
 }
 
+/* The pre-processing stages against their OpenCV baselines at this size,
+ * on the first rendered frame, interleaved in one loop (bench-pre does the
+ * same at 640x480 only). Rows: bilateral vs cv::bilateralFilter, sobel
+ * (with the missing-facet marks) vs cv::Sobel x and y. */
+static void
+pre_baselines (const Config * c, GstBuffer * frame, int iters)
+{
+  int w = c->w, h = c->h;
+  size_t n = (size_t) w * h, stride = GST_ROUND_UP_4 (3 * w);
+  float *I = malloc (sizeof (float) * n), *J = malloc (sizeof (float) * n),
+      *J2 = malloc (sizeof (float) * n), *g = malloc (sizeof (float) * 2 * n),
+      *g2 = malloc (sizeof (float) * 2 * n),
+      *scratch = malloc (sizeof (float) * 2 * w);
+  double *rowbuf = malloc (sizeof (double) * w);
+  double *t[4];
+  const char *name[4] = { "bilateral (sr_bilateral_f32)",
+    "cv::bilateralFilter (baseline)", "sobel (sr_sobel_f32 + mark)",
+    "cv::Sobel x+y (baseline)"
+  };
+  GstMapInfo m;
+  Stat st[4];
+  struct rusage ru;
+  double peak;
+
+  for (int k = 0; k < 4; k++)
+    t[k] = calloc (iters, sizeof (double));
+  if (!gst_buffer_map (frame, &m, GST_MAP_READ) || m.size < stride * h) {
+    fprintf (stderr, "bench-chain: the rendered frame is too small\n");
+    exit (1);
+  }
+  sr_stretch_image (sr_luma_row_func (SR_PIXEL_RGB), m.data, stride, w, h, I,
+      rowbuf, NULL, NULL);
+  gst_buffer_unmap (frame, &m);
+  for (int i = -1; i < iters; i++) {
+    double t0 = now_ms (), t1, t2, t3, t4;
+    sr_bilateral_f32 (I, J, w, h, 5, 2.0, 0.15);
+    t1 = now_ms ();
+    sr_cv_bilateral_f32 (I, 4 * w, J2, 4 * w, w, h, 5, 0.15, 2.0);
+    t2 = now_ms ();
+    sr_sobel_f32 (J, w, h, 0.125, g, g + n, scratch);
+    sr_sobel_mark_missing (J, n, 0.0, g, g + n);
+    t3 = now_ms ();
+    sr_cv_sobel_f32 (J, 4 * w, g2, g2 + n, 4 * w, w, h, 0.125);
+    t4 = now_ms ();
+    if (i >= 0) {
+      t[0][i] = t1 - t0;
+      t[1][i] = t2 - t1;
+      t[2][i] = t3 - t2;
+      t[3][i] = t4 - t3;
+    }
+  }
+  for (int k = 0; k < 4; k++)
+    st[k] = stat_of (t[k], iters);
+  getrusage (RUSAGE_SELF, &ru);
+  peak = ru.ru_maxrss / 1024.0;
+  if (c->csv) {
+    for (int k = 0; k < 4; k++) {
+      if (k % 2 == 0)
+        printf ("pre %s,%dx%d,%.4g,%.4g,ms,%s,%.4g,%.4g,%.1f\n", name[k], w, h,
+            st[k].median, st[k].p95, name[k + 1], st[k + 1].median,
+            st[k].median / st[k + 1].median, peak);
+      else
+        printf ("pre %s,%dx%d,%.4g,%.4g,ms,,,,%.1f\n", name[k], w, h,
+            st[k].median, st[k].p95, peak);
+    }
+  } else {
+    printf ("bench-chain %dx%d: pre-processing on the first frame, %d "
+        "iterations, OpenCV threads %d\n", w, h, iters, sr_cv_threads (-1));
+    for (int k = 0; k < 4; k++)
+      printf ("  %-34s median %8.3f ms   p95 %8.3f ms\n", name[k],
+          st[k].median, st[k].p95);
+    printf ("  bilateral / cv::bilateralFilter %.3f, sobel / cv::Sobel %.3f"
+        "\n", st[0].median / st[1].median, st[2].median / st[3].median);
+  }
+  for (int k = 0; k < 4; k++)
+    free (t[k]);
+  free (I);
+  free (J);
+  free (J2);
+  free (g);
+  free (g2);
+  free (scratch);
+  free (rowbuf);
+}
+
 static int
 run_one (const Config * c)
 {
@@ -409,6 +503,8 @@ run_one (const Config * c)
   int s0_n, n_th0, n_th1;
   CommCpu th0[MAX_COMM], th1[MAX_COMM];
 
+  if (c->pre_iters > 0)
+    pre_baselines (c, frames[0], c->pre_iters);
   memset (&run, 0, sizeof run);
   g_mutex_init (&run.lock);
   g_cond_init (&run.cond);
@@ -433,11 +529,12 @@ run_one (const Config * c)
       "max-buffers=%d caps=video/x-raw,format=RGB,width=%d,height=%d,"
       "framerate=30/1 ! " Q (0) " ! skinstretch name=e0 ! " Q (1)
       " ! bilateral name=e1 ! " Q (2) " ! sobelgrad name=e2 ! " Q (3)
-      " ! sfgblend name=e3 ! " Q (4) " ! roughness name=e4 ! tee name=t ! "
+      " ! sfgblend name=e3 ! " Q (4) " ! roughness name=e4 ! %s tee name=t ! "
       Q (5) " ! hapticsink name=hs device=sim sync=false priority=%d t. ! "
       Q (6) " ! fakesink name=fs sync=false", c->queue, c->w, c->h, c->queue,
-      c->queue, c->queue, c->queue, c->queue, c->queue, c->priority,
-      c->queue);
+      c->queue, c->queue, c->queue, c->queue,
+      c->surface ? "application/x-skinfield,kind=surface !" : "", c->queue,
+      c->priority, c->queue);
 #undef Q
   pipe = gst_parse_launch (desc, &err);
   if (!pipe) {
@@ -470,6 +567,16 @@ run_one (const Config * c)
     push_frame (GST_APP_SRC (src), frames[i % c->n_render], i);
   if (!wait_arrived (c->warmup, 120000))
     goto failed;
+  /* the servo's counters start from its first stats message (about 1 s
+   * after it starts), so a short warm-up waits for it */
+  {
+    gint64 end = g_get_monotonic_time () + 3 * G_TIME_SPAN_SECOND;
+    g_mutex_lock (&run.lock);
+    while (run.n_stats == 0 && !run.error)
+      if (!g_cond_wait_until (&run.cond, &run.lock, end))
+        break;
+    g_mutex_unlock (&run.lock);
+  }
   g_mutex_lock (&run.lock);
   s0_n = run.n_stats;
   s0_time = run.st_time;
@@ -659,14 +766,14 @@ usage (const char *argv0)
 {
   fprintf (stderr, "usage: %s [--sizes WxH,...] [--frames N] [--warmup N] "
       "[--paced N] [--paced-fps F] [--queue N] [--priority P] "
-      "[--cv-threads N] [--csv]\n",
+      "[--cv-threads N] [--surface] [--pre N] [--csv]\n",
       argv0);
 }
 
 int
 main (int argc, char **argv)
 {
-  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, -1, 30.0 };
+  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, -1, 0, 0, 30.0 };
   const char *sizes = "320x240,640x480,1280x720", *one = NULL;
   int status = 0;
 
@@ -674,6 +781,10 @@ main (int argc, char **argv)
     const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp (a, "--csv")) {
       c.csv = 1;
+      continue;
+    }
+    if (!strcmp (a, "--surface")) {
+      c.surface = 1;
       continue;
     }
     if (!v) {
@@ -699,6 +810,8 @@ main (int argc, char **argv)
       c.priority = atoi (v);
     else if (!strcmp (a, "--cv-threads"))
       c.cv_threads = atoi (v);
+    else if (!strcmp (a, "--pre"))
+      c.pre_iters = atoi (v);
     else {
       usage (argv[0]);
       return 2;
@@ -735,7 +848,7 @@ main (int argc, char **argv)
           "peak_mib\n");
     for (tok = strtok_r (copy, ",", &save); tok;
         tok = strtok_r (NULL, ",", &save)) {
-      char fr[16], wu[16], pa[16], pf[32], qu[16], pr[16], ct[16];
+      char fr[16], wu[16], pa[16], pf[32], qu[16], pr[16], ct[16], pi[16];
       int w, h, st;
       pid_t pid;
       if (sscanf (tok, "%dx%d", &w, &h) != 2) {
@@ -749,13 +862,19 @@ main (int argc, char **argv)
       g_snprintf (qu, sizeof qu, "%d", c.queue);
       g_snprintf (pr, sizeof pr, "%d", c.priority);
       g_snprintf (ct, sizeof ct, "%d", c.cv_threads);
+      g_snprintf (pi, sizeof pi, "%d", c.pre_iters);
       fflush (stdout);
       pid = fork ();
       if (pid == 0) {
         char *args[] = { argv[0], "--one", tok, "--frames", fr, "--warmup",
           wu, "--paced", pa, "--paced-fps", pf, "--queue", qu, "--priority",
-          pr, "--cv-threads", ct, c.csv ? "--csv" : NULL, NULL
+          pr, "--cv-threads", ct, "--pre", pi, NULL, NULL, NULL
         };
+        int na = 19;
+        if (c.surface)
+          args[na++] = "--surface";
+        if (c.csv)
+          args[na++] = "--csv";
         execv ("/proc/self/exe", args);
         _exit (127);
       }

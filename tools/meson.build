@@ -43,8 +43,7 @@ skinlaunch = executable('skinlaunch', 'skinlaunch.c',
 # the whole chain in a pipeline, and the one-command benchmark. Owner: bench.
 bench_chain = executable('bench-chain', 'bench-chain.c',
   c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  link_with : [sr_cv_lib], include_directories : core_inc,
-  dependencies : [gst_dep, gstapp_dep, opencv_dep, m_dep])
+  dependencies : [gst_dep, gstapp_dep, sr_pre_dep, m_dep])
 configure_file(input : 'skinbench.py', output : 'skinbench',
   configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
 # the study's experiments on the synthetic set, one command. Owner: eval.

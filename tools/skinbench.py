@@ -3,7 +3,8 @@
 
     skinbench [--csv PATH] [--sizes WxH,...] [--sfg-sizes WxH,...] [--quick]
 
-Runs bench-pre (640x480, the size it measures), bench-sfg (by default at
+Runs bench-pre (640x480, the size it measures; bench-chain's "pre" rows
+give bilateral and sobel against OpenCV at every size), bench-sfg (by default at
 320x240 and 640x480: its CHOLMOD baseline and masked paths take minutes at
 1280x720; --sfg-sizes adds it) and bench-rough once per size, and
 bench-chain (one child process per size, servo at SCHED_FIFO 50, OpenCV on
@@ -31,6 +32,7 @@ if TOOLS.startswith("@"):
 LINE = re.compile(r"^\s*(?P<name>\S.*?)\s+median\s+(?P<med>[-\d.]+)\s*ms"
                   r"\s+p95\s+(?P<p95>[-\d.]+)\s*ms")
 SIZE = re.compile(r"^(\d+)x(\d+)\b")
+CPU = re.compile(r"cpu median\s+(?P<cpu>[-\d.]+)\s*ms")
 
 # (benchmark, pattern of a stage's name) -> pattern of its baseline's name.
 # The first pattern that matches a row decides; None: the row has no baseline.
@@ -46,6 +48,7 @@ PAIRS = [
     ("bench-sfg", r"^masked", r"^CHOLMOD per-frame"),
     ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full"),
     ("bench-sfg", r".", None),
+    ("bench-rough", r"^surface field.*\[cpu\]", r"^baseline double loop.*\[cpu\]"),
     ("bench-rough", r"^surface field", r"^baseline double loop"),
     ("bench-rough", r".", None),
 ]
@@ -83,6 +86,12 @@ def stage_rows(bench, out, size, peak):
         if m:
             found.append((m.group("name").strip(), cur, float(m.group("med")),
                           float(m.group("p95"))))
+            # bench-rough also gives the thread's CPU time, which load from
+            # other processes inflates less than the wall time
+            c = CPU.search(line)
+            if c:
+                found.append((m.group("name").strip() + " [cpu]", cur,
+                              float(c.group("cpu")), float("nan")))
     if not found:
         print("skinbench: no timings in %s's output" % bench, file=sys.stderr)
     rows = []
@@ -92,12 +101,15 @@ def stage_rows(bench, out, size, peak):
             if b == bench and re.search(pat, name):
                 if bpat:
                     for n2, s2, m2, _ in found:
+                        if n2.endswith("[cpu]") != name.endswith("[cpu]"):
+                            continue
                         if s2 == sz and n2 != name and re.search(bpat, n2):
                             base = (n2, m2)
                             break
                 break
         rows.append({"stage": "%s: %s" % (bench, name), "size": sz,
-                     "median": med, "p95": p95, "unit": "ms",
+                     "median": med, "p95": p95 if p95 == p95 else "",
+                     "unit": "ms",
                      "baseline": base[0] if base else "",
                      "baseline_median": base[1] if base else "",
                      "ratio": med / base[1] if base and base[1] > 0 else "",
@@ -108,7 +120,7 @@ def stage_rows(bench, out, size, peak):
 def chain_rows(out):
     rows = []
     for r in csv.DictReader(out.splitlines()):
-        for k in ("median", "p95", "peak_mib"):
+        for k in ("median", "p95", "baseline_median", "ratio", "peak_mib"):
             try:
                 r[k] = float(r[k])
             except (TypeError, ValueError):
@@ -162,7 +174,7 @@ def main():
         rows += stage_rows("bench-pre", out, "640x480", peak)
     for s in a.sfg_sizes.split(","):
         out, peak, _ = run([t("bench-sfg"), "--sizes", s, "--frames",
-                            "5" if q else "15", "--no-gemm"], 300)
+                            "5" if q else "8", "--no-gemm"], 300)
         if out:
             rows += stage_rows("bench-sfg", out, s, peak)
     for s in sizes:
@@ -173,8 +185,10 @@ def main():
             rows += stage_rows("bench-rough", out, s, peak)
     cmd = [t("bench-chain"), "--csv", "--sizes", a.sizes, "--priority",
            a.priority, "--cv-threads", a.cv_threads]
-    if q:
-        cmd += ["--frames", "15", "--warmup", "3", "--paced", "15"]
+    cmd += (["--frames", "15", "--warmup", "3", "--paced", "15", "--pre",
+             "3"] if q else
+            ["--frames", "40", "--warmup", "8", "--paced", "40", "--pre",
+             "10"])
     out, _, _ = run(cmd, 600)
     if out:
         rows += chain_rows(out)

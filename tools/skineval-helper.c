@@ -7,6 +7,7 @@
  *   heights  height error of an estimate against the truth, after the
  *            least-squares offset (and, with --fit-scale, scale); writes
  *            the aligned estimate as a mesh for skincompare
+ *   batch    many of these, one a line, in one process
  *
  * See docs/evaluation.md. Exit 0 on success, 1 on a failed read or write,
  * 2 on a wrong command line. */
@@ -27,7 +28,8 @@
 static const char *usage_text =
     "Usage: skineval-helper gtsfg --method dgp|fc|poisson --height GT.npy -o DIR\n"
     "       skineval-helper heights --est E.npy --truth T.npy [--fit-scale]"
-    " [--ply OUT.ply]\n";
+    " [--ply OUT.ply]\n"
+    "       skineval-helper batch FILE|-   (one command a line, tab-separated)\n";
 
 static int
 usage_error (const char *msg)
@@ -330,6 +332,72 @@ done:
   return rc;
 }
 
+static int dispatch (int argc, char **argv);
+
+/* One command a line, arguments separated by tabs (so paths may hold
+ * spaces): the same commands in one process, which spares a program start
+ * per reconstruction. Stops at the first failing line. */
+static int
+cmd_batch (int argc, char **argv)
+{
+  gchar *text = NULL, **lines;
+  GError *gerr = NULL;
+  int i, rc = 0;
+
+  if (argc != 1)
+    return usage_error ("batch needs one file (or - for standard input)");
+  if (!strcmp (argv[0], "-")) {
+    GString *s = g_string_new (NULL);
+    char buf[4096];
+    size_t n;
+    while ((n = fread (buf, 1, sizeof buf, stdin)) > 0)
+      g_string_append_len (s, buf, (gssize) n);
+    text = g_string_free (s, FALSE);
+  } else if (!g_file_get_contents (argv[0], &text, NULL, &gerr)) {
+    fprintf (stderr, "skineval-helper: %s\n", gerr->message);
+    g_error_free (gerr);
+    return 1;
+  }
+  lines = g_strsplit (text, "\n", -1);
+  for (i = 0; lines[i] && rc == 0; i++) {
+    gchar **args;
+    if (!*lines[i])
+      continue;
+    args = g_strsplit (lines[i], "\t", -1);
+    if (!strcmp (args[0], "batch"))
+      rc = usage_error ("batch: a batch line cannot be a batch");
+    else {
+      /* argv[0] is the program name, as dispatch expects */
+      int n = (int) g_strv_length (args), k;
+      char **full = g_new0 (char *, n + 2);
+      full[0] = (char *) "skineval-helper";
+      for (k = 0; k < n; k++)
+        full[k + 1] = args[k];
+      rc = dispatch (n + 1, full);
+      g_free (full);
+    }
+    if (rc != 0)
+      fprintf (stderr, "skineval-helper: batch: line %d failed\n", i + 1);
+    fflush (stdout);
+    g_strfreev (args);
+  }
+  g_strfreev (lines);
+  g_free (text);
+  return rc;
+}
+
+static int
+dispatch (int argc, char **argv)
+{
+  if (!strcmp (argv[1], "gtsfg"))
+    return cmd_gtsfg (argc - 2, argv + 2);
+  if (!strcmp (argv[1], "heights"))
+    return cmd_heights (argc - 2, argv + 2);
+  if (!strcmp (argv[1], "batch"))
+    return cmd_batch (argc - 2, argv + 2);
+  return usage_error ("unknown command");
+}
+
 int
 main (int argc, char **argv)
 {
@@ -339,9 +407,5 @@ main (int argc, char **argv)
     fputs (usage_text, stdout);
     return 0;
   }
-  if (!strcmp (argv[1], "gtsfg"))
-    return cmd_gtsfg (argc - 2, argv + 2);
-  if (!strcmp (argv[1], "heights"))
-    return cmd_heights (argc - 2, argv + 2);
-  return usage_error ("unknown command");
+  return dispatch (argc, argv);
 }

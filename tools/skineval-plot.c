@@ -18,7 +18,7 @@
 
 static const char *usage_text =
     "Usage: skineval-plot montage -o OUT.png [--title T]"
-    " --row LO HI LABEL=FILE.npy... [--row ...]\n"
+    " [--rect X,Y,W,H]... --row LO HI LABEL=FILE.npy... [--row ...]\n"
     "       skineval-plot bars -o OUT.png --title T --groups A,B,..."
     " --series X,Y,.. --values v,v,...\n";
 
@@ -102,6 +102,8 @@ cmd_montage (int argc, char **argv)
   const uint8_t white[3] = { 255, 255, 255 }, black[3] = { 20, 20, 20 };
   const uint8_t nanc[3] = { 128, 128, 128 };
   Canvas c = { 0 };
+  int rects[MAX_ROWS][4], nrect = 0, f = 1;
+  const uint8_t red[3] = { 255, 40, 40 };
 
   memset (arr, 0, sizeof arr);
   for (i = 0; i < argc; i++) {
@@ -109,7 +111,12 @@ cmd_montage (int argc, char **argv)
       out = argv[++i];
     else if (!strcmp (argv[i], "--title") && i + 1 < argc)
       title = argv[++i];
-    else if (!strcmp (argv[i], "--row") && i + 2 < argc) {
+    else if (!strcmp (argv[i], "--rect") && i + 1 < argc) {
+      /* a region (grid vertices) outlined on every panel */
+      if (nrect == MAX_ROWS || sr_parse_roi (argv[++i], rects[nrect]) != 0)
+        return usage_error ("montage: --rect needs X,Y,W,H (at most 8)");
+      nrect++;
+    } else if (!strcmp (argv[i], "--row") && i + 2 < argc) {
       if (nr == MAX_ROWS)
         return usage_error ("montage: too many rows");
       if (sr_parse_double (argv[i + 1], &rows[nr].lo)
@@ -147,11 +154,14 @@ cmd_montage (int argc, char **argv)
     if (rows[r].count > cols)
       cols = rows[r].count;
   {
-    int f = maxw < 240 ? (240 + maxw - 1) / maxw : 1;
+    f = maxw < 240 ? (240 + maxw - 1) / maxw : 1;
     tw = maxw * f;
     th = maxh * f;
   }
   c.w = pad + cols * (tw + pad);
+  /* room for the title (Hershey simplex at 0.6 is about 11 px a glyph) */
+  if (title && c.w < 2 * pad + 11 * (int) strlen (title))
+    c.w = 2 * pad + 11 * (int) strlen (title);
   c.h = top + nr * (lab + th + bar + pad);
   c.px = malloc ((size_t) c.w * c.h * 3);
   if (!c.px)
@@ -178,6 +188,10 @@ cmd_montage (int argc, char **argv)
         memcpy (c.px + 3 * ((size_t) (y0 + lab + j) * c.w + x0),
             tile + (size_t) j * tw * 3, (size_t) tw * 3);
       free (tile);
+      for (j = 0; j < nrect; j++)
+        sr_cv_rect_rgb (c.px, (size_t) c.w * 3, c.w, c.h,
+            x0 + rects[j][0] * f, y0 + lab + rects[j][1] * f,
+            rects[j][2] * f + 1, rects[j][3] * f + 1, red, 2);
       text (&c, x0, y0 + lab - 8, labels[rows[r].first + k], 0.5, black);
     }
     /* colour bar of the row */

@@ -216,6 +216,34 @@ def experiment1(out, size, log):
         chain_on_folder(images, names, {
             n: os.path.join(out, "exp1", n, "img-" + m) for n in names}, m)
     log("experiment I: the chain ran on the six images")
+    # every ground-truth-gradient reconstruction and every height comparison
+    # in one helper process (lines in this order, one JSON line back each)
+    jobs = []
+    for name in names:
+        base = truth[name][0]
+        for inp in ("gradient", "image"):
+            for m in METHODS:
+                md = os.path.join(out, "exp1", name, "%s-%s" % (
+                    "gt" if inp == "gradient" else "img", m))
+                if inp == "gradient":
+                    jobs.append(["gtsfg", "--method", m, "--height",
+                                 base + ".height.npy", "-o", md])
+                jobs.append(["heights", "--est",
+                             os.path.join(md, "height.npy"), "--truth",
+                             base + ".height.npy", "--ply",
+                             os.path.join(md, "aligned.ply")]
+                            + (["--fit-scale"] if inp == "image" else []))
+    batch = os.path.join(out, "exp1", "helper-jobs.tsv")
+    with open(batch, "w") as f:
+        f.write("".join("\t".join(j) + "\n" for j in jobs))
+    answers = [json.loads(l) for l in
+               run([tool("skineval-helper"), "batch", batch]).splitlines()
+               if l.strip()]
+    if len(answers) != len(jobs):
+        raise EvalError("skineval-helper batch answered %d of %d jobs" % (
+            len(answers), len(jobs)))
+    heights = iter(a for a, j in zip(answers, jobs) if j[0] == "heights")
+    log("experiment I: ground-truth gradients solved, heights compared")
     for (name, scene, form, curv, furrow, lrough, seed) in SURFACES:
         d = os.path.join(out, "exp1", name)
         base, meta = truth[name]
@@ -225,17 +253,9 @@ def experiment1(out, size, log):
             for m in METHODS:
                 md = os.path.join(d, "%s-%s" % (
                     "gt" if inp == "gradient" else "img", m))
-                if inp == "gradient":
-                    run([tool("skineval-helper"), "gtsfg", "--method", m,
-                         "--height", base + ".height.npy", "-o", md])
                 st = read_json(os.path.join(md, "stats.json"))
                 aligned = os.path.join(md, "aligned.ply")
-                hargs = [tool("skineval-helper"), "heights", "--est",
-                         os.path.join(md, "height.npy"), "--truth",
-                         base + ".height.npy", "--ply", aligned]
-                if inp == "image":
-                    hargs.append("--fit-scale")
-                hz = run(hargs, want_json=True)
+                hz = next(heights)
                 cmp_ = compare(aligned, base + ".ply")
                 r_est = st["mean"]
                 r_resc = cmp_["a_roughness"]["mean"]
@@ -336,7 +356,9 @@ def experiment2(out, size, log):
                 })
         png = os.path.join(out, "exp2-%s-roughness.png" % name)
         run([tool("skineval-plot"), "montage", "-o", png, "--title",
-             "%s (%s): R of the truth and of the chain (dgp)" % (name, scene),
+             "%s (%s): R of the truth and of the chain (dgp)" % (name, scene)]
+            + sum((["--rect", ",".join(map(str, les["roi"]))]
+                   for les in meta["lesions"]), []) + [
              "--row", "0", repr(percentile(rt, 0.99)),
              "truth=" + base + ".roughness.npy",
              "--row", "0", repr(percentile(re_, 0.99)),
@@ -432,6 +454,16 @@ def report(out, size1, size2, rows1, figs1, rows2, figs2, plots, cmdline,
                   for m in METHODS}
         a("Lowest Rerr per surface: " + ", ".join(
             "%s %d of 6" % (m, counts[m]) for m in METHODS) + ".")
+        best = {}
+        for r in rows1:
+            if r["input"] == inp:
+                k = r["surface"]
+                if k not in best or r["rms"] < best[k]["rms"]:
+                    best[k] = r
+        counts = {m: sum(1 for b in best.values() if b["method"] == m)
+                  for m in METHODS}
+        a("Lowest RMS height error per surface: " + ", ".join(
+            "%s %d of 6" % (m, counts[m]) for m in METHODS) + ".")
         a("")
     a("Plots: [Rerr, gradient input](%s), [Rerr, image input](%s), "
       "[RMS / std(h), gradient input](%s)." % tuple(plots))
@@ -471,7 +503,10 @@ def report(out, size1, size2, rows1, figs1, rows2, figs2, plots, cmdline,
         pairs += 1
         agree += rows2[i]["rougher"] == rows2[i + 1]["rougher"]
     a("The estimate agrees with the truth on whether the lesion is rougher "
-      "than the skin around it for %d of %d lesions." % (agree, pairs))
+      "than the skin around it for %d of %d lesions. The estimate's R is in "
+      "the chain's units (heights from intensity), so its values are not "
+      "comparable with the truth's; the ratio ROI / surround is." % (
+          agree, pairs))
     a("")
     for name, png in figs2:
         a("- %s: [%s](%s)" % (name, png, png))

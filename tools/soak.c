@@ -196,6 +196,13 @@ main (int argc, char **argv)
     printf ("FAIL: frames lost\n");
     ok = FALSE;
   }
+#if defined(__SANITIZE_ADDRESS__)
+  /* AddressSanitizer's quarantine keeps freed memory resident (up to
+   * 256 MB): the RSS slope measures the quarantine, not the program */
+  if (max_slope >= 0.0)
+    printf ("AddressSanitizer build: the slope limit is not applied\n");
+  max_slope = -1.0;
+#endif
   if (max_slope >= 0.0 && sl > max_slope) {
     printf ("FAIL: the slope exceeds %.1f KiB per 1000 frames\n", max_slope);
     ok = FALSE;

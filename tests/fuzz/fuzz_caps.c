@@ -29,6 +29,11 @@ static const char *const element_names[] = { "skinstretch", "bilateral",
 
 #define N_ELEMENTS (sizeof (element_names) / sizeof (element_names[0]))
 #define MAX_PUSH_BYTES (3 * 16 * 16 * 4)
+/* Fields larger than this are parsed but not offered to the elements: their
+ * per-size work (surface solver, mesh tables) is legitimately seconds to
+ * minutes and gigabytes near the caps' 32767 limit, which only slows the
+ * search; test_robust_elements covers 1920x1080. */
+#define MAX_NEGOTIATE_SAMPLES (3 * 64 * 64)
 
 static GstHarness *harness[N_ELEMENTS];
 static int in_parse;
@@ -129,6 +134,10 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
     return 0;
   }
   bytes = caps_bytes (caps);
+  if (bytes / 4 > MAX_NEGOTIATE_SAMPLES) {
+    gst_caps_unref (caps);
+    return 0;
+  }
   for (size_t i = 0; i < N_ELEMENTS; i++) {
     GstHarness *h = harness[i];
     GstSegment seg;
@@ -144,10 +153,13 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
     }
     while ((out = gst_harness_try_pull (h)))
       gst_buffer_unref (out);
-    /* drop the events the element sent downstream */
+    /* drop the events the element sent downstream and upstream (the
+     * harness queues both for ever otherwise) */
     {
       GstEvent *e;
       while ((e = gst_harness_try_pull_event (h)))
+        gst_event_unref (e);
+      while ((e = gst_harness_try_pull_upstream_event (h)))
         gst_event_unref (e);
     }
   }

@@ -680,6 +680,41 @@ START_TEST (test_hapticsink_nan)
 }
 END_TEST
 
+/* A size the element refuses (a one-row height field has no facets to
+ * annotate) between two frames of an accepted size: the frames of the
+ * accepted size still come out. GstBaseTransform does not call set_caps
+ * again for caps equal to the last accepted ones, so the element must not
+ * have dropped its per-size state on the refusal. (Found by fuzz_caps.) */
+START_TEST (test_refused_then_back)
+{
+  const gchar *sinks[] = { "video/x-raw, format=RGB",
+    "application/x-skinfield, kind=surface"
+  };
+  for (guint k = 0; k < G_N_ELEMENTS (sinks); k++) {
+    GstHarness *hh = gst_harness_new ("roughness");
+    GstBuffer *out;
+    gst_harness_set_sink_caps_str (hh, sinks[k]);
+    gst_harness_set_src_caps_str (hh, "application/x-skinfield, "
+        "kind=height, width=9, height=7, framerate=0/1");
+    fail_unless_equals_int (gst_harness_push (hh, field_buffer (1, 9, 7,
+                fill_wave, 0)), GST_FLOW_OK);
+    gst_buffer_unref (gst_harness_pull (hh));
+    /* refused in video mode (no facets); accepted as a surface */
+    try_src_caps (hh, "application/x-skinfield, kind=height, width=1, "
+        "height=7, framerate=0/1");
+    try_src_caps (hh, "application/x-skinfield, kind=height, width=9, "
+        "height=7, framerate=0/1");
+    fail_unless_equals_int (gst_harness_push (hh, field_buffer (1, 9, 7,
+                fill_wave, GST_SECOND)), GST_FLOW_OK);
+    out = gst_harness_pull (hh);
+    fail_unless (out != NULL);
+    fail_unless_equals_uint64 (GST_BUFFER_PTS (out), GST_SECOND);
+    gst_buffer_unref (out);
+    gst_harness_teardown (hh);
+  }
+}
+END_TEST
+
 static Suite *
 robust_suite (void)
 {
@@ -701,6 +736,7 @@ robust_suite (void)
   tcase_add_test (tc, test_stretch_formats_renegotiate);
   tcase_add_test (tc, test_stretch_wrong_caps);
   tcase_add_test (tc, test_hapticsink_nan);
+  tcase_add_test (tc, test_refused_then_back);
   return s;
 }
 

@@ -13,3 +13,6 @@ element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
 # skineval --quick: the report, the CSVs and the numbers in them. Owner: eval.
 script_tests += [['skineval_quick', files('skineval_quick.sh'),
   [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]
+# bench-chain and skinbench run and report what they measured. Owner: bench.
+script_tests += [['skinbench_smoke', files('skinbench_smoke.sh'),
+  [bench_chain, meson.project_build_root() / 'tools' / 'skinbench']]]
