@@ -39,7 +39,7 @@ skinhapticbench = executable('skinhapticbench', 'hapticbench.c',
 skinlaunch = executable('skinlaunch', 'skinlaunch.c',
   c_args : ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(meson.current_build_dir()),
             '-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  dependencies : [gst_dep], install : true)
+  dependencies : [gst_dep, sr_toolio_dep], install : true)
 # the whole chain in a pipeline, and the one-command benchmark. Owner: bench.
 bench_chain = executable('bench-chain', 'bench-chain.c',
   c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],

@@ -12,6 +12,8 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <unistd.h>
+
+#include "toolio.h"
 #include <string.h>
 
 static const char usage[] =
@@ -58,32 +60,6 @@ typedef struct {
   gboolean quiet;
   int interrupts;
 } App;
-
-static void
-use_build_plugin (void)
-{
-#ifdef SR_BUILD_TOOLS_DIR
-  gchar *exe = g_file_read_link ("/proc/self/exe", NULL);
-  gchar *real_tools = realpath (SR_BUILD_TOOLS_DIR, NULL);
-  if (exe && real_tools) {
-    gchar *dir = g_path_get_dirname (exe);
-    if (strcmp (dir, real_tools) == 0
-        && g_file_test (SR_BUILD_PLUGIN_DIR, G_FILE_TEST_IS_DIR)) {
-      const gchar *old = g_getenv ("GST_PLUGIN_PATH_1_0");
-      gchar *path;
-      if (!old)
-        old = g_getenv ("GST_PLUGIN_PATH");
-      path = old && *old ? g_strconcat (SR_BUILD_PLUGIN_DIR, ":", old, NULL)
-          : g_strdup (SR_BUILD_PLUGIN_DIR);
-      g_setenv ("GST_PLUGIN_PATH_1_0", path, TRUE);
-      g_free (path);
-    }
-    g_free (dir);
-  }
-  g_free (exe);
-  free (real_tools);
-#endif
-}
 
 static double
 get_d (const GstStructure * s, const char *f)
@@ -255,7 +231,7 @@ main (int argc, char **argv)
     fprintf (stderr, "skinlaunch: no pipeline description given\n%s", usage);
     return 2;
   }
-  use_build_plugin ();
+  sr_use_build_plugin (SR_BUILD_TOOLS_DIR, SR_BUILD_PLUGIN_DIR);
   gst_init (NULL, NULL);
 
   app.pipeline = gst_parse_launchv ((const gchar **) &argv[i], &err);

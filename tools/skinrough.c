@@ -897,33 +897,6 @@ cmp_str (gconstpointer a, gconstpointer b)
   return strcmp (*(char *const *) a, *(char *const *) b);
 }
 
-/* A build-tree binary loads the plugin built beside it. */
-static void
-use_build_plugin (void)
-{
-#ifdef SR_BUILD_TOOLS_DIR
-  gchar *exe = g_file_read_link ("/proc/self/exe", NULL), *dir;
-  gchar *real_tools = realpath (SR_BUILD_TOOLS_DIR, NULL);
-  if (exe && real_tools) {
-    dir = g_path_get_dirname (exe);
-    if (strcmp (dir, real_tools) == 0
-        && g_file_test (SR_BUILD_PLUGIN_DIR, G_FILE_TEST_IS_DIR)) {
-      const gchar *old = g_getenv ("GST_PLUGIN_PATH_1_0");
-      gchar *path;
-      if (!old)
-        old = g_getenv ("GST_PLUGIN_PATH");
-      path = old && *old ? g_strconcat (SR_BUILD_PLUGIN_DIR, ":", old, NULL)
-          : g_strdup (SR_BUILD_PLUGIN_DIR);
-      g_setenv ("GST_PLUGIN_PATH_1_0", path, TRUE);
-      g_free (path);
-    }
-    g_free (dir);
-  }
-  g_free (exe);
-  free (real_tools);
-#endif
-}
-
 int
 main (int argc, char **argv)
 {
@@ -971,7 +944,7 @@ main (int argc, char **argv)
     return 1;
   }
 
-  use_build_plugin ();
+  sr_use_build_plugin (SR_BUILD_TOOLS_DIR, SR_BUILD_PLUGIN_DIR);
   gst_init (NULL, NULL);
   probe = gst_element_factory_find ("roughness");
   if (!probe) {

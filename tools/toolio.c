@@ -128,3 +128,27 @@ sr_png_write_atomic (const char *path, const uint8_t * pixels, size_t stride,
   g_free (tmp);
   return rc;
 }
+
+void
+sr_use_build_plugin (const char *tools_dir, const char *plugin_dir)
+{
+  gchar *exe = g_file_read_link ("/proc/self/exe", NULL);
+  char *real_tools = tools_dir ? realpath (tools_dir, NULL) : NULL;
+  if (exe && real_tools && plugin_dir) {
+    gchar *dir = g_path_get_dirname (exe);
+    if (strcmp (dir, real_tools) == 0
+        && g_file_test (plugin_dir, G_FILE_TEST_IS_DIR)) {
+      const gchar *old = g_getenv ("GST_PLUGIN_PATH_1_0");
+      gchar *path;
+      if (!old)
+        old = g_getenv ("GST_PLUGIN_PATH");
+      path = old && *old ? g_strconcat (plugin_dir, ":", old, NULL)
+          : g_strdup (plugin_dir);
+      g_setenv ("GST_PLUGIN_PATH_1_0", path, TRUE);
+      g_free (path);
+    }
+    g_free (dir);
+  }
+  g_free (exe);
+  free (real_tools);
+}

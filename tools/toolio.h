@@ -1,5 +1,6 @@
-/* toolio.h: small helpers shared by the skinsynth and skinrough tools:
- * JSON text building, number and region parsing, folders, atomic PNG. */
+/* toolio.h: small helpers shared by the command-line tools: JSON text
+ * building, number and region parsing, folders, atomic PNG, finding the
+ * build tree's plugin. */
 #ifndef SR_TOOLIO_H
 #define SR_TOOLIO_H
 
@@ -27,5 +28,10 @@ int sr_make_dirs (const char *dir, char *err, size_t errlen);
 int sr_png_write_atomic (const char *path, const uint8_t * pixels,
     size_t stride, int width, int height, int channels, char *err,
     size_t errlen);
+
+/* A binary run from the build folder (its own folder is tools_dir) loads
+ * the plugin built beside it: plugin_dir goes first on GST_PLUGIN_PATH_1_0.
+ * An installed binary leaves the environment alone. */
+void sr_use_build_plugin (const char *tools_dir, const char *plugin_dir);
 
 #endif

@@ -16,3 +16,5 @@ script_tests += [['skineval_quick', files('skineval_quick.sh'),
 # bench-chain and skinbench run and report what they measured. Owner: bench.
 script_tests += [['skinbench_smoke', files('skinbench_smoke.sh'),
   [bench_chain, meson.project_build_root() / 'tools' / 'skinbench']]]
+# skinlaunch records the roughness messages as CSV. Owner: lead.
+script_tests += [['skinlaunch', files('skinlaunch.sh'), [skinlaunch]]]
