@@ -77,6 +77,15 @@ sr_haptics_dep = declare_dependency(link_with : sr_haptics_lib,
   include_directories : core_inc,
   dependencies : [hidapi_dep, gpiod_dep, thread_dep, m_dep])
 core_libs += sr_haptics_lib
+# Bilateral filter in SIMD lanes (AVX-512 / AVX2 / generic, chosen at run
+# time), float sums; docs/bilateral-simd.md. Owner: simd.
+sr_bilateral_simd_lib = static_library('sr_bilateral_simd',
+  files('bilateral_simd.c'), dependencies : [thread_dep, m_dep], pic : true,
+  c_args : ['-ffp-contract=fast'],
+  override_options : ['optimization=3'])
+sr_bilateral_simd_dep = declare_dependency(link_with : sr_bilateral_simd_lib,
+  include_directories : core_inc, dependencies : [thread_dep, m_dep])
+core_libs += sr_bilateral_simd_lib
 #@MODULES@
 
 skinrough_core_dep = declare_dependency(

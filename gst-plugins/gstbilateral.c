@@ -3,7 +3,6 @@
 #include "gstbilateral.h"
 #include "skinelements.h"
 #include "bilateral.h"
-#include "fieldpool.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_bilateral_debug);
 #define GST_CAT_DEFAULT sr_bilateral_debug
@@ -72,14 +71,6 @@ sr_bilateral_before_transform (GstBaseTransform * trans, GstBuffer * buffer)
   GST_OBJECT_UNLOCK (self);
   if (identity != gst_base_transform_is_passthrough (trans))
     gst_base_transform_set_passthrough (trans, identity);
-}
-
-static gboolean
-sr_bilateral_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_bilateral_parent_class)->decide_allocation
-      (trans, query);
 }
 
 static void
@@ -165,8 +156,6 @@ sr_bilateral_class_init (SrBilateralClass * klass)
   sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_INTENSITY,
       0);
   fc->process = sr_bilateral_process;
-  GST_BASE_TRANSFORM_CLASS (klass)->decide_allocation =
-      sr_bilateral_decide_allocation;
   GST_BASE_TRANSFORM_CLASS (klass)->before_transform =
       sr_bilateral_before_transform;
   gst_element_class_set_static_metadata (ec, "Bilateral filter",

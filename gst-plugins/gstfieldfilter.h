@@ -1,7 +1,8 @@
 /* gstfieldfilter.h: base class of the field-to-field stages (bilateral,
  * sobelgrad, sfgblend). It negotiates application/x-skinfield caps from
  * the kinds a subclass declares, checks buffer sizes against the caps,
- * maps buffers and keeps every meta (source frame, region of interest).
+ * maps buffers, keeps every meta (source frame, region of interest) and
+ * gives the output a buffer pool when downstream offers none.
  * A subclass does per-size work in setup() and per-frame work in process().
  */
 #ifndef SR_FIELD_FILTER_H

@@ -3,7 +3,6 @@
 #include "gstsobelgrad.h"
 #include "skinelements.h"
 #include "sobel.h"
-#include "fieldpool.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sobel_grad_debug);
 #define GST_CAT_DEFAULT sr_sobel_grad_debug
@@ -65,14 +64,6 @@ sr_sobel_grad_process (SrFieldFilter * filter, const gfloat * in,
   /* Missing facets: NaN input, and saturated pixels when enabled. */
   sr_sobel_mark_missing (in, n, saturation, out, out + n);
   return GST_FLOW_OK;
-}
-
-static gboolean
-sr_sobel_grad_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_sobel_grad_parent_class)->
-      decide_allocation (trans, query);
 }
 
 static gboolean
@@ -165,7 +156,6 @@ sr_sobel_grad_class_init (SrSobelGradClass * klass)
   fc->setup = sr_sobel_grad_setup;
   fc->process = sr_sobel_grad_process;
   bt->stop = sr_sobel_grad_stop;
-  bt->decide_allocation = sr_sobel_grad_decide_allocation;
   gst_element_class_set_static_metadata (ec, "Sobel gradient",
       "Filter/Analyzer",
       "Gradient field of the intensity (eqs. 7-11): gx and gy by the 3x3 "

@@ -3,12 +3,12 @@
 plugin_c_args = ['-DPACKAGE="skinrough"', '-DPACKAGE_VERSION="@0@"'.format(meson.project_version()),
   '-DPACKAGE_ORIGIN="skinrough"', '-DGST_USE_UNSTABLE_API']
 
-# Shared glue: field caps, metas, the field-filter base class.
-plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c')
+# Shared glue: field caps, metas, the field-filter base class, output pools.
+plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c',
+  'fieldpool.c')
 plugin_sources = files('plugin.c')
 # Elements add their sources here, one block each.
-plugin_sources += files('gstskinstretch.c', 'gstbilateral.c', 'gstsobelgrad.c',
-  'fieldpool.c')
+plugin_sources += files('gstskinstretch.c', 'gstbilateral.c', 'gstsobelgrad.c')
 plugin_sources += files('gstskintestsrc.c')
 plugin_sources += files('gstsfgblend.c')
 plugin_sources += files('gsthapticsink.c')

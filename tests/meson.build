@@ -23,7 +23,7 @@ core_tests = []
 element_tests = []
 script_tests = []   # [name, script, [args]]
 
-foreach d : ['cv', 'pre', 'sfg', 'rough', 'haptic', 'io', 'tools', 'robust']
+foreach d : ['cv', 'simd', 'pre', 'sfg', 'rough', 'haptic', 'io', 'tools', 'robust']
   if fs.is_file(d / 'meson.build')
     subdir(d)
   endif

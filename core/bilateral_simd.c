@@ -1,0 +1,427 @@
+/* bilateral_simd.c: see bilateral_simd.h.
+ *
+ * Per output pixel p (eqs. 2-6), with d = I(q) - I(p):
+ *   W_p = 1 + sum_{q != p} G_s(|p-q|) exp(-d^2 c),   c = 1 / (2 sigma_r^2)
+ *   N_p =     sum_{q != p} G_s(|p-q|) exp(-d^2 c) d
+ *   J(p) = I(p) + N_p / W_p
+ * which equals sum w I(q) / sum w exactly. Summing w d instead of w I(q)
+ * keeps the float sums small: their rounding error scales with the
+ * correction N/W (a few sigma_r at most), not with I, so float accumulators
+ * stay within 1e-6 of double sums (docs/bilateral-simd.md).
+ *
+ * Layout: the frame goes once into a padded buffer (reflect-101 borders of
+ * width radius, rows rounded up to a multiple of SR_BLOCK), so every window
+ * offset is one constant pointer offset and the inner loop has no branch.
+ * Pixels go in blocks of two vectors; the block's sums stay in registers
+ * while the loop runs over the window offsets.
+ */
+#include "bilateral_simd.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SR_MAX_RADIUS 255
+#define SR_BLOCK 32             /* widest block: 2 x 16 float lanes */
+#define SR_MAX_ABS 1e18f        /* (2 * SR_MAX_ABS)^2 stays finite in float */
+
+typedef struct
+{
+  int width, height, radius;
+  double sigma_space;
+  int pw, ph;                   /* padded plane, floats */
+  float *pad;
+  size_t pad_cap;               /* floats */
+  int n_off;                    /* window offsets without the centre */
+  ptrdiff_t *off;
+  float *ws;
+  size_t off_cap;
+} SrSimdCache;
+
+/* ---- per-thread cache ---------------------------------------------------- */
+
+static pthread_key_t cache_key;
+static pthread_once_t cache_once = PTHREAD_ONCE_INIT;
+static int cache_key_ok;
+
+static void
+cache_free (void *p)
+{
+  SrSimdCache *c = p;
+  if (!c)
+    return;
+  free (c->pad);
+  free (c->off);
+  free (c->ws);
+  free (c);
+}
+
+static void
+cache_key_init (void)
+{
+  cache_key_ok = pthread_key_create (&cache_key, cache_free) == 0;
+}
+
+static SrSimdCache *
+cache_get (void)
+{
+  SrSimdCache *c;
+  pthread_once (&cache_once, cache_key_init);
+  if (!cache_key_ok)
+    return NULL;
+  c = pthread_getspecific (cache_key);
+  if (!c) {
+    c = calloc (1, sizeof *c);
+    if (!c || pthread_setspecific (cache_key, c) != 0) {
+      free (c);
+      return NULL;
+    }
+  }
+  return c;
+}
+
+void
+sr_bilateral_simd_release (void)
+{
+  SrSimdCache *c;
+  pthread_once (&cache_once, cache_key_init);
+  if (!cache_key_ok)
+    return;
+  c = pthread_getspecific (cache_key);
+  cache_free (c);
+  pthread_setspecific (cache_key, NULL);
+}
+
+/* Reflect-101 into [0, n), repeated for indices far outside. */
+static int
+reflect101 (int i, int n)
+{
+  int period;
+  if (n <= 1)
+    return 0;
+  period = 2 * (n - 1);
+  i %= period;
+  if (i < 0)
+    i += period;
+  return i < n ? i : period - i;
+}
+
+/* Sizes the buffers and the window table of eq. (3) for this call; a no-op
+ * when size, radius and sigma-space are those of the previous call. */
+static int
+cache_prepare (SrSimdCache *c, int width, int height, int radius,
+    double sigma_space)
+{
+  if (c->pad && c->width == width && c->height == height
+      && c->radius == radius && c->sigma_space == sigma_space)
+    return 0;
+  {
+    const int wround = (width + SR_BLOCK - 1) / SR_BLOCK * SR_BLOCK;
+    const int pw = wround + 2 * radius;
+    const int ph = height + 2 * radius;
+    const size_t need = (size_t) pw * ph;
+    const int side = 2 * radius + 1;
+    const size_t need_off = (size_t) side * side;
+    const double gs = -0.5 / (sigma_space * sigma_space);
+    int n = 0;
+
+    if (need > c->pad_cap) {
+      float *p = NULL;
+      /* 64-byte rows start for the widest lanes (loads are unaligned). */
+      if (posix_memalign ((void **) &p, 64, need * sizeof (float)) != 0)
+        return SR_BILATERAL_SIMD_ENOMEM;
+      free (c->pad);
+      c->pad = p;
+      c->pad_cap = need;
+    }
+    if (need_off > c->off_cap) {
+      ptrdiff_t *o = malloc (need_off * sizeof *o);
+      float *w = malloc (need_off * sizeof *w);
+      if (!o || !w) {
+        free (o);
+        free (w);
+        return SR_BILATERAL_SIMD_ENOMEM;
+      }
+      free (c->off);
+      free (c->ws);
+      c->off = o;
+      c->ws = w;
+      c->off_cap = need_off;
+    }
+    for (int dy = -radius; dy <= radius; dy++)
+      for (int dx = -radius; dx <= radius; dx++)
+        if (dx * dx + dy * dy <= radius * radius && (dx || dy)) {
+          c->off[n] = (ptrdiff_t) dy * pw + dx;
+          c->ws[n] = (float) exp ((dx * dx + dy * dy) * gs);
+          n++;
+        }
+    c->n_off = n;
+    c->pw = pw;
+    c->ph = ph;
+    c->width = width;
+    c->height = height;
+    c->radius = radius;
+    c->sigma_space = sigma_space;
+  }
+  return 0;
+}
+
+/* Copies src into the padded plane and returns the largest |I| as float
+ * bits (>= 0x7f800000 means NaN or Inf somewhere), in the same pass. */
+static uint32_t
+pad_frame (const SrSimdCache *c, const float *src)
+{
+  const int w = c->width, h = c->height, r = c->radius, pw = c->pw;
+  uint32_t mx = 0;
+  for (int y = 0; y < h; y++) {
+    const float *s = src + (size_t) y * w;
+    float *d = c->pad + (size_t) (y + r) * pw + r;
+    for (int x = 0; x < w; x++) {
+      uint32_t u;
+      memcpy (&u, &s[x], sizeof u);
+      u &= 0x7fffffffu;
+      mx = u > mx ? u : mx;
+    }
+    memcpy (d, s, sizeof (float) * w);
+    for (int x = -r; x < 0; x++)
+      d[x] = s[reflect101 (x, w)];
+    for (int x = w; x < pw - r; x++)
+      d[x] = s[reflect101 (x, w)];
+  }
+  for (int y = -r; y < 0; y++)
+    memcpy (c->pad + (size_t) (y + r) * pw,
+        c->pad + (size_t) (reflect101 (y, h) + r) * pw, sizeof (float) * pw);
+  for (int y = h; y < h + r; y++)
+    memcpy (c->pad + (size_t) (y + r) * pw,
+        c->pad + (size_t) (reflect101 (y, h) + r) * pw, sizeof (float) * pw);
+  return mx;
+}
+
+static int
+has_nonfinite (const float *data, size_t n)
+{
+  uint32_t mx = 0;
+  for (size_t i = 0; i < n; i++) {
+    uint32_t u;
+    memcpy (&u, &data[i], sizeof u);
+    u &= 0x7fffffffu;
+    mx = u > mx ? u : mx;
+  }
+  return mx >= 0x7f800000u;
+}
+
+/* ---- the kernel, stamped out per instruction set -------------------------
+ *
+ * exp(x) for x in [-87, 0]: x = n ln2 + t with n = round(x / ln2) found by
+ * the 1.5 * 2^23 rounding trick (its low mantissa bits are then n), t in
+ * [-ln2/2, ln2/2] from a two-part ln2 (n * LN2_HI is exact for |n| < 2^9),
+ * exp(t) by its Taylor series to degree 7 (truncation < 6e-9 relative),
+ * 2^n built in the exponent field. Arguments below -87 are clamped there:
+ * exp(-87) = 1.6e-38 weighs nothing against the centre's 1. */
+#define SR_MAGIC 12582912.0f    /* 1.5 * 2^23 */
+#define SR_MAGIC_BITS 0x4B400000
+#define SR_LOG2E 1.44269504088896341f
+#define SR_LN2_HI 0.693145751953125f
+#define SR_LN2_LO 1.42860676533018690e-06f
+
+#define SR_DEFINE_KERNEL(NAME, ATTR, VBYTES)                                  \
+typedef float NAME##_vf __attribute__ ((vector_size (VBYTES)));              \
+typedef int32_t NAME##_vi __attribute__ ((vector_size (VBYTES)));            \
+typedef float NAME##_vfu                                                      \
+    __attribute__ ((vector_size (VBYTES), aligned (4), may_alias));           \
+ATTR static void                                                              \
+NAME (const SrSimdCache *cc, float *dst, float cr)                            \
+{                                                                             \
+  enum { L = VBYTES / 4, B = 2 * L };                                         \
+  const int w = cc->width, h = cc->height, r = cc->radius, pw = cc->pw;       \
+  const int n_off = cc->n_off;                                                \
+  const ptrdiff_t *off = cc->off;                                             \
+  const float *ws = cc->ws;                                                   \
+  const NAME##_vf zero = { 0 };                                               \
+  const NAME##_vf vc = zero - cr, vlo = zero - 87.0f;                         \
+  for (int y = 0; y < h; y++) {                                               \
+    const float *prow = cc->pad + (size_t) (y + r) * pw + r;                  \
+    float *drow = dst + (size_t) y * w;                                       \
+    for (int x0 = 0; x0 < w; x0 += B) {                                       \
+      const float *pp = prow + x0;                                            \
+      const NAME##_vf ip0 = *(const NAME##_vfu *) pp;                         \
+      const NAME##_vf ip1 = *(const NAME##_vfu *) (pp + L);                   \
+      NAME##_vf num0 = zero, num1 = zero;                                     \
+      NAME##_vf den0 = zero + 1.0f, den1 = zero + 1.0f;                       \
+      for (int k = 0; k < n_off; k++) {                                       \
+        const float *qp = pp + off[k];                                        \
+        const NAME##_vf d0 = *(const NAME##_vfu *) qp - ip0;                  \
+        const NAME##_vf d1 = *(const NAME##_vfu *) (qp + L) - ip1;            \
+        NAME##_vf e0, e1;                                                     \
+        SR_VEXP (NAME, d0 * d0 * vc, vlo, e0);                                \
+        SR_VEXP (NAME, d1 * d1 * vc, vlo, e1);                                \
+        e0 *= ws[k];                                                          \
+        e1 *= ws[k];                                                          \
+        den0 += e0;                                                           \
+        den1 += e1;                                                           \
+        num0 += e0 * d0;                                                      \
+        num1 += e1 * d1;                                                      \
+      }                                                                       \
+      {                                                                       \
+        const NAME##_vf o0 = ip0 + num0 / den0, o1 = ip1 + num1 / den1;       \
+        if (x0 + B <= w) {                                                    \
+          *(NAME##_vfu *) (drow + x0) = o0;                                   \
+          *(NAME##_vfu *) (drow + x0 + L) = o1;                               \
+        } else {                                                              \
+          float tmp[B];                                                       \
+          memcpy (tmp, &o0, sizeof o0);                                       \
+          memcpy (tmp + L, &o1, sizeof o1);                                   \
+          memcpy (drow + x0, tmp, sizeof (float) * (size_t) (w - x0));        \
+        }                                                                     \
+      }                                                                       \
+    }                                                                         \
+  }                                                                           \
+}
+
+/* out = exp(max(x, lo)), lanes as described above. */
+#define SR_VEXP(NAME, xin, lo, out)                                           \
+  do {                                                                        \
+    NAME##_vf x_ = (xin);                                                     \
+    const NAME##_vi m_ = x_ < (lo);                                           \
+    NAME##_vf t_, n_, p_;                                                     \
+    NAME##_vi b_;                                                             \
+    x_ = (NAME##_vf) (((NAME##_vi) (lo) & m_) | ((NAME##_vi) x_ & ~m_));      \
+    t_ = x_ * SR_LOG2E + SR_MAGIC;                                            \
+    n_ = t_ - SR_MAGIC;                                                       \
+    x_ = x_ - n_ * SR_LN2_HI;                                                 \
+    x_ = x_ - n_ * SR_LN2_LO;                                                 \
+    p_ = x_ * (1.0f / 5040.0f) + (1.0f / 720.0f);                             \
+    p_ = p_ * x_ + (1.0f / 120.0f);                                           \
+    p_ = p_ * x_ + (1.0f / 24.0f);                                            \
+    p_ = p_ * x_ + (1.0f / 6.0f);                                             \
+    p_ = p_ * x_ + 0.5f;                                                      \
+    p_ = p_ * x_ + 1.0f;                                                      \
+    p_ = p_ * x_ + 1.0f;                                                      \
+    b_ = ((NAME##_vi) t_ + (127 - SR_MAGIC_BITS)) << 23;                      \
+    (out) = p_ * (NAME##_vf) b_;                                              \
+  } while (0)
+
+typedef void (*SrKernel) (const SrSimdCache *, float *, float);
+
+#if defined(__x86_64__) || defined(__i386__)
+#define SR_X86 1
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+SR_DEFINE_KERNEL (kernel_avx512, __attribute__ ((target ("avx512f,fma"))), 64)
+SR_DEFINE_KERNEL (kernel_avx2, __attribute__ ((target ("avx2,fma"))), 32)
+#pragma GCC diagnostic pop
+#endif
+/* Portable path: 4 lanes, SSE2 on x86-64, lowered to scalars elsewhere. */
+SR_DEFINE_KERNEL (kernel_generic, , 16)
+
+/* 0 = best available, else the named path (tests, benchmarks). */
+static int forced_isa;
+
+static int
+isa_available (int isa)
+{
+#ifdef SR_X86
+  __builtin_cpu_init ();
+  if (isa == 3)
+    return __builtin_cpu_supports ("avx512f") != 0;
+  if (isa == 2)
+    return __builtin_cpu_supports ("avx2") && __builtin_cpu_supports ("fma");
+#endif
+  return isa == 1;
+}
+
+static int
+isa_pick (void)
+{
+  int f = __atomic_load_n (&forced_isa, __ATOMIC_RELAXED);
+  if (f)
+    return f;
+  return isa_available (3) ? 3 : isa_available (2) ? 2 : 1;
+}
+
+static const char *const isa_names[] = { "", "generic", "avx2", "avx512f" };
+
+const char *
+sr_bilateral_simd_isa (void)
+{
+  return isa_names[isa_pick ()];
+}
+
+int
+sr_bilateral_simd_set_isa (const char *name)
+{
+  int isa = 0;
+  if (name && *name) {
+    for (int i = 1; i <= 3; i++)
+      if (strcmp (name, isa_names[i]) == 0)
+        isa = i;
+    if (!isa || !isa_available (isa))
+      return -1;
+  }
+  __atomic_store_n (&forced_isa, isa, __ATOMIC_RELAXED);
+  return 0;
+}
+
+int
+sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
+    int radius, double sigma_space, double sigma_range)
+{
+  SrSimdCache *c;
+  SrKernel kernel;
+  uint32_t maxbits;
+  float max_abs_bits_ok;
+  double cr;
+  int rc;
+
+  if (!src || !dst || width <= 0 || height <= 0 || radius < 0
+      || !(sigma_space > 0.0) || !(sigma_range > 0.0)
+      || !isfinite (sigma_space) || !isfinite (sigma_range))
+    return SR_BILATERAL_SIMD_EARGS;
+  if ((size_t) width * height > (size_t) INT32_MAX)
+    return SR_BILATERAL_SIMD_EUNSUPPORTED;
+  if (radius > SR_MAX_RADIUS)
+    return SR_BILATERAL_SIMD_EUNSUPPORTED;
+  cr = 0.5 / (sigma_range * sigma_range);
+  if (!(cr < 1e30))
+    return SR_BILATERAL_SIMD_EUNSUPPORTED;
+  if (radius == 0) {
+    if (has_nonfinite (src, (size_t) width * height))
+      return SR_BILATERAL_SIMD_ENONFINITE;
+    memmove (dst, src, sizeof (float) * (size_t) width * height);
+    return 0;
+  }
+  c = cache_get ();
+  if (!c)
+    return SR_BILATERAL_SIMD_ENOMEM;
+  rc = cache_prepare (c, width, height, radius, sigma_space);
+  if (rc)
+    return rc;
+  maxbits = pad_frame (c, src);
+  if (maxbits >= 0x7f800000u)
+    return SR_BILATERAL_SIMD_ENONFINITE;
+  max_abs_bits_ok = SR_MAX_ABS;
+  {
+    uint32_t lim;
+    memcpy (&lim, &max_abs_bits_ok, sizeof lim);
+    if (maxbits > lim)
+      return SR_BILATERAL_SIMD_EUNSUPPORTED;
+  }
+  switch (isa_pick ()) {
+#ifdef SR_X86
+    case 3:
+      kernel = kernel_avx512;
+      break;
+    case 2:
+      kernel = kernel_avx2;
+      break;
+#endif
+    default:
+      kernel = kernel_generic;
+      break;
+  }
+  kernel (c, dst, (float) cr);
+  return 0;
+}
