@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Counts test results from meson's testlog.json and prints the closing line
-'N passed, N failed'. A test program that prints Check's summary
+"""Counts test results from one or more of meson's testlog.json files (one
+per run of the suite) and prints the closing line 'N passed, N failed'. A test program that prints Check's summary
 ('NN%: Checks: C, Failures: F, Errors: E') counts C cases, of which F+E
 failed; a program that exits non-zero with every case passing counts one
 more failure (a crash after the summary). Any other program counts once."""
@@ -10,8 +10,14 @@ import sys
 
 summary = re.compile(r"\d+%: Checks: (\d+), Failures: (\d+), Errors: (\d+)")
 passed = failed = skipped = 0
-with open(sys.argv[1], encoding="utf-8", errors="replace") as f:
-    for line in f:
+def lines():
+    for path in sys.argv[1:]:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            yield from f
+
+
+if True:
+    for line in lines():
         line = line.strip()
         if not line:
             continue
