@@ -37,7 +37,7 @@ typedef struct
   size_t pad_cap;               /* floats */
   int n_off;                    /* window offsets without the centre */
   ptrdiff_t *off;
-  float *ws;
+  float *ls;                    /* -ln G_s = |k|^2 / (2 sigma_s^2) */
   size_t off_cap;
 } SrSimdCache;
 
@@ -55,7 +55,7 @@ cache_free (void *p)
     return;
   free (c->pad);
   free (c->off);
-  free (c->ws);
+  free (c->ls);
   free (c);
 }
 
@@ -146,16 +146,16 @@ cache_prepare (SrSimdCache *c, int width, int height, int radius,
         return SR_BILATERAL_SIMD_ENOMEM;
       }
       free (c->off);
-      free (c->ws);
+      free (c->ls);
       c->off = o;
-      c->ws = w;
+      c->ls = w;
       c->off_cap = need_off;
     }
     for (int dy = -radius; dy <= radius; dy++)
       for (int dx = -radius; dx <= radius; dx++)
         if (dx * dx + dy * dy <= radius * radius && (dx || dy)) {
           c->off[n] = (ptrdiff_t) dy * pw + dx;
-          c->ws[n] = (float) exp ((dx * dx + dy * dy) * gs);
+          c->ls[n] = (float) (-(dx * dx + dy * dy) * gs);
           n++;
         }
     c->n_off = n;
@@ -233,16 +233,16 @@ typedef int32_t NAME##_vi __attribute__ ((vector_size (VBYTES)));            \
 typedef float NAME##_vfu                                                      \
     __attribute__ ((vector_size (VBYTES), aligned (4), may_alias));           \
 ATTR static void                                                              \
-NAME (const SrSimdCache *cc, float *dst, float cr)                            \
+NAME (const SrSimdCache *cc, float *dst, float cr, int y0, int y1)          \
 {                                                                             \
   enum { L = VBYTES / 4, B = 2 * L };                                         \
-  const int w = cc->width, h = cc->height, r = cc->radius, pw = cc->pw;       \
+  const int w = cc->width, r = cc->radius, pw = cc->pw;                      \
   const int n_off = cc->n_off;                                                \
   const ptrdiff_t *off = cc->off;                                             \
-  const float *ws = cc->ws;                                                   \
+  const float *ls = cc->ls;                                                   \
   const NAME##_vf zero = { 0 };                                               \
   const NAME##_vf vc = zero - cr, vlo = zero - 87.0f;                         \
-  for (int y = 0; y < h; y++) {                                               \
+  for (int y = y0; y < y1; y++) {                                             \
     const float *prow = cc->pad + (size_t) (y + r) * pw + r;                  \
     float *drow = dst + (size_t) y * w;                                       \
     for (int x0 = 0; x0 < w; x0 += B) {                                       \
@@ -256,10 +256,8 @@ NAME (const SrSimdCache *cc, float *dst, float cr)                            \
         const NAME##_vf d0 = *(const NAME##_vfu *) qp - ip0;                  \
         const NAME##_vf d1 = *(const NAME##_vfu *) (qp + L) - ip1;            \
         NAME##_vf e0, e1;                                                     \
-        SR_VEXP (NAME, d0 * d0 * vc, vlo, e0);                                \
-        SR_VEXP (NAME, d1 * d1 * vc, vlo, e1);                                \
-        e0 *= ws[k];                                                          \
-        e1 *= ws[k];                                                          \
+        SR_VEXP (NAME, d0 * d0 * vc - ls[k], vlo, e0);                        \
+        SR_VEXP (NAME, d1 * d1 * vc - ls[k], vlo, e1);                        \
         den0 += e0;                                                           \
         den1 += e1;                                                           \
         num0 += e0 * d0;                                                      \
@@ -304,7 +302,7 @@ NAME (const SrSimdCache *cc, float *dst, float cr)                            \
     (out) = p_ * (NAME##_vf) b_;                                              \
   } while (0)
 
-typedef void (*SrKernel) (const SrSimdCache *, float *, float);
+typedef void (*SrKernel) (const SrSimdCache *, float *, float, int, int);
 
 #if defined(__x86_64__) || defined(__i386__)
 #define SR_X86 1

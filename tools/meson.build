@@ -58,4 +58,7 @@ configure_file(input : 'skineval.py', output : 'skineval',
 skinsoak = executable('skinsoak', 'soak.c',
   c_args : ['-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
   dependencies : [gst_dep])
+# the SIMD bilateral filter against cv::bilateralFilter. Owner: simd.
+bench_bilateral = executable('bench-bilateral', 'bench-bilateral.c',
+  dependencies : [sr_bilateral_simd_dep, sr_pre_dep, m_dep])
 #@TOOLS@
