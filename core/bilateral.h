@@ -21,8 +21,11 @@ extern "C" {
 #endif
 
 /* The filter. Radius 0 copies src. A frame of finite values goes to
- * cv::bilateralFilter (within 1e-6 of the direct sums at the defaults, see
- * the tests), unless sigma-range is so small against the frame's range
+ * sr_bilateral_simd_f32 (bilateral_simd.h: the sums in SIMD lanes, within
+ * about 1e-7 of the direct sums). Where that refuses (extreme radius or
+ * values), a finite frame goes to cv::bilateralFilter (within 1e-6 of the
+ * direct sums at the defaults, see the tests), unless sigma-range is so
+ * small against the frame's range
  * that OpenCV's 4096-bin range table could err by 1e-4 (about
  * sigma_range < 0.0034 (max - min) at the default radius and sigma-space);
  * such frames and frames holding NaN or Inf go to sr_bilateral_direct_f32:

@@ -9,11 +9,11 @@
  * correction N/W (a few sigma_r at most), not with I, so float accumulators
  * stay within 1e-6 of double sums (docs/bilateral-simd.md).
  *
- * Layout: the frame goes once into a padded buffer (reflect-101 borders of
- * width radius, rows rounded up to a multiple of SR_BLOCK), so every window
- * offset is one constant pointer offset and the inner loop has no branch.
- * Pixels go in blocks of two vectors; the block's sums stay in registers
- * while the loop runs over the window offsets.
+ * Layout: the frame goes once into a padded buffer (reflect-101 borders,
+ * rows rounded up to whole blocks), so every window offset is one constant
+ * pointer offset and the inner loop has no branch. Since w(p, q) = w(q, p),
+ * each pair is evaluated once (see the kernel). Pixels go in blocks of two
+ * vectors; a block's own sums stay in registers over the offset loop.
  */
 #include "bilateral_simd.h"
 
@@ -24,8 +24,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#if defined(__x86_64__) || defined(__i386__)
+#define SR_X86 1
+#include <immintrin.h>
+#endif
+
 #define SR_MAX_RADIUS 255
 #define SR_BLOCK 32             /* widest block: 2 x 16 float lanes */
+#define SR_MAX_THREADS 8
 #define SR_MAX_ABS 1e18f        /* (2 * SR_MAX_ABS)^2 stays finite in float */
 
 typedef struct
@@ -35,10 +41,13 @@ typedef struct
   int pw, ph;                   /* padded plane, floats */
   float *pad;
   size_t pad_cap;               /* floats */
-  int n_off;                    /* window offsets without the centre */
-  ptrdiff_t *off;
+  int n_off;                    /* forward half of the window offsets */
+  ptrdiff_t *off;               /* dy * pw + dx */
+  int *kdy, *kdx;
   float *ls;                    /* -ln G_s = |k|^2 / (2 sigma_s^2) */
   size_t off_cap;
+  float *ring;                  /* per job: 2 (r + 1) rows of pw sums */
+  size_t ring_cap;              /* floats */
 } SrSimdCache;
 
 /* ---- per-thread cache ---------------------------------------------------- */
@@ -56,6 +65,9 @@ cache_free (void *p)
   free (c->pad);
   free (c->off);
   free (c->ls);
+  free (c->kdy);
+  free (c->kdx);
+  free (c->ring);
   free (c);
 }
 
@@ -119,8 +131,9 @@ cache_prepare (SrSimdCache *c, int width, int height, int radius,
       && c->radius == radius && c->sigma_space == sigma_space)
     return 0;
   {
-    const int wround = (width + SR_BLOCK - 1) / SR_BLOCK * SR_BLOCK;
-    const int pw = wround + 2 * radius;
+    /* source columns [-r, W + r) in whole blocks, read up to r beyond */
+    const int span = (width + 2 * radius + SR_BLOCK - 1) / SR_BLOCK * SR_BLOCK;
+    const int pw = span + 2 * radius;
     const int ph = height + 2 * radius;
     const size_t need = (size_t) pw * ph;
     const int side = 2 * radius + 1;
@@ -140,21 +153,36 @@ cache_prepare (SrSimdCache *c, int width, int height, int radius,
     if (need_off > c->off_cap) {
       ptrdiff_t *o = malloc (need_off * sizeof *o);
       float *w = malloc (need_off * sizeof *w);
-      if (!o || !w) {
+      int *ky = malloc (need_off * sizeof *ky), *kx =
+          malloc (need_off * sizeof *kx);
+      if (!o || !w || !ky || !kx) {
         free (o);
         free (w);
+        free (ky);
+        free (kx);
         return SR_BILATERAL_SIMD_ENOMEM;
       }
       free (c->off);
       free (c->ls);
+      free (c->kdy);
+      free (c->kdx);
       c->off = o;
       c->ls = w;
+      c->kdy = ky;
+      c->kdx = kx;
       c->off_cap = need_off;
     }
-    for (int dy = -radius; dy <= radius; dy++)
-      for (int dx = -radius; dx <= radius; dx++)
-        if (dx * dx + dy * dy <= radius * radius && (dx || dy)) {
+    /* Forward half: dy > 0, or dy = 0 and dx > 0. Its mirror -k is the
+     * same weight seen from the other pixel (w(p, q) = w(q, p)). */
+    /* Column-major order: consecutive offsets update different ring rows,
+     * so no load of the sums partly overlaps a store still in flight
+     * (a store-forwarding stall that costs more than the exp). */
+    for (int dx = -radius; dx <= radius; dx++)
+      for (int dy = 0; dy <= radius; dy++)
+        if (dx * dx + dy * dy <= radius * radius && (dy > 0 || dx > 0)) {
           c->off[n] = (ptrdiff_t) dy * pw + dx;
+          c->kdy[n] = dy;
+          c->kdx[n] = dx;
           c->ls[n] = (float) (-(dx * dx + dy * dy) * gs);
           n++;
         }
@@ -227,66 +255,97 @@ has_nonfinite (const float *data, size_t n)
 #define SR_LN2_HI 0.693145751953125f
 #define SR_LN2_LO 1.42860676533018690e-06f
 
+/* Rows y0 - r .. y1 - 1 are sources: each pixel p (frame or border copy)
+ * evaluates w for its forward offsets k only, adds (w, w d) to its own sums
+ * and (w, -w d) to those of p + k; so every frame pixel gets its backward
+ * offsets from the sources above and left of it, border copies included,
+ * and each exp is evaluated once per pair. The sums of rows y .. y + r live
+ * in a ring of r + 1 rows; row y is complete after its own pass.
+ * Sources at x < 0 with dx < 0 reach x < -r: those lanes read the end of
+ * the previous padded row (finite values) and their sums land left of the
+ * frame, where nothing is output. */
 #define SR_DEFINE_KERNEL(NAME, ATTR, VBYTES)                                  \
 typedef float NAME##_vf __attribute__ ((vector_size (VBYTES)));              \
 typedef int32_t NAME##_vi __attribute__ ((vector_size (VBYTES)));            \
 typedef float NAME##_vfu                                                      \
     __attribute__ ((vector_size (VBYTES), aligned (4), may_alias));           \
 ATTR static void                                                              \
-NAME (const SrSimdCache *cc, float *dst, float cr, int y0, int y1)          \
+NAME (const SrSimdCache *cc, float *dst, float cr, int y0, int y1,            \
+    float *ring)                                                              \
 {                                                                             \
   enum { L = VBYTES / 4, B = 2 * L };                                         \
-  const int w = cc->width, r = cc->radius, pw = cc->pw;                      \
-  const int n_off = cc->n_off;                                                \
+  const int w = cc->width, r = cc->radius, pw = cc->pw;                       \
+  const int n_off = cc->n_off, nb = (w + 2 * r + B - 1) / B;                  \
   const ptrdiff_t *off = cc->off;                                             \
+  const int *kdy = cc->kdy, *kdx = cc->kdx;                                   \
   const float *ls = cc->ls;                                                   \
   const NAME##_vf zero = { 0 };                                               \
   const NAME##_vf vc = zero - cr, vlo = zero - 87.0f;                         \
-  for (int y = y0; y < y1; y++) {                                             \
+  float *rw[SR_MAX_RADIUS + 1], *rn[SR_MAX_RADIUS + 1];                       \
+  memset (ring, 0, sizeof (float) * 2 * (size_t) (r + 1) * pw);               \
+  for (int y = y0 - r; y < y1; y++) {                                         \
     const float *prow = cc->pad + (size_t) (y + r) * pw + r;                  \
-    float *drow = dst + (size_t) y * w;                                       \
-    for (int x0 = 0; x0 < w; x0 += B) {                                       \
+    for (int j = 0; j <= r; j++) {                                            \
+      /* slot of row y + j; column x at [2 r + x], x from -2 r */            \
+      const int slot = (y + j - (y0 - r)) % (r + 1);                          \
+      rw[j] = ring + (size_t) slot * 2 * pw + 2 * r;                          \
+      rn[j] = rw[j] + pw;                                                     \
+    }                                                                         \
+    for (int b = 0; b < nb; b++) {                                            \
+      const int x0 = b * B - r;                                               \
       const float *pp = prow + x0;                                            \
       const NAME##_vf ip0 = *(const NAME##_vfu *) pp;                         \
       const NAME##_vf ip1 = *(const NAME##_vfu *) (pp + L);                   \
-      NAME##_vf num0 = zero, num1 = zero;                                     \
-      NAME##_vf den0 = zero + 1.0f, den1 = zero + 1.0f;                       \
+      NAME##_vf num0 = zero, num1 = zero, den0 = zero, den1 = zero;           \
       for (int k = 0; k < n_off; k++) {                                       \
         const float *qp = pp + off[k];                                        \
+        float *qw = rw[kdy[k]] + x0 + kdx[k], *qn = rn[kdy[k]] + x0 + kdx[k];  \
         const NAME##_vf d0 = *(const NAME##_vfu *) qp - ip0;                  \
         const NAME##_vf d1 = *(const NAME##_vfu *) (qp + L) - ip1;            \
-        NAME##_vf e0, e1;                                                     \
+        NAME##_vf e0, e1, f0, f1;                                             \
         SR_VEXP (NAME, d0 * d0 * vc - ls[k], vlo, e0);                        \
         SR_VEXP (NAME, d1 * d1 * vc - ls[k], vlo, e1);                        \
+        f0 = e0 * d0;                                                         \
+        f1 = e1 * d1;                                                         \
         den0 += e0;                                                           \
         den1 += e1;                                                           \
-        num0 += e0 * d0;                                                      \
-        num1 += e1 * d1;                                                      \
+        num0 += f0;                                                           \
+        num1 += f1;                                                           \
+        *(NAME##_vfu *) qw += e0;                                             \
+        *(NAME##_vfu *) (qw + L) += e1;                                       \
+        *(NAME##_vfu *) qn -= f0;                                             \
+        *(NAME##_vfu *) (qn + L) -= f1;                                       \
       }                                                                       \
-      {                                                                       \
-        const NAME##_vf o0 = ip0 + num0 / den0, o1 = ip1 + num1 / den1;       \
-        if (x0 + B <= w) {                                                    \
-          *(NAME##_vfu *) (drow + x0) = o0;                                   \
-          *(NAME##_vfu *) (drow + x0 + L) = o1;                               \
-        } else {                                                              \
-          float tmp[B];                                                       \
-          memcpy (tmp, &o0, sizeof o0);                                       \
-          memcpy (tmp + L, &o1, sizeof o1);                                   \
-          memcpy (drow + x0, tmp, sizeof (float) * (size_t) (w - x0));        \
-        }                                                                     \
-      }                                                                       \
+      *(NAME##_vfu *) (rw[0] + x0) += den0;                                   \
+      *(NAME##_vfu *) (rw[0] + x0 + L) += den1;                               \
+      *(NAME##_vfu *) (rn[0] + x0) += num0;                                   \
+      *(NAME##_vfu *) (rn[0] + x0 + L) += num1;                               \
     }                                                                         \
+    if (y >= y0) {                                                            \
+      /* J = I + N / (1 + W): the centre weighs 1 */                          \
+      float *drow = dst + (size_t) y * w;                                     \
+      int x = 0;                                                              \
+      for (; x + L <= w; x += L) {                                            \
+        const NAME##_vf i = *(const NAME##_vfu *) (prow + x);                 \
+        const NAME##_vf n = *(const NAME##_vfu *) (rn[0] + x);                \
+        const NAME##_vf d = *(const NAME##_vfu *) (rw[0] + x) + 1.0f;         \
+        *(NAME##_vfu *) (drow + x) = i + n / d;                               \
+      }                                                                       \
+      for (; x < w; x++)                                                      \
+        drow[x] = prow[x] + rn[0][x] / (rw[0][x] + 1.0f);                     \
+    }                                                                         \
+    /* the slot becomes row y + r + 1's */                                    \
+    memset (rw[0] - 2 * r, 0, sizeof (float) * 2 * (size_t) pw);              \
   }                                                                           \
 }
 
-/* out = exp(max(x, lo)), lanes as described above. */
+/* out = exp(max(x, lo)), lanes as described above. NAME##_max and
+ * NAME##_ldexp (p * 2^n, t holding n in its low mantissa bits) are the two
+ * steps an instruction set may do in one instruction. */
 #define SR_VEXP(NAME, xin, lo, out)                                           \
   do {                                                                        \
-    NAME##_vf x_ = (xin);                                                     \
-    const NAME##_vi m_ = x_ < (lo);                                           \
+    NAME##_vf x_ = NAME##_max ((xin), (lo));                                  \
     NAME##_vf t_, n_, p_;                                                     \
-    NAME##_vi b_;                                                             \
-    x_ = (NAME##_vf) (((NAME##_vi) (lo) & m_) | ((NAME##_vi) x_ & ~m_));      \
     t_ = x_ * SR_LOG2E + SR_MAGIC;                                            \
     n_ = t_ - SR_MAGIC;                                                       \
     x_ = x_ - n_ * SR_LN2_HI;                                                 \
@@ -298,14 +357,33 @@ NAME (const SrSimdCache *cc, float *dst, float cr, int y0, int y1)          \
     p_ = p_ * x_ + 0.5f;                                                      \
     p_ = p_ * x_ + 1.0f;                                                      \
     p_ = p_ * x_ + 1.0f;                                                      \
-    b_ = ((NAME##_vi) t_ + (127 - SR_MAGIC_BITS)) << 23;                      \
-    (out) = p_ * (NAME##_vf) b_;                                              \
+    (out) = NAME##_ldexp (p_, n_, t_);                                        \
   } while (0)
 
-typedef void (*SrKernel) (const SrSimdCache *, float *, float, int, int);
+/* Portable forms: a compare mask selects, 2^n is built in the exponent
+ * field ((n + 127) << 23; n >= -126 after the clamp). */
+#define SR_GENERIC_MAX(VF, VI, x, lo)                                         \
+  ((VF) (((VI) (lo) & ((x) < (lo))) | ((VI) (x) & ~((x) < (lo)))))
+#define SR_GENERIC_LDEXP(VF, VI, p, n, t)                                     \
+  ((p) * (VF) (((VI) (t) + (127 - SR_MAGIC_BITS)) << 23))
 
-#if defined(__x86_64__) || defined(__i386__)
-#define SR_X86 1
+#define kernel_generic_max(x, lo)                                             \
+  SR_GENERIC_MAX (kernel_generic_vf, kernel_generic_vi, x, lo)
+#define kernel_generic_ldexp(p, n, t)                                         \
+  SR_GENERIC_LDEXP (kernel_generic_vf, kernel_generic_vi, p, n, t)
+#define kernel_avx2_max(x, lo)                                                \
+  ((kernel_avx2_vf) _mm256_max_ps ((__m256) (x), (__m256) (lo)))
+#define kernel_avx2_ldexp(p, n, t)                                            \
+  SR_GENERIC_LDEXP (kernel_avx2_vf, kernel_avx2_vi, p, n, t)
+#define kernel_avx512_max(x, lo)                                              \
+  ((kernel_avx512_vf) _mm512_max_ps ((__m512) (x), (__m512) (lo)))
+#define kernel_avx512_ldexp(p, n, t)                                          \
+  ((kernel_avx512_vf) _mm512_scalef_ps ((__m512) (p), (__m512) (n)))
+
+typedef void (*SrKernel) (const SrSimdCache *, float *, float, int, int,
+    float *);
+
+#ifdef SR_X86
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
 SR_DEFINE_KERNEL (kernel_avx512, __attribute__ ((target ("avx512f,fma"))), 64)
@@ -348,6 +426,27 @@ sr_bilateral_simd_isa (void)
   return isa_names[isa_pick ()];
 }
 
+const char *
+sr_bilateral_simd_strerror (int code)
+{
+  switch (code) {
+    case 0:
+      return "no error";
+    case SR_BILATERAL_SIMD_EARGS:
+      return "bilateral: bad arguments (NULL plane, size or radius out of "
+          "range, or a sigma that is not a positive finite number)";
+    case SR_BILATERAL_SIMD_ENOMEM:
+      return "bilateral: out of memory for the padded frame";
+    case SR_BILATERAL_SIMD_ENONFINITE:
+      return "bilateral: the frame holds NaN or infinite values";
+    case SR_BILATERAL_SIMD_EUNSUPPORTED:
+      return "bilateral: parameters outside the SIMD filter's float range "
+          "(radius > 255, |value| > 1e18 or sigma-range < 1e-15)";
+    default:
+      return "bilateral: unknown error";
+  }
+}
+
 int
 sr_bilateral_simd_set_isa (const char *name)
 {
@@ -363,14 +462,33 @@ sr_bilateral_simd_set_isa (const char *name)
   return 0;
 }
 
+typedef struct
+{
+  SrKernel kernel;
+  const SrSimdCache *cache;
+  float *dst;
+  float cr;
+  int y0, y1;
+  float *ring;
+} SrSimdJob;
+
+static void *
+run_job (void *p)
+{
+  const SrSimdJob *j = p;
+  j->kernel (j->cache, j->dst, j->cr, j->y0, j->y1, j->ring);
+  return NULL;
+}
+
 int
-sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
-    int radius, double sigma_space, double sigma_range)
+sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
+    int height, int radius, double sigma_space, double sigma_range,
+    int n_threads)
 {
   SrSimdCache *c;
   SrKernel kernel;
-  uint32_t maxbits;
-  float max_abs_bits_ok;
+  uint32_t maxbits, lim;
+  const float max_abs = SR_MAX_ABS;
   double cr;
   int rc;
 
@@ -378,10 +496,9 @@ sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
       || !(sigma_space > 0.0) || !(sigma_range > 0.0)
       || !isfinite (sigma_space) || !isfinite (sigma_range))
     return SR_BILATERAL_SIMD_EARGS;
-  if ((size_t) width * height > (size_t) INT32_MAX)
+  if ((size_t) width * height > (size_t) INT32_MAX || radius > SR_MAX_RADIUS)
     return SR_BILATERAL_SIMD_EUNSUPPORTED;
-  if (radius > SR_MAX_RADIUS)
-    return SR_BILATERAL_SIMD_EUNSUPPORTED;
+  /* c = 1 / (2 sigma_r^2) must be a finite float */
   cr = 0.5 / (sigma_range * sigma_range);
   if (!(cr < 1e30))
     return SR_BILATERAL_SIMD_EUNSUPPORTED;
@@ -400,13 +517,9 @@ sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
   maxbits = pad_frame (c, src);
   if (maxbits >= 0x7f800000u)
     return SR_BILATERAL_SIMD_ENONFINITE;
-  max_abs_bits_ok = SR_MAX_ABS;
-  {
-    uint32_t lim;
-    memcpy (&lim, &max_abs_bits_ok, sizeof lim);
-    if (maxbits > lim)
-      return SR_BILATERAL_SIMD_EUNSUPPORTED;
-  }
+  memcpy (&lim, &max_abs, sizeof lim);
+  if (maxbits > lim)
+    return SR_BILATERAL_SIMD_EUNSUPPORTED;
   switch (isa_pick ()) {
 #ifdef SR_X86
     case 3:
@@ -420,6 +533,53 @@ sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
       kernel = kernel_generic;
       break;
   }
-  kernel (c, dst, (float) cr);
+  if (n_threads > SR_MAX_THREADS)
+    n_threads = SR_MAX_THREADS;
+  if (n_threads < 1 || height < 2 * n_threads)
+    n_threads = 1;
+  {
+    const size_t ring_job = 2 * (size_t) (radius + 1) * c->pw;
+    if (ring_job * n_threads > c->ring_cap) {
+      float *g = NULL;
+      if (posix_memalign ((void **) &g, 64,
+              ring_job * n_threads * sizeof (float)) != 0)
+        return SR_BILATERAL_SIMD_ENOMEM;
+      free (c->ring);
+      c->ring = g;
+      c->ring_cap = ring_job * n_threads;
+    }
+  }
+  if (n_threads > 1) {
+    /* rows split evenly; the caller's thread takes the last share */
+    pthread_t tid[SR_MAX_THREADS];
+    SrSimdJob job[SR_MAX_THREADS];
+    int started = 0;
+    for (int t = 0; t < n_threads; t++) {
+      job[t] = (SrSimdJob) { kernel, c, dst, (float) cr,
+        (int) ((long) height * t / n_threads),
+        (int) ((long) height * (t + 1) / n_threads),
+        c->ring + 2 * (size_t) (radius + 1) * c->pw * t };
+    }
+    for (int t = 0; t < n_threads - 1; t++) {
+      if (pthread_create (&tid[t], NULL, run_job, &job[t]) != 0)
+        break;
+      started++;
+    }
+    /* rows of threads that could not start run here */
+    for (int t = started; t < n_threads; t++)
+      run_job (&job[t]);
+    for (int t = 0; t < started; t++)
+      pthread_join (tid[t], NULL);
+  } else {
+    kernel (c, dst, (float) cr, 0, height, c->ring);
+  }
   return 0;
+}
+
+int
+sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
+    int radius, double sigma_space, double sigma_range)
+{
+  return sr_bilateral_simd_f32_threads (src, dst, width, height, radius,
+      sigma_space, sigma_range, 1);
 }

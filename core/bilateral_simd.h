@@ -25,9 +25,19 @@ extern "C" {
 
 /* Planes are float32, row-major, width floats a row. Returns 0 or one of
  * the codes above; dst is untouched on error. Unsupported: radius > 255,
- * |I| > 1e18, 1/(2 sigma_range^2) beyond float (sigma_range < 1e-18). */
+ * |I| > 1e18, 1/(2 sigma_range^2) above 1e30 (sigma_range
+ * below 7e-16). */
 int sr_bilateral_simd_f32 (const float *src, float *dst, int width,
     int height, int radius, double sigma_space, double sigma_range);
+
+/* The same, rows split over n_threads threads (started per call, at most
+ * 8; 1 or less runs in the caller's thread). Output is identical. */
+int sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
+    int height, int radius, double sigma_space, double sigma_range,
+    int n_threads);
+
+/* A sentence for a return code, for error messages. */
+const char *sr_bilateral_simd_strerror (int code);
 
 /* Name of the code path the dispatcher picks ("avx512f", "avx2",
  * "generic"), for benchmarks and logs. */

@@ -9,16 +9,26 @@ sr_cv_lib = static_library('sr_cv', 'cvglue.cpp',
 core_libs += sr_cv_lib
 
 # --- module blocks (each step adds its own library here) -------------------
+# Bilateral filter in SIMD lanes (AVX-512 / AVX2 / generic, chosen at run
+# time), float sums; docs/bilateral-simd.md.
+sr_bilateral_simd_lib = static_library('sr_bilateral_simd',
+  files('bilateral_simd.c'), dependencies : [thread_dep, m_dep], pic : true,
+  c_args : ['-ffp-contract=fast'],
+  override_options : ['optimization=3'])
+sr_bilateral_simd_dep = declare_dependency(link_with : sr_bilateral_simd_lib,
+  include_directories : core_inc, dependencies : [thread_dep, m_dep])
+core_libs += sr_bilateral_simd_lib
 # Pre-processing (eqs. 1-11): grey conversion + contrast stretch, bilateral
 # filter, Sobel gradients.
 # gcc's -O2 cost model leaves the stencil and scan loops scalar; the
 # dynamic one vectorises them (Sobel 2.5x faster, see docs/preprocessing.md).
 sr_pre_cargs = cc.get_supported_arguments(['-fvect-cost-model=dynamic'])
 sr_pre_lib = static_library('sr_pre', files('stretch.c', 'bilateral.c', 'sobel.c'),
-  c_args : sr_pre_cargs, link_with : [sr_cv_lib], dependencies : [m_dep],
-  pic : true)
-sr_pre_dep = declare_dependency(link_with : [sr_pre_lib, sr_cv_lib],
-  include_directories : core_inc, dependencies : [opencv_dep, m_dep])
+  c_args : sr_pre_cargs, link_with : [sr_cv_lib, sr_bilateral_simd_lib],
+  dependencies : [thread_dep, m_dep], pic : true)
+sr_pre_dep = declare_dependency(
+  link_with : [sr_pre_lib, sr_bilateral_simd_lib, sr_cv_lib],
+  include_directories : core_inc, dependencies : [opencv_dep, thread_dep, m_dep])
 core_libs += sr_pre_lib
 # Synthetic skin with ground truth (furrows, pores, form, lesions; render).
 sr_synth_lib = static_library('sr_synth', files('synth.c'),
@@ -77,15 +87,6 @@ sr_haptics_dep = declare_dependency(link_with : sr_haptics_lib,
   include_directories : core_inc,
   dependencies : [hidapi_dep, gpiod_dep, thread_dep, m_dep])
 core_libs += sr_haptics_lib
-# Bilateral filter in SIMD lanes (AVX-512 / AVX2 / generic, chosen at run
-# time), float sums; docs/bilateral-simd.md. Owner: simd.
-sr_bilateral_simd_lib = static_library('sr_bilateral_simd',
-  files('bilateral_simd.c'), dependencies : [thread_dep, m_dep], pic : true,
-  c_args : ['-ffp-contract=fast'],
-  override_options : ['optimization=3'])
-sr_bilateral_simd_dep = declare_dependency(link_with : sr_bilateral_simd_lib,
-  include_directories : core_inc, dependencies : [thread_dep, m_dep])
-core_libs += sr_bilateral_simd_lib
 #@MODULES@
 
 skinrough_core_dep = declare_dependency(

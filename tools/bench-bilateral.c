@@ -2,13 +2,13 @@
  *
  * 640x480 and 1280x720 textured synthetic frames (ridges plus noise in
  * [0, 1]), the chain's parameters (radius 5 = OpenCV's d 11, sigma-space 2,
- * sigma-range 0.15). Each iteration runs, for both sizes: the SIMD filter,
- * OpenCV with its default thread count, OpenCV with sr_cv_threads(1); so
+ * sigma-range 0.15). Each iteration runs, for both sizes: the SIMD filter
+ * (one thread, then rows split over two), OpenCV with its default thread count, OpenCV with sr_cv_threads(1); so
  * load from other processes hits all alike. Prints median and p95 of wall
  * time and median process CPU time per frame, and the ratios to OpenCV.
  *
  * Usage: bench-bilateral [-n ITERATIONS] [-r RADIUS] [-s SIGMA_SPACE]
- *                        [-g SIGMA_RANGE] [-c CSV]
+ *                        [-g SIGMA_RANGE] [-i generic|avx2|avx512f] [-c CSV]
  */
 #include <math.h>
 #include <stdio.h>
@@ -42,9 +42,9 @@ quantile (double *v, int n, double q)
   return v[(int) floor (q * (n - 1) + 0.5)];
 }
 
-enum { M_SIMD, M_CV, M_CV1, N_METHODS };
+enum { M_SIMD, M_SIMD2, M_CV, M_CV1, N_METHODS };
 static const char *const method_names[N_METHODS] = {
-  "simd", "opencv", "opencv-1thr"
+  "simd", "simd-2thr", "opencv", "opencv-1thr"
 };
 
 int
@@ -60,7 +60,7 @@ main (int argc, char **argv)
   double med[N_SIZES][N_METHODS], cmed[N_SIZES][N_METHODS];
   FILE *fc = NULL;
 
-  while ((opt = getopt (argc, argv, "n:r:s:g:c:h")) != -1) {
+  while ((opt = getopt (argc, argv, "n:r:s:g:i:c:h")) != -1) {
     switch (opt) {
       case 'n':
         iters = atoi (optarg);
@@ -77,9 +77,16 @@ main (int argc, char **argv)
       case 'c':
         csv = optarg;
         break;
+      case 'i':
+        if (sr_bilateral_simd_set_isa (optarg) != 0) {
+          fprintf (stderr, "bench-bilateral: code path '%s' is not "
+              "available on this CPU\n", optarg);
+          return 2;
+        }
+        break;
       default:
         fprintf (stderr, "usage: %s [-n ITERATIONS] [-r RADIUS] "
-            "[-s SIGMA_SPACE] [-g SIGMA_RANGE] [-c CSV]\n", argv[0]);
+            "[-s SIGMA_SPACE] [-g SIGMA_RANGE] [-i ISA] [-c CSV]\n", argv[0]);
         return opt == 'h' ? 0 : 2;
     }
   }
@@ -124,6 +131,9 @@ main (int argc, char **argv)
         if (m == M_SIMD)
           rc = sr_bilateral_simd_f32 (src[s], out[s][m], w, h, radius, ss,
               sr);
+        else if (m == M_SIMD2)
+          rc = sr_bilateral_simd_f32_threads (src[s], out[s][m], w, h,
+              radius, ss, sr, 2);
         else
           rc = sr_cv_bilateral_f32 (src[s], sizeof (float) * w, out[s][m],
               sizeof (float) * w, w, h, radius, sr, ss);

@@ -134,7 +134,16 @@ START_TEST (test_tiny_sizes)
         worst = e > worst ? e : worst;
         free (f);
       }
-  printf ("tiny sizes, radii 0..7: max error %.3g\n", worst);
+  /* windows many times the frame: reflection wraps over and over */
+  for (size_t s = 0; s < sizeof sz / sizeof sz[0]; s++)
+    for (int r = 13; r <= 20; r += 7) {
+      float *f = make_frame (TEXTURE, sz[s][0], sz[s][1], 5 + s);
+      double e = check_frame (f, sz[s][0], sz[s][1], r, 6.0, 0.3, AIM,
+          "tiny, large radius");
+      worst = e > worst ? e : worst;
+      free (f);
+    }
+  printf ("tiny sizes, radii 0..7, 13, 20: max error %.3g\n", worst);
 }
 END_TEST
 
@@ -251,6 +260,30 @@ START_TEST (test_in_place_and_cache)
 }
 END_TEST
 
+START_TEST (test_threads_identical)
+{
+  /* Rows split over threads give the single-threaded bits; odd heights
+   * make uneven shares. */
+  static const int sz[][2] = { {640, 480}, {385, 289}, {7, 5} };
+  for (size_t s = 0; s < sizeof sz / sizeof sz[0]; s++) {
+    const int w = sz[s][0], h = sz[s][1];
+    float *f = make_frame (TEXTURE, w, h, 21 + s);
+    float *a = malloc (sizeof (float) * w * h), *b =
+        malloc (sizeof (float) * w * h);
+    ck_assert_int_eq (sr_bilateral_simd_f32 (f, a, w, h, 5, 2.0, 0.15), 0);
+    for (int t = 2; t <= 3; t++) {
+      memset (b, 0, sizeof (float) * w * h);
+      ck_assert_int_eq (sr_bilateral_simd_f32_threads (f, b, w, h, 5, 2.0,
+              0.15, t), 0);
+      ck_assert_mem_eq (a, b, sizeof (float) * w * h);
+    }
+    free (f);
+    free (a);
+    free (b);
+  }
+}
+END_TEST
+
 START_TEST (test_errors)
 {
   float f[12] = { 0 }, o[12];
@@ -294,6 +327,10 @@ START_TEST (test_errors)
     memcpy (&u, &o[i], sizeof u);
     ck_assert_uint_eq (u, 0x55555555u);
   }
+  ck_assert (strstr (sr_bilateral_simd_strerror (SR_BILATERAL_SIMD_ENONFINITE),
+          "NaN") != NULL);
+  ck_assert (strstr (sr_bilateral_simd_strerror (SR_BILATERAL_SIMD_EARGS),
+          "sigma") != NULL);
   ck_assert_int_eq (sr_bilateral_simd_set_isa ("no-such-isa"), -1);
   ck_assert_int_eq (sr_bilateral_simd_set_isa ("generic"), 0);
   ck_assert_str_eq (sr_bilateral_simd_isa (), "generic");
@@ -325,6 +362,7 @@ suite (void)
   tcase_add_test (tc, test_640x480_and_opencv);
   tcase_add_test (tc, test_constant_exact);
   tcase_add_test (tc, test_in_place_and_cache);
+  tcase_add_test (tc, test_threads_identical);
   tcase_add_test (tc, test_errors);
   tcase_add_test (tc, test_large_values);
   suite_add_tcase (s, tc);
@@ -336,6 +374,12 @@ main (void)
 {
   SRunner *sr = srunner_create (suite ());
   int nf;
+  printf ("paths on this CPU:");
+  for (int i = 0; i < 3; i++)
+    if (sr_bilateral_simd_set_isa (isas[i]) == 0)
+      printf (" %s", isas[i]);
+  sr_bilateral_simd_set_isa (NULL);
+  printf (" (automatic: %s)\n", sr_bilateral_simd_isa ());
   srunner_run_all (sr, CK_NORMAL);
   nf = srunner_ntests_failed (sr);
   srunner_free (sr);
