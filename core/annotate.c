@@ -68,6 +68,12 @@ sr_annotator_new (int out_w, int out_h, int fw, int fh)
   label_w = (int) (20 * a->font * 8);   /* about 8 characters */
   a->bar_x = out_w - 8 - label_w - 6 - a->bar_w;
   a->bar_y = (out_h - a->bar_h) / 2;
+  /* Keep the bar's top label clear of the four text lines above it. */
+  if (a->bar_y < 8 + 5 * a->line_h) {
+    a->bar_y = 8 + 5 * a->line_h;
+    if (a->bar_h > out_h - a->bar_y - 12)
+      a->bar_h = out_h - a->bar_y - 12;
+  }
   a->label_x = a->bar_x + a->bar_w + 6;
   a->map = malloc ((size_t) out_w * out_h * 3);
   a->bar = malloc ((size_t) (a->bar_h > 0 ? a->bar_h : 1) * sizeof (float));
