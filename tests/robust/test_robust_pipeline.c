@@ -14,11 +14,17 @@
   "sfgblend ! queue ! roughness ! application/x-skinfield, kind=surface ! " \
   "queue"
 
-/* Counts buffers through a pad. */
+/* Counts buffers through a pad since the last flush that passed it: a
+ * buffer counted before a flush may be discarded by that flush further
+ * down, so it does not belong to the segment being checked. */
 static GstPadProbeReturn
 count_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user)
 {
-  g_atomic_int_inc ((gint *) user);
+  if (info->type & GST_PAD_PROBE_TYPE_BUFFER)
+    g_atomic_int_inc ((gint *) user);
+  else if (GST_EVENT_TYPE (GST_PAD_PROBE_INFO_EVENT (info)) ==
+      GST_EVENT_FLUSH_STOP)
+    g_atomic_int_set ((gint *) user, 0);
   return GST_PAD_PROBE_OK;
 }
 
@@ -30,8 +36,8 @@ add_counter (GstElement * pipe, const gchar * name, const gchar * pad,
   GstPad *p;
   fail_unless (e != NULL, "no element %s", name);
   p = gst_element_get_static_pad (e, pad);
-  gst_pad_add_probe (p, GST_PAD_PROBE_TYPE_BUFFER, count_probe, counter,
-      NULL);
+  gst_pad_add_probe (p, GST_PAD_PROBE_TYPE_BUFFER |
+      GST_PAD_PROBE_TYPE_EVENT_FLUSH, count_probe, counter, NULL);
   gst_object_unref (p);
   gst_object_unref (e);
 }
@@ -138,8 +144,6 @@ START_TEST (test_seeks_eos)
   }
   /* stop the source at the next buffer boundary: EOS from upstream */
   set_state_ok (p, GST_STATE_PAUSED);
-  g_atomic_int_set (&in, 0);
-  g_atomic_int_set (&out, 0);
   fail_unless (gst_element_seek (p, 1.0, GST_FORMAT_TIME,
           GST_SEEK_FLAG_FLUSH, GST_SEEK_TYPE_SET, 0, GST_SEEK_TYPE_SET,
           GST_SECOND / 2));
