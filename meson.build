@@ -19,6 +19,7 @@ gstvideo_dep = dependency('gstreamer-video-1.0', version : gst_req)
 gstcheck_dep = dependency('gstreamer-check-1.0', version : gst_req, required : get_option('tests'))
 glib_dep = dependency('glib-2.0')
 check_dep = dependency('check', required : get_option('tests'))
+build_tests = gstcheck_dep.found() and check_dep.found()
 
 # OpenCV: Debian ships opencv4.pc only with the full libopencv-dev; the
 # module -dev packages we install carry headers and libraries without it.
@@ -52,16 +53,32 @@ endif
 fftw_dep = dependency('fftw3')
 fftwf_dep = dependency('fftw3f')
 fftw_threads_dep = cc.find_library('fftw3_threads')
-gpiod_dep = dependency('libgpiod', version : ['>= 1.6', '< 2.0'])
-hidapi_dep = dependency('hidapi-hidraw', version : '>= 0.13')
+# Optional device backends: built when found (auto); a backend left out
+# says so when it is opened (core/haptics/devices/).
+gpiod_dep = dependency('libgpiod', version : ['>= 1.6', '< 2.0'], required : get_option('gpiod'))
+hidapi_dep = dependency('hidapi-hidraw', version : '>= 0.13', required : get_option('hidapi'))
 thread_dep = dependency('threads')
 m_dep = cc.find_library('m')
 
 plugins_install_dir = get_option('libdir') / 'gstreamer-1.0'
 
+# config.h: what this build holds, included by every file that needs to know.
+conf = configuration_data()
+conf.set_quoted('PACKAGE', 'skinrough')
+conf.set_quoted('PACKAGE_VERSION', meson.project_version())
+conf.set_quoted('PACKAGE_ORIGIN', 'skinrough')
+conf.set10('SR_HAVE_HIDAPI', hidapi_dep.found())
+conf.set10('SR_HAVE_GPIOD', gpiod_dep.found())
+configure_file(output : 'config.h', configuration : conf)
+config_inc = include_directories('.')
+add_project_arguments('-DHAVE_CONFIG_H', language : ['c', 'cpp'])
+
 subdir('core')
 subdir('gst-plugins')
 subdir('tools')
-if get_option('tests')
+if build_tests
   subdir('tests')
 endif
+summary({'tests' : build_tests, 'benchmarks' : not get_option('benchmarks').disabled(),
+  'hidapi backend' : hidapi_dep.found(), 'libgpiod lines' : gpiod_dep.found()},
+  section : 'skinrough')

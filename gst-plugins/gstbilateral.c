@@ -1,8 +1,8 @@
 /* gstbilateral.c: bilateral element, intensity -> intensity.
- * The filter is core/bilateral.c; this file is properties and glue. */
+ * The filter is core/pre/bilateral.c; this file is properties and glue. */
 #include "gstbilateral.h"
 #include "skinelements.h"
-#include "bilateral.h"
+#include "pre/bilateral.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_bilateral_debug);
 #define GST_CAT_DEFAULT sr_bilateral_debug

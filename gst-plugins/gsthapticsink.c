@@ -2,7 +2,7 @@
  *   - the streaming thread (render) copies the newest surface into the
  *     triple buffer and feeds the watchdog;
  *   - the servo thread ticks at `rate` on absolute deadlines: read the
- *     probe, render the force (core/haptics.c), write it, push a log row;
+ *     probe, render the force (core/haptics/render.c), write it, push a log row;
  *     it takes no lock the stream holds and allocates nothing in its loop;
  *   - the housekeeping thread drains the log ring into the CSV file and
  *     posts the 'haptic-stats' message about once a second.
@@ -12,12 +12,12 @@
 #include "skinfield.h"
 #include "skinmeta.h"
 
-#include "gpio.h"
-#include "haptic_device.h"
-#include "haptic_servo.h"
-#include "haptics.h"
-#include "log_ring.h"
-#include "triple_buffer.h"
+#include "haptics/devices/gpio.h"
+#include "haptics/devices/device.h"
+#include "haptics/servo_tick.h"
+#include "haptics/render.h"
+#include "haptics/log_ring.h"
+#include "haptics/triple_buffer.h"
 
 #include <errno.h>
 #include <math.h>

@@ -1,6 +1,6 @@
 /* gsthapticsink.h: hapticsink, haptic palpation of the surface field at a
  * servo rate of about 1 kHz (docs/haptics.md). The rendering model is
- * core/haptics.c; devices are core/haptic_device.c and core/gpio.c; this
+ * core/haptics/render.c; devices are core/haptics/devices/device.c and core/haptics/devices/gpio.c; this
  * element is the threads, properties, buffers and messages around them. */
 #ifndef SR_HAPTIC_SINK_H
 #define SR_HAPTIC_SINK_H

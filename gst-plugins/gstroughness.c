@@ -1,7 +1,7 @@
 /* gstroughness.c: roughness element, kind=height -> annotated video/x-raw or
  * kind=surface (z, K, R), and the per-frame 'roughness' bus message.
  *
- * Per size (set_caps): the surface work (core/surface.h), the annotator,
+ * Per size (set_caps): the surface work (core/rough/surface.h), the annotator,
  * the RGB -> output format converter and a pool for the surface buffers
  * that ride on the video as SrSurfaceMeta. Per source format: the converter
  * of the SrSourceFrameMeta frame to RGB, made when a new format or size
@@ -15,8 +15,8 @@
 #include "skinfield.h"
 #include "skinmeta.h"
 #include "fieldpool.h"
-#include "surface.h"
-#include "annotate.h"
+#include "rough/surface.h"
+#include "annotate/annotate.h"
 
 #include <math.h>
 #include <string.h>

@@ -1,6 +1,6 @@
 /* gstroughness.h: roughness, height field -> annotated video or surface
  * field (z, K, R) with per-frame statistics on the bus. The numerics are
- * core/surface.h (curvature, roughness, statistics) and core/annotate.h
+ * core/rough/surface.h (curvature, roughness, statistics) and core/annotate/annotate.h
  * (the drawing); this is caps, properties, metas and messages. */
 #ifndef SR_ROUGHNESS_ELEMENT_H
 #define SR_ROUGHNESS_ELEMENT_H

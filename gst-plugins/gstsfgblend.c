@@ -1,5 +1,5 @@
 /* gstsfgblend.c: sfgblend element, gradient -> height. The solvers are
- * core/dgp.c (method dgp) and core/fc.c, core/poisson.c (the baselines);
+ * core/sfg/dgp.c (method dgp) and core/sfg/frankot_chellappa.c, core/sfg/poisson_dct.c (the baselines);
  * this file is properties, plan lifetime and glue.
  *
  * Plans depend on the frame size only. They are made in setup() for the
@@ -8,8 +8,8 @@
  * streaming thread touches them. */
 #include "gstsfgblend.h"
 #include "skinelements.h"
-#include "dgp.h"
-#include "sfg_baselines.h"
+#include "sfg/dgp.h"
+#include "sfg/baselines.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sfg_blend_debug);
 #define GST_CAT_DEFAULT sr_sfg_blend_debug

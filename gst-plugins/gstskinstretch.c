@@ -2,13 +2,13 @@
  *
  * video/x-raw (grey, RGB family, Y plane of I420/NV12/YUY2) ->
  * application/x-skinfield kind=intensity of the same size and framerate.
- * The numerics are core/stretch.c; this file is caps, mapping and metas.
+ * The numerics are core/pre/stretch.c; this file is caps, mapping and metas.
  */
 #include "gstskinstretch.h"
 #include "skinelements.h"
 #include "skinfield.h"
 #include "skinmeta.h"
-#include "stretch.h"
+#include "pre/stretch.h"
 #include "fieldpool.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_skin_stretch_debug);

@@ -16,10 +16,10 @@
 #endif
 #include "gstskintestsrc.h"
 #include "skinelements.h"
-#include "mesh.h"
-#include "npy.h"
-#include "ply.h"
-#include "surface.h"
+#include "io/mesh.h"
+#include "io/npy.h"
+#include "io/ply.h"
+#include "rough/surface.h"
 
 #include <string.h>
 #include <errno.h>

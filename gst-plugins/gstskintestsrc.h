@@ -1,5 +1,5 @@
 /* gstskintestsrc.h: skintestsrc, a synthetic skin video source with ground
- * truth (core/synth.h renders it; this is the GStreamer glue). */
+ * truth (core/synth/synth.h renders it; this is the GStreamer glue). */
 #ifndef SR_SKIN_TEST_SRC_H
 #define SR_SKIN_TEST_SRC_H
 
@@ -7,7 +7,7 @@
 #include <gst/base/gstpushsrc.h>
 #include <gst/video/video.h>
 
-#include "synth.h"
+#include "synth/synth.h"
 
 G_BEGIN_DECLS
 

@@ -1,8 +1,8 @@
 /* gstsobelgrad.c: sobelgrad element, intensity -> gradient (gx plane, then
- * gy plane). The stencil is core/sobel.c; this file is properties and glue. */
+ * gy plane). The stencil is core/pre/sobel.c; this file is properties and glue. */
 #include "gstsobelgrad.h"
 #include "skinelements.h"
-#include "sobel.h"
+#include "pre/sobel.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sobel_grad_debug);
 #define GST_CAT_DEFAULT sr_sobel_grad_debug

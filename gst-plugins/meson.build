@@ -1,7 +1,6 @@
 # gst-plugins/: the GStreamer glue (caps, properties, locking, metas,
 # messages). Numerics live in core/.
-plugin_c_args = ['-DPACKAGE="skinrough"', '-DPACKAGE_VERSION="@0@"'.format(meson.project_version()),
-  '-DPACKAGE_ORIGIN="skinrough"', '-DGST_USE_UNSTABLE_API']
+plugin_c_args = ['-DGST_USE_UNSTABLE_API']   # PACKAGE* come from config.h
 
 # Shared glue: field caps, metas, the field-filter base class, output pools.
 plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c',
@@ -16,10 +15,10 @@ plugin_sources += files('gstroughness.c')
 #@ELEMENT_SOURCES@
 
 plugin_common_lib = static_library('skinplugincommon', plugin_common_sources,
-  c_args : plugin_c_args,
+  c_args : plugin_c_args, include_directories : config_inc,
   dependencies : [gst_dep, gstbase_dep, gstvideo_dep], pic : true)
 plugin_common_dep = declare_dependency(link_with : plugin_common_lib,
-  include_directories : include_directories('.'),
+  include_directories : [include_directories('.'), config_inc],
   dependencies : [gst_dep, gstbase_dep, gstvideo_dep])
 
 gstskinrough = shared_library('gstskinrough', plugin_sources,

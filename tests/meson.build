@@ -3,8 +3,6 @@
 #   core_tests += [['name', files('x.c'), [deps]]]
 # Core tests link the core only; element tests run GstHarness against the
 # built plugin.
-fs = import('fs')
-
 test_env = environment()
 test_env.set('GST_PLUGIN_PATH_1_0', plugin_dir)
 test_env.set('GST_REGISTRY_1_0', meson.current_build_dir() / 'registry.bin')
@@ -23,10 +21,12 @@ core_tests = []
 element_tests = []
 script_tests = []   # [name, script, [args]]
 
-foreach d : ['cv', 'simd', 'pre', 'sfg', 'rough', 'haptic', 'io', 'tools', 'robust']
-  if fs.is_file(d / 'meson.build')
-    subdir(d)
-  endif
+# One folder per stage of core/, then the tools, the cross-cutting
+# robustness tests and the fuzz targets. A folder listed here that is
+# missing fails the build.
+foreach d : ['common', 'pre', 'sfg', 'rough', 'annotate', 'haptics', 'io',
+             'eval', 'synth', 'tools', 'robust', 'fuzz']
+  subdir(d)
 endforeach
 
 foreach t : core_tests

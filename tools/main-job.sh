@@ -16,7 +16,7 @@ OUT=${1:-out}
 BUILD=${BUILD:-build}
 FRAMES=${FRAMES:-150}
 
-sh tools/install-deps.sh
+sh tools/ci/install-deps.sh
 if [ -f "$BUILD/build.ninja" ]; then
   meson setup --reconfigure "$BUILD" >/dev/null
 else

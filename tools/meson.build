@@ -1,64 +1,77 @@
-# tools/: command-line programs. Each adds its executable here.
-bench_rough = executable('bench-rough', 'bench-rough.c',
-  dependencies : [sr_rough_dep, sr_annotate_dep, m_dep])
-skincompare = executable('skincompare', 'skincompare.c',
-  dependencies : [sr_meshcmp_dep, sr_rough_dep, m_dep], install : true)
-# skinsynth and skinrough share a few helpers (JSON, parsing, atomic PNG).
-sr_toolio_lib = static_library('sr_toolio', 'toolio.c',
-  link_with : [sr_cv_lib], include_directories : core_inc,
-  dependencies : [glib_dep, opencv_dep, m_dep])
-sr_toolio_dep = declare_dependency(link_with : [sr_toolio_lib, sr_cv_lib],
-  include_directories : [core_inc, include_directories('.')],
-  dependencies : [glib_dep, opencv_dep, m_dep])
-skinsynth = executable('skinsynth', 'skinsynth.c',
+# tools/: the programs beside the elements. Every executable lands in the
+# build's tools/ folder whatever its source folder:
+#   cli/    the command-line tools users run (skinrough, skincompare,
+#           skinsynth, skinlaunch, skinhidtest) and their shared helpers
+#   eval/   the study's experiments (skineval and its C helpers)
+#   bench/  the benchmarks (skinbench and the bench-* programs, the servo
+#           timing, the soak), built with -Dbenchmarks (auto: always here)
+#   ci/     install-deps, the sanitizer pass and the test counter
+# main-job.sh and run-tests.sh are the README's two commands.
+tools_build_dir = meson.current_build_dir()
+tool_c_args = ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(tools_build_dir),
+               '-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)]
+gstapp_dep = dependency('gstreamer-app-1.0', version : gst_req)
+
+# --- cli/ ------------------------------------------------------------------
+# Shared by the tools: usage and option parsing, JSON, atomic PNG, the
+# build-tree plugin lookup.
+sr_toolio_lib = static_library('sr_toolio', files('cli/toolio.c'),
+  dependencies : [sr_common_dep, glib_dep])
+sr_toolio_dep = declare_dependency(link_with : sr_toolio_lib,
+  include_directories : include_directories('cli'),
+  dependencies : [sr_common_dep, glib_dep])
+skincompare = executable('skincompare', files('cli/skincompare.c'),
+  dependencies : [sr_toolio_dep, sr_eval_dep, sr_rough_dep], install : true)
+skinsynth = executable('skinsynth', files('cli/skinsynth.c'),
   dependencies : [sr_toolio_dep, sr_synth_dep, sr_rough_dep, sr_io_dep],
   install : true)
-bench_pre_deps = [sr_pre_dep, m_dep]
-bench_pre_args = ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)]
-if gstcheck_dep.found()
-  bench_pre_deps += [gst_dep, gstcheck_dep]
-  bench_pre_args += ['-DSR_HAVE_GSTCHECK']
-endif
-bench_pre = executable('bench-pre', 'bench-pre.c',
-  dependencies : bench_pre_deps, c_args : bench_pre_args)
-gstapp_dep = dependency('gstreamer-app-1.0', version : gst_req)
-skinrough_tool = executable('skinrough', 'skinrough.c',
-  c_args : ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(meson.current_build_dir()),
-            '-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+skinrough_tool = executable('skinrough', files('cli/skinrough.c'),
+  c_args : tool_c_args,
   include_directories : include_directories('../gst-plugins'),
   dependencies : [sr_toolio_dep, sr_io_dep, gst_dep, gstvideo_dep, gstapp_dep],
   install : true)
-bench_sfg = executable('bench-sfg', 'bench-sfg.c',
-  dependencies : [sr_sfg_dep, openblas_dep, m_dep])
-# haptics: the HID firmware check and the servo timing benchmark. Owner: haptic.
-skinhidtest = executable('skinhidtest', 'hidtest.c',
-  dependencies : [sr_haptics_dep], install : true)
-skinhapticbench = executable('skinhapticbench', 'hapticbench.c',
-  c_args : ['-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  dependencies : [gst_dep])
-skinlaunch = executable('skinlaunch', 'skinlaunch.c',
-  c_args : ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(meson.current_build_dir()),
-            '-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+skinhidtest = executable('skinhidtest', files('cli/hidtest.c'),
+  dependencies : [sr_toolio_dep, sr_haptics_dep], install : true)
+skinlaunch = executable('skinlaunch', files('cli/skinlaunch.c'),
+  c_args : tool_c_args,
   dependencies : [gst_dep, sr_toolio_dep], install : true)
-# the whole chain in a pipeline, and the one-command benchmark. Owner: bench.
-bench_chain = executable('bench-chain', 'bench-chain.c',
-  c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  dependencies : [gst_dep, gstapp_dep, sr_pre_dep, m_dep])
-configure_file(input : 'skinbench.py', output : 'skinbench',
-  configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
-# the study's experiments on the synthetic set, one command. Owner: eval.
-skineval_helper = executable('skineval-helper', 'skineval-helper.c',
-  dependencies : [sr_sfg_dep, sr_rough_dep, sr_io_dep, glib_dep, m_dep])
-skineval_plot = executable('skineval-plot', 'skineval-plot.c',
+
+# --- eval/ -----------------------------------------------------------------
+skineval_helper = executable('skineval-helper', files('eval/skineval-helper.c'),
+  dependencies : [sr_toolio_dep, sr_sfg_dep, sr_rough_dep, sr_io_dep])
+skineval_plot = executable('skineval-plot', files('eval/skineval-plot.c'),
   dependencies : [sr_toolio_dep, sr_io_dep])
-configure_file(input : 'skineval.py', output : 'skineval',
-  configuration : {'SR_TOOLS_DIR' : meson.current_build_dir()})
-# soak: 10,000 frames through the chain, RSS slope and frame counts. Owner:
-# robust (docs/reliability.md).
-skinsoak = executable('skinsoak', 'soak.c',
-  c_args : ['-DSR_BUILD_PLUGIN_DIR="@0@"'.format(plugin_dir)],
-  dependencies : [gst_dep])
-# the SIMD bilateral filter against cv::bilateralFilter. Owner: simd.
-bench_bilateral = executable('bench-bilateral', 'bench-bilateral.c',
-  dependencies : [sr_bilateral_simd_dep, sr_pre_dep, m_dep])
-#@TOOLS@
+configure_file(input : 'eval/skineval.py', output : 'skineval',
+  configuration : {'SR_TOOLS_DIR' : tools_build_dir})
+
+# --- bench/ ----------------------------------------------------------------
+build_benchmarks = not get_option('benchmarks').disabled()
+if build_benchmarks
+  sr_benchutil_lib = static_library('sr_benchutil', files('bench/benchutil.c'),
+    dependencies : [m_dep])
+  sr_benchutil_dep = declare_dependency(link_with : sr_benchutil_lib,
+    include_directories : include_directories('bench'), dependencies : [m_dep])
+  bench_pre_deps = [sr_benchutil_dep, sr_pre_dep]
+  bench_pre_args = ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)]
+  if gstcheck_dep.found()
+    bench_pre_deps += [gst_dep, gstcheck_dep]
+    bench_pre_args += ['-DSR_HAVE_GSTCHECK']
+  endif
+  bench_pre = executable('bench-pre', files('bench/bench-pre.c'),
+    dependencies : bench_pre_deps, c_args : bench_pre_args)
+  bench_bilateral = executable('bench-bilateral', files('bench/bench-bilateral.c'),
+    dependencies : [sr_benchutil_dep, sr_pre_dep])
+  bench_sfg = executable('bench-sfg', files('bench/bench-sfg.c'),
+    dependencies : [sr_benchutil_dep, sr_sfg_dep, openblas_dep])
+  bench_rough = executable('bench-rough', files('bench/bench-rough.c'),
+    dependencies : [sr_benchutil_dep, sr_rough_dep, sr_annotate_dep])
+  bench_chain = executable('bench-chain', files('bench/bench-chain.c'),
+    c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+    dependencies : [sr_benchutil_dep, gst_dep, gstapp_dep, sr_pre_dep])
+  skinhapticbench = executable('skinhapticbench', files('bench/hapticbench.c'),
+    c_args : tool_c_args, dependencies : [sr_benchutil_dep, gst_dep])
+  skinsoak = executable('skinsoak', files('bench/soak.c'),
+    c_args : tool_c_args, dependencies : [gst_dep])
+  configure_file(input : 'bench/skinbench.py', output : 'skinbench',
+    configuration : {'SR_TOOLS_DIR' : tools_build_dir})
+endif

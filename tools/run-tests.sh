@@ -2,7 +2,7 @@
 # Installs what is missing, builds skinrough and runs the whole test suite,
 # then the same suite again under AddressSanitizer and
 # UndefinedBehaviorSanitizer, and the core tests under LeakSanitizer
-# (tools/sanitize-tests.sh; SR_SANITIZE=0 skips that second pass).
+# (tools/ci/sanitize-tests.sh; SR_SANITIZE=0 skips that second pass).
 # Ends with the line "N passed, N failed" over every run, counted from the
 # test results: each Check test case counts once; a test program without
 # Check cases counts as one.
@@ -11,7 +11,7 @@ set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 ASAN_BUILD=${BUILD}-asan
-sh tools/install-deps.sh
+sh tools/ci/install-deps.sh
 if [ -f "$BUILD/build.ninja" ]; then
   meson setup --reconfigure "$BUILD" >/dev/null
 else
@@ -21,17 +21,17 @@ ninja -C "$BUILD"
 rc=0
 meson test -C "$BUILD" --print-errorlogs --num-processes 2 || rc=$?
 logs="$BUILD/meson-logs/testlog.json"
-echo "plain build: $(python3 tools/count-tests.py "$logs")"
+echo "plain build: $(python3 tools/ci/count-tests.py "$logs")"
 if [ "${SR_SANITIZE:-1}" != 0 ]; then
   src=0
   rm -f "$ASAN_BUILD/meson-logs/testlog-asan.json" \
     "$ASAN_BUILD/meson-logs/testlog-lsan.json"
-  sh tools/sanitize-tests.sh "$ASAN_BUILD" || src=$?
+  sh tools/ci/sanitize-tests.sh "$ASAN_BUILD" || src=$?
   [ $src -eq 0 ] || rc=$src
   for f in testlog-asan.json testlog-lsan.json; do
     [ -f "$ASAN_BUILD/meson-logs/$f" ] && logs="$logs $ASAN_BUILD/meson-logs/$f"
   done
 fi
 # shellcheck disable=SC2086
-python3 tools/count-tests.py $logs
+python3 tools/ci/count-tests.py $logs
 exit $rc

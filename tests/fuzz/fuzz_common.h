@@ -6,7 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "mesh.h"
+#include "io/mesh.h"
 
 int LLVMFuzzerTestOneInput (const uint8_t * data, size_t size);
 

@@ -1,5 +1,5 @@
 /* fuzz_hid.c: libFuzzer target for the raw-HID report parser
- * (core/hid_protocol.h) and the hid device's read and write path over a
+ * (core/haptics/devices/hid_protocol.h) and the hid device's read and write path over a
  * transport that returns the fuzzed bytes as reports.
  *
  * Checks: a decoded report encodes back to the same fields; a malformed
@@ -12,8 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "haptic_device.h"
-#include "hid_protocol.h"
+#include "haptics/devices/device.h"
+#include "haptics/devices/hid_protocol.h"
 
 int LLVMFuzzerTestOneInput (const uint8_t * data, size_t size);
 

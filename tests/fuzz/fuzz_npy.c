@@ -1,10 +1,10 @@
-/* fuzz_npy.c: libFuzzer target for the .npy reader (core/npy.c). */
+/* fuzz_npy.c: libFuzzer target for the .npy reader (core/io/npy.c). */
 #include <stdint.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "npy.h"
+#include "io/npy.h"
 
 int LLVMFuzzerTestOneInput (const uint8_t * data, size_t size);
 

@@ -1,9 +1,9 @@
-/* fuzz_obj.c: libFuzzer target for the OBJ reader (core/obj.c). */
+/* fuzz_obj.c: libFuzzer target for the OBJ reader (core/io/obj.c). */
 #include <stdint.h>
 #include <stddef.h>
 
 #include "fuzz_common.h"
-#include "obj.h"
+#include "io/obj.h"
 
 int
 LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)

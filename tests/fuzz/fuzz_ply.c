@@ -1,9 +1,9 @@
-/* fuzz_ply.c: libFuzzer target for the PLY reader (core/ply.c). */
+/* fuzz_ply.c: libFuzzer target for the PLY reader (core/io/ply.c). */
 #include <stdint.h>
 #include <stddef.h>
 
 #include "fuzz_common.h"
-#include "ply.h"
+#include "io/ply.h"
 
 int
 LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)

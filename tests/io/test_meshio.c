@@ -6,9 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mesh.h"
-#include "obj.h"
-#include "ply.h"
+#include "io/mesh.h"
+#include "io/obj.h"
+#include "io/ply.h"
 #include "iotest.h"
 
 static int

@@ -3,7 +3,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "npy.h"
+#include "io/npy.h"
 #include "iotest.h"
 
 /* What numpy.save writes for np.array([[1, -2.5, 0.5], [3, 0, -1]], '<f4'):

@@ -11,7 +11,7 @@
 #include <string.h>
 
 /* The real photograph the tests use (shipped by Debian's opencv-doc,
- * installed by tools/install-deps.sh); SR_PRE_PHOTO overrides it. */
+ * installed by tools/ci/install-deps.sh); SR_PRE_PHOTO overrides it. */
 #define REF_PHOTO_DEFAULT "/usr/share/doc/opencv-doc/examples/data/baboon.jpg"
 
 static inline const char *

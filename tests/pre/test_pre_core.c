@@ -7,10 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "stretch.h"
-#include "bilateral.h"
-#include "sobel.h"
-#include "cvglue.h"
+#include "pre/stretch.h"
+#include "pre/bilateral.h"
+#include "pre/sobel.h"
+#include "common/cvglue.h"
 #include "testutil.h"
 #include "preref.h"
 

@@ -1,5 +1,5 @@
 /* test_robust_haptic.c: haptic faults on a fake HID transport, through the
- * servo tick the hapticsink thread runs (core/haptic_servo.h): a servo
+ * servo tick the hapticsink thread runs (core/haptics/servo_tick.h): a servo
  * overrun (the device's write blocks past the period, its answer is lost),
  * a stalled input stream, an unplug in the middle of contact, and a frame
  * of NaN. Each must end in zero force with an error sentence, and no tick
@@ -17,8 +17,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "haptic_servo.h"
-#include "hid_protocol.h"
+#include "haptics/servo_tick.h"
+#include "haptics/devices/hid_protocol.h"
 
 #define N 16
 

@@ -19,7 +19,7 @@ check () {   # name, command...
 
 for e in skinstretch bilateral sobelgrad sfgblend roughness x264enc mp4mux \
     qtdemux h264parse avdec_h264 pngenc pngdec; do
-  # tools/install-deps.sh installs all of these: a missing one is a failure.
+  # tools/ci/install-deps.sh installs all of these: a missing one is a failure.
   gst-inspect-1.0 "$e" > /dev/null 2>&1 || { echo "FAILED: element $e not found"; exit 1; }
 done
 for s in image-to-png.sh video-to-mp4.sh camera-live.sh; do

@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "curvature.h"
-#include "roughness.h"
+#include "rough/curvature.h"
+#include "rough/roughness.h"
 #include "testutil.h"
 
 /* Runs the code under test: z (w x h, tightly packed) -> K, R. */

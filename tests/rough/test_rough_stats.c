@@ -8,8 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "surface.h"
-#include "surfstats.h"
+#include "rough/surface.h"
+#include "rough/surfstats.h"
 #include "testutil.h"
 
 static void

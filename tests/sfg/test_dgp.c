@@ -1,5 +1,5 @@
-/* test_dgp.c: the DGP solver (core/dgp.c) and the two baselines
- * (core/fc.c, core/poisson.c).
+/* test_dgp.c: the DGP solver (core/sfg/dgp.c) and the two baselines
+ * (core/sfg/frankot_chellappa.c, core/sfg/poisson_dct.c).
  *
  * Expected values come from the energy of the contract written out here
  * (a dense least-squares problem solved with LAPACK's dgelsd, whose
@@ -11,8 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dgp.h"
-#include "sfg_baselines.h"
+#include "sfg/dgp.h"
+#include "sfg/baselines.h"
 #include "testutil.h"
 
 extern void dgelsd_ (const int *m, const int *n, const int *nrhs, double *a,

@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "dgp.h"
-#include "sfg_baselines.h"
+#include "sfg/dgp.h"
+#include "sfg/baselines.h"
 
 extern void *__libc_malloc (size_t);
 extern void *__libc_calloc (size_t, size_t);

@@ -1,6 +1,6 @@
 /* test_sfgblend.c: the sfgblend element.
  *
- * The reference is written here and shares nothing with core/dgp.c: the
+ * The reference is written here and shares nothing with core/sfg/dgp.c: the
  * normal equations L z = b of eq. (16) solved by matrix-free conjugate
  * gradients from z = 0 (the iterates stay orthogonal to the null space of
  * the singular L, the per-part constants) to a relative residual of

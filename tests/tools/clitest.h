@@ -1,6 +1,6 @@
 /* clitest.h: helpers for the command-line tool tests: run a built tool,
- * read NumPy and PLY headers by hand (independently of core/npy.c and
- * core/ply.c), find numbers in JSON text, clean up. Failures abort the
+ * read NumPy and PLY headers by hand (independently of core/io/npy.c and
+ * core/io/ply.c), find numbers in JSON text, clean up. Failures abort the
  * current Check test. */
 #ifndef SR_CLITEST_H
 #define SR_CLITEST_H

@@ -1,15 +1,11 @@
-# tests/tools/: the synthetic skin source and the command-line tools.
-core_tests += [['test_synth', files('test_synth.c'), [sr_synth_dep]]]
-element_tests += [['test_skintestsrc', files('test_skintestsrc.c'), [sr_io_dep]]]
+# tests/tools/: the command-line tools, the evaluation and the benchmark.
 clitest_lib = static_library('clitest', 'clitest.c',
   dependencies : [glib_dep, check_dep])
 clitest_dep = declare_dependency(link_with : clitest_lib,
   include_directories : include_directories('.'), dependencies : [glib_dep])
 core_tests += [['test_skinsynth_cli', files('test_skinsynth_cli.c'), [clitest_dep]]]
-sr_cv_test_dep = declare_dependency(link_with : sr_cv_lib,
-  include_directories : core_inc, dependencies : [opencv_dep])
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
-  [clitest_dep, sr_cv_test_dep]]]
+  [clitest_dep, sr_common_dep]]]
 # skineval --quick: the report, the CSVs and the numbers in them. Owner: eval.
 script_tests += [['skineval_quick', files('skineval_quick.sh'),
   [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]

@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "clitest.h"
-#include "cvglue.h"
+#include "common/cvglue.h"
 
 #define W 40
 #define H 30

@@ -1,0 +1,54 @@
+/* annotate/annotate.h: the annotated roughness frame. Over an 8-bit RGB frame
+ * (the camera frame, or a neutral background) it blends the roughness map
+ * R in a perceptual colour map, resized to the frame, and draws a colour
+ * bar with its scale ticks, the frame's statistics as text and the region
+ * of interest as a box. Drawing goes through cvglue (OpenCV).
+ *
+ * Scale: fixed [scale_min, scale_max], or automatic per frame
+ * [0, mean + 3 sd of R] (R >= 0), so a fixed scale is the choice for
+ * recordings that must not flicker.
+ */
+#ifndef SR_ANNOTATE_H
+#define SR_ANNOTATE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "common/cvglue.h"
+#include "rough/surfstats.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  SrColormap cmap;
+  double alpha;                 /* weight of the colour map, 0..1 */
+  int auto_scale;               /* 1: per-frame range, 0: fixed */
+  double scale_min, scale_max;  /* fixed range of R */
+  int draw_bar, draw_text, draw_roi;
+} SrAnnotateParams;
+
+void sr_annotate_params_init (SrAnnotateParams * p);
+
+typedef struct SrAnnotator SrAnnotator;
+
+/* Frame out_w x out_h, roughness field fw x fh (vertices). */
+SrAnnotator *sr_annotator_new (int out_w, int out_h, int fw, int fh);
+void sr_annotator_free (SrAnnotator * a);
+
+/* Draws on rgb (out_w x out_h, 3 bytes a pixel, stride bytes a row) in
+ * place. R: fw x fh float32, tightly packed. st may be NULL (no text).
+ * The range used is returned through lo/hi when not NULL. 0 or < 0 on
+ * error. */
+int sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride,
+    const float *R, const SrSurfStats * st, const SrAnnotateParams * p,
+    double *lo, double *hi);
+
+/* Fills an RGB frame with the neutral background (mid grey). */
+void sr_annotate_background (uint8_t * rgb, size_t stride, int w, int h);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,98 @@
+/* haptics/devices/hid_protocol.h: the skinrough raw-HID haptic protocol (docs/haptics.md,
+ * "HID report protocol"), and the transport it runs over.
+ *
+ * Reports are 64 bytes including the report ID byte, little-endian:
+ *   input  (device -> host) ID 0x01: version, status, sequence,
+ *          position x y z (int32 micrometres), buttons, acknowledged sequence;
+ *   output (host -> device) ID 0x02: version, flags (ENABLE, HEARTBEAT),
+ *          sequence, force x y z (int32 millinewtons), force limit (mN).
+ * A device zeroes its force when no output report came for
+ * SR_HID_HEARTBEAT_TIMEOUT_MS or ENABLE is clear.
+ */
+#ifndef SR_HID_PROTOCOL_H
+#define SR_HID_PROTOCOL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define SR_HID_REPORT_SIZE 64
+#define SR_HID_INPUT_REPORT_ID 0x01
+#define SR_HID_OUTPUT_REPORT_ID 0x02
+#define SR_HID_PROTOCOL_VERSION 0x01
+#define SR_HID_INPUT_MIN_SIZE 28        /* bytes that carry fields */
+
+/* output flags */
+#define SR_HID_FLAG_ENABLE 0x0001u
+#define SR_HID_FLAG_HEARTBEAT 0x0002u   /* toggles on every output report */
+/* input status bits */
+#define SR_HID_STATUS_FORCE_ON 0x0001u
+#define SR_HID_STATUS_HEARTBEAT_LOST 0x0002u
+#define SR_HID_STATUS_FAULT 0x0004u
+
+#define SR_HID_HEARTBEAT_TIMEOUT_MS 50
+
+typedef struct {
+  uint16_t status;
+  uint32_t seq;
+  int32_t pos_um[3];
+  uint32_t buttons;
+  uint32_t ack_seq;
+} SrHidInput;
+
+typedef struct {
+  uint16_t flags;
+  uint32_t seq;
+  int32_t force_mN[3];
+  uint32_t max_force_mN;
+} SrHidOutput;
+
+/* Fills all SR_HID_REPORT_SIZE bytes of buf; returns SR_HID_REPORT_SIZE. */
+size_t sr_hid_encode_output (const SrHidOutput * o, uint8_t * buf);
+/* Returns 0, or -1 when the bytes are not a version-1 input report. */
+int sr_hid_decode_input (const uint8_t * buf, size_t len, SrHidInput * in);
+/* Newtons to millinewtons, rounded to nearest; non-finite gives 0. */
+int32_t sr_hid_newton_to_mN (double f);
+
+/* Device side (firmware simulators, the test tool's loopback). */
+size_t sr_hid_encode_input (const SrHidInput * in, uint8_t * buf);
+int sr_hid_decode_output (const uint8_t * buf, size_t len, SrHidOutput * o);
+
+/* ---- transport --------------------------------------------------------- */
+
+typedef struct SrHidTransport SrHidTransport;
+struct SrHidTransport {
+  /* Bytes written (the whole report) or < 0 on error. */
+  int (*write_report) (SrHidTransport * t, const uint8_t * buf, size_t len);
+  /* Bytes read, 0 on timeout, < 0 on error. timeout_ms 0 = poll. */
+  int (*read_report) (SrHidTransport * t, uint8_t * buf, size_t len,
+      int timeout_ms);
+  void (*close) (SrHidTransport * t);   /* also frees t */
+  char name[160];               /* e.g. "1209:0001 serial ABC (/dev/hidraw3)" */
+  char error[512];              /* last error, a sentence */
+};
+
+typedef struct {
+  uint16_t vendor_id, product_id;       /* 0 = any (not both) */
+  const char *serial;           /* NULL or "" = any */
+  const char *path;             /* non-empty: open this path, ignore the rest */
+} SrHidMatch;
+
+/* hidapi: opens the first device matching m. NULL on failure, with a
+ * sentence in err. */
+SrHidTransport *sr_hid_transport_open_hidapi (const SrHidMatch * m, char *err,
+    size_t errlen);
+
+/* Lists HID devices through hidapi into out (one line each), returns the
+ * number found, < 0 with err filled when hidapi fails. */
+int sr_hid_list_devices (uint16_t vendor_id, uint16_t product_id,
+    void (*line) (void *user, const char *text), void *user, char *err,
+    size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

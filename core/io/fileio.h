@@ -1,0 +1,58 @@
+/* io/fileio.h: the file primitives every skinrough reader and writer shares.
+ *
+ * Readers load the whole file into memory (bounded by a size limit) and
+ * parse from the buffer, so a parser can check every access against one
+ * length. Writers go through an atomic file: data goes to a temporary file
+ * in the destination folder, which is flushed, fsync'ed and renamed over the
+ * destination only on success, so a failure never leaves a half file that
+ * looks complete. */
+#ifndef SR_FILEIO_H
+#define SR_FILEIO_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* Return codes of every reader and writer in core/ (0 is success). */
+typedef enum {
+  SR_IO_OK = 0,
+  SR_IO_ERR_OPEN = -1,        /* missing, unreadable or not a regular file */
+  SR_IO_ERR_FORMAT = -2,      /* malformed or truncated content */
+  SR_IO_ERR_UNSUPPORTED = -3, /* well formed but a variant we do not read */
+  SR_IO_ERR_NOMEM = -4,
+  SR_IO_ERR_WRITE = -5,       /* could not create, write, sync or rename */
+  SR_IO_ERR_ARG = -6          /* invalid argument from the caller */
+} SrIoStatus;
+
+/* Largest file a reader loads (4 GiB). */
+#define SR_IO_MAX_FILE_SIZE ((uint64_t) 4 << 30)
+
+/* printf-style message into err[errlen] (err may be NULL); returns code. */
+int sr_io_fail (char *err, size_t errlen, int code, const char *fmt, ...)
+    __attribute__ ((format (printf, 4, 5)));
+
+/* Reads the whole file. On success *data (malloc'ed, with one extra NUL
+ * byte after *len bytes so text parsers may stop on it) and *len. */
+int sr_io_read_file (const char *path, uint8_t ** data, size_t * len,
+    char *err, size_t errlen);
+
+typedef struct {
+  FILE *fp;
+  char *path;      /* destination */
+  char *tmp_path;  /* temporary file in the same folder */
+} SrAtomicFile;
+
+/* Creates the temporary file; write to af->fp, then commit or abort. */
+int sr_atomic_file_open (SrAtomicFile * af, const char *path,
+    char *err, size_t errlen);
+/* Flushes, fsyncs, closes and renames onto the destination; on any failure
+ * the temporary file is removed and the destination is untouched. */
+int sr_atomic_file_commit (SrAtomicFile * af, char *err, size_t errlen);
+/* Closes and removes the temporary file. Safe after commit (does nothing). */
+void sr_atomic_file_abort (SrAtomicFile * af);
+
+/* Writes len bytes atomically to path. */
+int sr_io_write_file (const char *path, const void *data, size_t len,
+    char *err, size_t errlen);
+
+#endif

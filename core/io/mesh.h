@@ -1,0 +1,56 @@
+/* io/mesh.h: the triangle mesh the readers, writers and comparison share.
+ *
+ * Vertices are double (x, y, z) triples; an optional float quality per
+ * vertex (skinrough stores the roughness R there, as MeshLab's vertex
+ * quality); triangles are int32 index triples into the vertices. */
+#ifndef SR_MESH_H
+#define SR_MESH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct {
+  size_t n_vertices;
+  size_t n_triangles;
+  double *v;          /* 3 * n_vertices */
+  float *quality;     /* n_vertices, or NULL when the mesh has none */
+  int32_t *tri;       /* 3 * n_triangles, each index < n_vertices */
+  int64_t *grid_index; /* for grid meshes: y * width + x of each vertex;
+                          NULL otherwise */
+} SrMesh;
+
+/* Largest vertex count (indices are int32). */
+#define SR_MESH_MAX_VERTICES ((size_t) INT32_MAX)
+
+void sr_mesh_init (SrMesh * m);
+void sr_mesh_clear (SrMesh * m);
+
+/* Builds the contract's mesh of a height grid of width x height vertices
+ * (row-major z, NaN = missing): vertex (x, y) at (x*p, y*p, z); every cell
+ * split into (x,y)-(x+1,y)-(x+1,y+1) and (x,y)-(x+1,y+1)-(x,y+1).
+ * Triangles touching a NaN vertex are left out, and vertices no triangle
+ * uses are dropped (kept vertices stay in row-major order; grid_index says
+ * where each came from). quality may be NULL; else it is copied per kept
+ * vertex. Returns SR_IO_OK or an error code with a message. */
+int sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
+    int width, int height, double pixel_size, char *err, size_t errlen);
+
+/* Recognises a grid mesh, the inverse of sr_mesh_from_grid, whatever the
+ * vertex order (as after a PLY or OBJ round trip): the vertices sit on a
+ * lattice (x0 + i p, y0 + j p) (within 1% of p), no two on one lattice
+ * point; every triangle is one of the two of its cell; and every cell
+ * triangle whose three corners are present is there. On success returns 0
+ * with *z (malloc'ed width x height floats, NaN where no vertex), the grid
+ * size, the spacing p and, if vertex_cell is not NULL, a malloc'ed map from
+ * vertex to grid index. Returns -1 (nothing allocated) when m is not such
+ * a grid. */
+int sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
+    double *pixel_size, int64_t ** vertex_cell);
+
+/* Axis-aligned bounds and their diagonal; 0 for an empty mesh. */
+double sr_mesh_bbox_diagonal (const SrMesh * m, double lo[3], double hi[3]);
+
+/* Checks indices and counts; SR_IO_OK or SR_IO_ERR_FORMAT with a message. */
+int sr_mesh_validate (const SrMesh * m, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,32 @@
+/* io/ply.h: PLY polygon files.
+ *
+ * Writing: binary little-endian, "element vertex" with float x, y, z and
+ * (when the mesh has it) float quality, then "element face" with
+ * "property list uchar int vertex_indices" (triangles).
+ *
+ * Reading: ascii, binary_little_endian and binary_big_endian, version 1.0.
+ * The vertex element must have scalar x, y, z; a scalar "quality" (or
+ * "scalar_quality") fills SrMesh.quality. The face element's list
+ * "vertex_indices" (or "vertex_index") gives polygons, which are split into
+ * triangles as a fan from their first vertex. Every other element and
+ * property, scalar or list, is skipped. Counts are checked against the file
+ * size before anything is allocated, every index against the vertex count,
+ * and every read against the end of the buffer. */
+#ifndef SR_PLY_H
+#define SR_PLY_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "io/fileio.h"
+#include "io/mesh.h"
+
+int sr_ply_write (const char *path, const SrMesh * m, char *err,
+    size_t errlen);
+
+/* Parses a whole PLY file held in memory into m (initialised here). */
+int sr_ply_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
+    size_t errlen);
+int sr_ply_read (const char *path, SrMesh * m, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,363 @@
+/* rough/curvature.c: angle-deficit Gaussian curvature (eq. 17) and the cotangent
+ * weights of eq. (19), in one pass over the rows of cells.
+ *
+ * Why the angle sum is a complex product: a triangle angle theta in (0, pi)
+ * is arg(cot theta + i), and cot theta = dot / |cross| is what the weights
+ * need anyway. Multiplying the six numbers of an inner vertex and counting
+ * how often the running product passes from the lower to the upper
+ * half-plane (each factor turns it by less than pi, so that is exactly a
+ * crossing of the positive real axis) gives the exact angle sum in double
+ * precision with one argument per vertex instead of one atan2 per corner.
+ *
+ * Per cell row the six corner cotangents (three per triangle) go into a
+ * two-row buffer; vertex row y is finished as soon as cell rows y-1 and y
+ * are known. The row loops are branch-free so the compiler vectorises them.
+ * Border vertices, vertices next to a left-out triangle, NaN vertices and
+ * large deficits take a scalar route (few of them).
+ */
+#include "rough/curvature.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define TWO_PI 6.283185307179586476925286766559
+
+/* The six corner cotangents of a cell row: Aa Ab Ac Ba Bc Bd, each W-1. */
+enum { AA, AB, AC, BA, BC, BD, NCOT };
+
+SrMeshWork *
+sr_mesh_work_new (int width, int height)
+{
+  SrMeshWork *mw;
+  size_t nh, nv, nd, nc;
+
+  if (width < 1 || height < 1)
+    return NULL;
+  mw = calloc (1, sizeof *mw);
+  if (!mw)
+    return NULL;
+  nh = (size_t) (width - 1) * height;
+  nv = (size_t) width * (height - 1);
+  nd = (size_t) (width - 1) * (height - 1);
+  /* two rows of corner cotangents, two rows of heights as doubles, three
+   * rows of angle products (re, im, turns) */
+  nc = (size_t) 2 * NCOT * (width > 1 ? width - 1 : 1) + 5 * (size_t) width;
+  mw->width = width;
+  mw->height = height;
+  mw->w_h = malloc ((nh ? nh : 1) * sizeof (double));
+  mw->w_v = malloc ((nv ? nv : 1) * sizeof (double));
+  mw->w_d = malloc ((nd ? nd : 1) * sizeof (double));
+  mw->rows = malloc (nc * sizeof (double));
+  if (!mw->w_h || !mw->w_v || !mw->w_d || !mw->rows) {
+    sr_mesh_work_free (mw);
+    return NULL;
+  }
+  return mw;
+}
+
+void
+sr_mesh_work_free (SrMeshWork * mw)
+{
+  if (!mw)
+    return;
+  free (mw->w_h);
+  free (mw->w_v);
+  free (mw->w_d);
+  free (mw->rows);
+  free (mw);
+}
+
+/* The six triangle slots around a vertex in angular order: slot k lies
+ * between the edges to ray[k] and ray[k+1]; slot_proj[k] is its angle in
+ * the grid plane (they add up to 2 pi). */
+static const int ray_dx[6] = { 1, 1, 0, -1, -1, 0 };
+static const int ray_dy[6] = { 0, 1, 1, 0, -1, -1 };
+static const double slot_proj[6] = { M_PI / 4, M_PI / 4, M_PI / 2, M_PI / 4,
+  M_PI / 4, M_PI / 2
+};
+
+static double
+vec_angle (const double *u, const double *v)
+{
+  double cx = u[1] * v[2] - u[2] * v[1];
+  double cy = u[2] * v[0] - u[0] * v[2];
+  double cz = u[0] * v[1] - u[1] * v[0];
+  double dot = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+  return atan2 (sqrt (cx * cx + cy * cy + cz * cz), dot);
+}
+
+/* K of one vertex computed directly from its fan: the border (contract's
+ * flat pi and pi/2), NaN vertices, and vertices next to a hole. A hole's
+ * flat value is, per run of consecutive valid triangles, the 3D angle
+ * between the run's two bounding edges (reflex when the run spans more than
+ * a half-turn in the grid plane), which is the run's angle sum on a plane. */
+static double
+vertex_deficit (const float *z, size_t zs, int w, int h, int x, int y,
+    double p)
+{
+  int have_ray[6], slot_ok[6], in_grid[6], k, start = -1, hole = 0, nt = 0;
+  double ray[6][3], zv = z[(size_t) y * zs + x], sum = 0.0, flat = 0.0;
+  int bx, by;
+
+  if (!isfinite (zv))
+    return NAN;
+  for (k = 0; k < 6; k++) {
+    int nx = x + ray_dx[k], ny = y + ray_dy[k];
+    in_grid[k] = nx >= 0 && nx < w && ny >= 0 && ny < h;
+    have_ray[k] = 0;
+    if (in_grid[k]) {
+      double zn = z[(size_t) ny * zs + nx];
+      if (isfinite (zn)) {
+        have_ray[k] = 1;
+        ray[k][0] = ray_dx[k] * p;
+        ray[k][1] = ray_dy[k] * p;
+        ray[k][2] = zn - zv;
+      }
+    }
+  }
+  for (k = 0; k < 6; k++) {
+    int k1 = (k + 1) % 6;
+    slot_ok[k] = have_ray[k] && have_ray[k1];
+    if (slot_ok[k]) {
+      sum += vec_angle (ray[k], ray[k1]);
+      nt++;
+    } else {
+      if (in_grid[k] && in_grid[k1])
+        hole = 1;
+      if (start < 0)
+        start = k;
+    }
+  }
+  if (nt == 0)
+    return NAN;
+  if (!hole) {
+    bx = (x == 0) || (x == w - 1);
+    by = (y == 0) || (y == h - 1);
+    flat = (bx && by) ? M_PI / 2 : (bx || by) ? M_PI : TWO_PI;
+    return fabs (flat - sum);
+  }
+  /* Walk once around, starting after a missing slot. */
+  for (k = 1; k <= 6; k++) {
+    int s = (start + k) % 6, e = s, n = 0;
+    double proj = 0.0, ang;
+    if (!slot_ok[s])
+      continue;
+    while (slot_ok[e] && n < 6) {
+      proj += slot_proj[e];
+      e = (e + 1) % 6;
+      n++;
+    }
+    ang = vec_angle (ray[s], ray[e]);
+    flat += (proj > M_PI + 1e-9) ? TWO_PI - ang : ang;
+    k += n - 1;
+  }
+  return fabs (flat - sum);
+}
+
+/* Cotangents of the corners of cell row y (rows z0, z1 as doubles); NaN
+ * for a left-out triangle. Written as plain array arithmetic so that the
+ * compiler vectorises it. */
+static void
+cell_row_cots (const double *restrict z0, const double *restrict z1, int w,
+    double p, double *restrict aa, double *restrict ab, double *restrict ac,
+    double *restrict ba, double *restrict bc, double *restrict bd)
+{
+  /* separate restrict outputs: no alias checks stand in the vectoriser's
+   * way */
+  double pp = p * p;
+  int n = w - 1, x;
+  for (x = 0; x < n; x++) {
+    double za = z0[x], zb = z0[x + 1], zc = z1[x + 1], zd = z1[x];
+    /* Triangle A = a(x,y) b(x+1,y) c(x+1,y+1): |cross| = p |.|. */
+    double dab = zb - za, dbc = zc - zb, dac = zc - za;
+    double qa = sqrt (dab * dab + dbc * dbc + pp);
+    /* Triangle B = a(x,y) c(x+1,y+1) d(x,y+1). */
+    double dad = zd - za, ddc = zc - zd;
+    double qb = sqrt (ddc * ddc + dad * dad + pp);
+    /* one division for both triangles */
+    double r = 1.0 / (p * qa * qb), inv = qb * r, invb = qa * r;
+    aa[x] = (pp + dab * dac) * inv;
+    ab[x] = -(dab * dbc) * inv;
+    ac[x] = (pp + dac * dbc) * inv;
+    ba[x] = (pp + dac * dad) * invb;
+    bc[x] = (pp + dac * ddc) * invb;
+    bd[x] = -(dad * ddc) * invb;
+  }
+  /* A NaN (or infinite) z makes exactly the cotangents of its own
+   * triangles non-finite: A uses za, zb, zc only, B za, zc, zd. */
+}
+
+static void
+row_to_double (const float *restrict z, int w, double *restrict d)
+{
+  for (int x = 0; x < w; x++)
+    d[x] = z[x];
+}
+
+/* A left-out triangle adds nothing to a weight. */
+static inline double
+nz (double c)
+{
+  return fabs (c) < INFINITY ? c : 0.0;
+}
+
+/* Most inner vertices of a skin surface have small deficits, so the
+ * product lies near the positive real axis, |im/re| <= tan (pi/12). There
+ * the Taylor series of atan (14 terms, relative error below 1e-17) is exact
+ * to double precision and, unlike atan2, vectorises. */
+#define ARG_SERIES_MAX 0.2679491924311227
+
+static const double atan_c[14] = {
+  1.0, -1.0 / 3, 1.0 / 5, -1.0 / 7, 1.0 / 9, -1.0 / 11, 1.0 / 13, -1.0 / 15,
+  1.0 / 17, -1.0 / 19, 1.0 / 21, -1.0 / 23, 1.0 / 25, -1.0 / 27
+};
+
+/* Running product of (cot + i) over the six corners of each vertex and the
+ * number of passages from the lower to the upper half-plane. */
+static void
+inner_products (const double *restrict c0, const double *restrict c1,
+    const double *restrict c2, const double *restrict c3,
+    const double *restrict c4, const double *restrict c5, int n,
+    double *restrict pre, double *restrict pim, double *restrict ptn)
+{
+  for (int x = 0; x < n; x++) {
+    double re = c0[x], im = 1.0, t = 0.0, nre, nim;
+#define TURN(c) \
+    nre = re * (c) - im; \
+    nim = re + im * (c); \
+    t += (im < 0.0 && nim >= 0.0) ? 1.0 : 0.0; \
+    re = nre; \
+    im = nim;
+    TURN (c1[x]);
+    TURN (c2[x]);
+    TURN (c3[x]);
+    TURN (c4[x]);
+    TURN (c5[x]);
+#undef TURN
+    pre[x] = re;
+    pim[x] = im;
+    ptn[x] = t;
+  }
+}
+
+/* K = |flat - (2 pi turns + arg)| with arg by the series; entries outside
+ * the series' range are redone by the caller. */
+static void
+inner_deficits (const double *restrict pre, const double *restrict pim,
+    const double *restrict ptn, int n, double *restrict K)
+{
+  const double *c = atan_c;
+  for (int x = 0; x < n; x++) {
+    /* Estrin's scheme: a short dependency chain */
+    double t = pim[x] / pre[x], q = t * t, q2 = q * q, q4 = q2 * q2;
+    double q8 = q4 * q4;
+    double s0 = (c[0] + c[1] * q) + q2 * (c[2] + c[3] * q);
+    double s1 = (c[4] + c[5] * q) + q2 * (c[6] + c[7] * q);
+    double s2 = (c[8] + c[9] * q) + q2 * (c[10] + c[11] * q);
+    double s3 = c[12] + c[13] * q;
+    double a = t * ((s0 + q4 * s1) + q8 * (s2 + q4 * s3));
+    double tn = ptn[x] + (pim[x] < 0.0 ? 1.0 : 0.0);
+    /* flat - 2 pi tn is exact, so small deficits keep their digits */
+    K[x] = fabs ((TWO_PI - TWO_PI * tn) - a);
+  }
+}
+
+int
+sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
+    double *K)
+{
+  int w, h, x, y, n;
+  double *prev, *cur, *zd0, *zd1, *pre, *pim, *ptn;
+
+  if (!mw || !z || !K || !(p > 0.0) || !isfinite (p) || zs < (size_t) mw->width)
+    return -1;
+  w = mw->width;
+  h = mw->height;
+  n = w - 1;
+  if (w < 2 || h < 2) {
+    /* no triangles at all */
+    for (size_t i = 0; i < (size_t) w * h; i++)
+      K[i] = NAN;
+    if (w > 1)
+      memset (mw->w_h, 0, (size_t) n * h * sizeof (double));
+    if (h > 1)
+      memset (mw->w_v, 0, (size_t) w * (h - 1) * sizeof (double));
+    return 0;
+  }
+  prev = mw->rows;
+  cur = mw->rows + NCOT * n;
+  zd0 = mw->rows + 2 * NCOT * n;
+  zd1 = zd0 + w;
+  pre = zd1 + w;
+  pim = pre + w;
+  ptn = pim + w;
+  row_to_double (z, w, zd1);
+
+  for (y = 0; y + 1 < h; y++) {
+    double *wh = mw->w_h + (size_t) y * n;
+    double *wv = mw->w_v + (size_t) y * w;
+    double *wd = mw->w_d + (size_t) y * n;
+    double *Kr = K + (size_t) y * w, *t;
+
+    t = zd0;
+    zd0 = zd1;
+    zd1 = t;
+    row_to_double (z + (size_t) (y + 1) * zs, w, zd1);
+    cell_row_cots (zd0, zd1, w, p, cur + AA * n, cur + AB * n, cur + AC * n,
+        cur + BA * n, cur + BC * n, cur + BD * n);
+
+    /* Weights of the edges whose triangles are both in cell rows y-1, y. */
+    for (x = 0; x < n; x++) {
+      wd[x] = 0.5 * (nz (cur[AB * n + x]) + nz (cur[BD * n + x]));
+      wh[x] = 0.5 * (nz (cur[AC * n + x]) +
+          (y > 0 ? nz (prev[BA * n + x]) : 0.0));
+    }
+    wv[0] = 0.5 * nz (cur[BC * n + 0]);
+    for (x = 1; x < n; x++)
+      wv[x] = 0.5 * (nz (cur[AA * n + x - 1]) + nz (cur[BC * n + x]));
+    wv[n] = 0.5 * nz (cur[AA * n + n - 1]);
+
+    /* Inner vertices of row y: corners A.a, B.a of cell (x,y), A.b of
+     * (x-1,y), A.c, B.c of (x-1,y-1), B.d of (x,y-1). Three passes: the
+     * products (branch-free), the deficits by the series (branch-free), then
+     * the few vertices outside the series' range or with a hole. */
+    if (y > 0) {
+      inner_products (cur + AA * n + 1, cur + BA * n + 1, cur + AB * n,
+          prev + AC * n, prev + BC * n, prev + BD * n + 1, n - 1, pre + 1,
+          pim + 1, ptn + 1);
+      inner_deficits (pre + 1, pim + 1, ptn + 1, n - 1, Kr + 1);
+      for (x = 1; x < n; x++) {
+        double re = pre[x], im = pim[x];
+        if (re > 0.0 && re < INFINITY && fabs (im) <= ARG_SERIES_MAX * re)
+          continue;             /* done by the series */
+        if (isnan (re) || isnan (im) || isinf (re) || isinf (im)) {
+          Kr[x] = vertex_deficit (z, zs, w, h, x, y, p);
+          continue;
+        }
+        im += 0.0;              /* no -0: atan2 (-0, -1) is -pi */
+        /* sum = 2 pi tn + a; flat - 2 pi tn is exact, so small deficits
+         * keep their digits */
+        Kr[x] = fabs ((TWO_PI - TWO_PI * (ptn[x] + (im < 0.0))) -
+            atan2 (im, re));
+      }
+    }
+    Kr[0] = vertex_deficit (z, zs, w, h, 0, y, p);
+    Kr[n] = vertex_deficit (z, zs, w, h, n, y, p);
+    t = prev;
+    prev = cur;
+    cur = t;
+  }
+  {
+    double *wh = mw->w_h + (size_t) (h - 1) * n;
+    for (x = 0; x < n; x++)
+      wh[x] = 0.5 * nz (prev[BA * n + x]);
+  }
+  for (x = 1; x < n; x++) {
+    K[x] = vertex_deficit (z, zs, w, h, x, 0, p);
+    K[(size_t) (h - 1) * w + x] = vertex_deficit (z, zs, w, h, x, h - 1, p);
+  }
+  K[(size_t) (h - 1) * w] = vertex_deficit (z, zs, w, h, 0, h - 1, p);
+  K[(size_t) (h - 1) * w + n] = vertex_deficit (z, zs, w, h, n, h - 1, p);
+  return 0;
+}

@@ -1,0 +1,100 @@
+/* rough/surface.c: one frame of the surface field (see surface.h). */
+#include "rough/surface.h"
+
+#include <stdlib.h>
+
+struct SrSurface {
+  int w, h;
+  SrMeshWork *mesh;
+  SrFormWork *form;
+  double *K, *R;
+};
+
+SrSurface *
+sr_surface_new (int width, int height, int form_degree)
+{
+  SrSurface *s;
+  size_t n;
+  if (width < 1 || height < 1 || form_degree < 0 ||
+      form_degree > SR_FORM_DEGREE_MAX)
+    return NULL;
+  s = calloc (1, sizeof *s);
+  if (!s)
+    return NULL;
+  n = (size_t) width * height;
+  s->w = width;
+  s->h = height;
+  s->mesh = sr_mesh_work_new (width, height);
+  s->form = sr_form_work_new (width, height, form_degree);
+  s->K = malloc (n * sizeof (double));
+  s->R = malloc (n * sizeof (double));
+  if (!s->mesh || !s->form || !s->K || !s->R) {
+    sr_surface_free (s);
+    return NULL;
+  }
+  return s;
+}
+
+void
+sr_surface_free (SrSurface * s)
+{
+  if (!s)
+    return;
+  sr_mesh_work_free (s->mesh);
+  sr_form_work_free (s->form);
+  free (s->K);
+  free (s->R);
+  free (s);
+}
+
+int
+sr_surface_width (const SrSurface * s)
+{
+  return s ? s->w : 0;
+}
+
+int
+sr_surface_height (const SrSurface * s)
+{
+  return s ? s->h : 0;
+}
+
+int
+sr_surface_form_degree (const SrSurface * s)
+{
+  return s ? sr_form_work_degree (s->form) : -1;
+}
+
+const double *
+sr_surface_k (const SrSurface * s)
+{
+  return s ? s->K : NULL;
+}
+
+const double *
+sr_surface_r (const SrSurface * s)
+{
+  return s ? s->R : NULL;
+}
+
+int
+sr_surface_compute (SrSurface * s, const float *z, size_t zs, double p,
+    const SrRoi * roi, float *K_out, float *R_out, SrSurfStats * st)
+{
+  size_t i, n;
+  if (!s || !z || !st)
+    return -1;
+  if (sr_angle_deficit (s->mesh, z, zs, p, s->K) != 0)
+    return -1;
+  if (sr_cotan_roughness (s->mesh, s->K, s->R) != 0)
+    return -1;
+  n = (size_t) s->w * s->h;
+  if (K_out)
+    for (i = 0; i < n; i++)
+      K_out[i] = (float) s->K[i];
+  if (R_out)
+    for (i = 0; i < n; i++)
+      R_out[i] = (float) s->R[i];
+  sr_roughness_stats (s->R, s->w, s->h, roi, st);
+  return sr_iso_params (s->form, z, zs, NULL, st);
+}

@@ -1,0 +1,97 @@
+/* sfg/dgp.h: surface from gradients by discrete geometry processing (Xie et
+ * al. 2014; the paper's section 2.3): local shaping, then global blending.
+ *
+ * In:  gx, gy, W x H float planes (row-major), one facet per pixel; a
+ *      facet whose gx or gy is not finite (NaN, or +-Inf) is missing.
+ * Out: z, (W+1) x (H+1) float plane of vertex heights, z[j*(W+1)+i],
+ *      the exact minimiser of eq. (16)
+ *        E(z) = sum_f sum_{v in f} ((z_v - mean_f z) - d_fv)^2
+ *      over the valid facets, zero mean on each connected part of them
+ *      (facets connect through shared vertices), NaN at vertices of no
+ *      valid facet, times `scale`.
+ *
+ * A plan holds everything that depends on the size only and is reused for
+ * every frame: a full grid goes through a 2-D DCT-I (the exact
+ * eigen-decomposition of the normal matrix), a grid with missing facets
+ * through a CHOLMOD factorisation of the full-grid pattern that is updated
+ * or downdated when the mask changes a little. Steady-state frames (same
+ * size, same mask) allocate nothing. A plan is used by one thread at a
+ * time; plans may be created in several threads.
+ */
+#ifndef SR_DGP_H
+#define SR_DGP_H
+
+#include <math.h>
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct SrDgpPlan SrDgpPlan;
+
+enum {
+  SR_DGP_FORCE_CHOLMOD = 1 << 0,   /* solve full grids with CHOLMOD too
+                                      (one pinned vertex); for benchmarks */
+  SR_DGP_FFTW_ESTIMATE = 1 << 1,   /* plan the DCT with FFTW_ESTIMATE
+                                      instead of FFTW_MEASURE (fast set-up) */
+  SR_DGP_NO_UPDOWN = 1 << 2,       /* always refactorise on a mask change */
+  SR_DGP_LAZY_CHOLMOD = 1 << 3,    /* analyse at the first masked frame,
+                                      not in sr_dgp_plan_new */
+};
+
+/* What the last sr_dgp_solve did (for tests, benchmarks and logs). */
+typedef struct {
+  int masked;           /* 1: CHOLMOD path, 0: DCT path */
+  int missing;          /* missing facets in the frame */
+  int components;       /* connected parts of the valid facets */
+  int isolated;         /* vertices of no valid facet (NaN out) */
+  int refactorised;     /* 1 if this frame ran cholmod_factorize */
+  int updown_columns;   /* rank-1 terms applied by cholmod_updown */
+  int refinements;      /* iterative-refinement steps taken */
+  double residual;      /* ||b - M z|| / ||b|| of the masked solve */
+} SrDgpStats;
+
+/* Creates a plan for a W x H gradient field (W, H >= 1). threads: FFTW
+ * threads for the DCT (1 = none). Returns NULL and a sentence in err on
+ * failure. */
+SrDgpPlan *sr_dgp_plan_new (int w, int h, unsigned flags, int threads,
+    char *err, size_t errlen);
+void sr_dgp_plan_free (SrDgpPlan * plan);
+
+/* Solves one frame. Returns 0, or -1 with a sentence in
+ * sr_dgp_plan_error (). */
+int sr_dgp_solve (SrDgpPlan * plan, const float *gx, const float *gy,
+    double scale, float *z);
+const char *sr_dgp_plan_error (const SrDgpPlan * plan);
+void sr_dgp_plan_get_stats (const SrDgpPlan * plan, SrDgpStats * stats);
+
+/* Mask changes: refactorise instead of cholmod_updown when more than
+ * max_rank rank-1 terms would be needed, or when more than max_accum
+ * terms have accumulated since the last factorisation (bounds drift).
+ * By default the plan starts from min(1000, max(64, nv/100)) and then
+ * sets max_rank from the measured cost of a factorisation and of an
+ * updown column; calling this fixes both limits. */
+void sr_dgp_plan_set_updown_limits (SrDgpPlan * plan, int max_rank,
+    int max_accum);
+
+/* Local shaping of one facet: the targets of its corners TL, TR, BR, BL
+ * relative to the facet's mean height. */
+void sr_dgp_local_shaping (double gx, double gy, double d[4]);
+
+/* The right-hand side b = sum_f S_f^T d_f of the normal equations L z = b
+ * over the valid facets ((W+1)*(H+1) doubles, overwritten). Returns the
+ * number of missing facets. */
+int sr_dgp_rhs (int w, int h, const float *gx, const float *gy, double *b);
+
+/* A facet takes part in the energy iff both gradients are finite. */
+static inline int
+sr_dgp_facet_valid (float gx, float gy)
+{
+  return isfinite (gx) && isfinite (gy);
+}
+
+#ifdef __cplusplus
+}
+#endif
+#endif

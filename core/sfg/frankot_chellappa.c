@@ -1,0 +1,152 @@
+/* sfg/frankot_chellappa.c: Frankot-Chellappa integration (the study's baseline A1).
+ *
+ * The pixel-centre heights are the least-squares fit, over functions
+ * periodic on the W x H pixel grid, of the gradient field: with 2-D DFTs
+ * Gx, Gy and angular frequencies u = 2 pi k / W, v = 2 pi l / H (k, l
+ * taken in [-n/2, n/2)),
+ *   Z(u, v) = -j (u Gx + v Gy) / (u^2 + v^2),  Z(0, 0) = 0,
+ * and the Nyquist row and column (even sizes) set to zero, where the
+ * derivative of a real signal is not defined. The periodic assumption
+ * means the borders of a non-periodic surface are bent; that is the
+ * method, not a defect of this implementation.
+ */
+#include "sfg/baselines.h"
+#include "common/fftw_lock.h"
+
+#include <complex.h>
+#include <fftw3.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+struct SrFcPlan {
+  int w, h, nc;                 /* nc = W/2 + 1 complex columns */
+  double *gx, *gy, *zc;         /* W*H */
+  fftw_complex *cx, *cy;        /* H*nc */
+  double *wx, *wy;              /* angular frequencies */
+  double *acc;                  /* (W+1)*(H+1): vertex rule scratch */
+  unsigned char *cnt;
+  fftw_plan fx, fy, inv;
+};
+
+static void
+fc_err (char *err, size_t len, const char *fmt, ...)
+{
+  va_list ap;
+  if (!err || !len)
+    return;
+  va_start (ap, fmt);
+  vsnprintf (err, len, fmt, ap);
+  va_end (ap);
+}
+
+SrFcPlan *
+sr_fc_plan_new (int w, int h, unsigned flags, int threads, char *err,
+    size_t errlen)
+{
+  SrFcPlan *p;
+  size_t n, ncx;
+  unsigned pf = (flags & SR_SFG_FFTW_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+
+  if (w < 1 || h < 1 || w > 32767 || h > 32767) {
+    fc_err (err, errlen, "a gradient field of %dx%d is not supported", w, h);
+    return NULL;
+  }
+  p = calloc (1, sizeof *p);
+  if (!p) {
+    fc_err (err, errlen, "out of memory");
+    return NULL;
+  }
+  p->w = w;
+  p->h = h;
+  p->nc = w / 2 + 1;
+  n = (size_t) w * h;
+  ncx = (size_t) h * p->nc;
+  p->gx = fftw_malloc (sizeof (double) * n);
+  p->gy = fftw_malloc (sizeof (double) * n);
+  p->zc = fftw_malloc (sizeof (double) * n);
+  p->cx = fftw_malloc (sizeof (fftw_complex) * ncx);
+  p->cy = fftw_malloc (sizeof (fftw_complex) * ncx);
+  p->wx = malloc (sizeof (double) * p->nc);
+  p->wy = malloc (sizeof (double) * h);
+  p->acc = malloc (sizeof (double) * (w + 1) * (h + 1));
+  p->cnt = malloc ((size_t) (w + 1) * (h + 1));
+  if (!p->gx || !p->gy || !p->zc || !p->cx || !p->cy || !p->wx || !p->wy ||
+      !p->acc || !p->cnt) {
+    fc_err (err, errlen, "out of memory for a %dx%d Frankot-Chellappa plan",
+        w, h);
+    sr_fc_plan_free (p);
+    return NULL;
+  }
+  for (int k = 0; k < p->nc; k++)
+    p->wx[k] = (w % 2 == 0 && k == w / 2) ? 0.0 : 2.0 * M_PI * k / w;
+  for (int l = 0; l < h; l++) {
+    int s = l <= h / 2 ? l : l - h;
+    p->wy[l] = (h % 2 == 0 && l == h / 2) ? 0.0 : 2.0 * M_PI * s / h;
+  }
+  sr_fftw_lock (threads);
+  p->fx = fftw_plan_dft_r2c_2d (h, w, p->gx, p->cx, pf);
+  p->fy = fftw_plan_dft_r2c_2d (h, w, p->gy, p->cy, pf);
+  p->inv = fftw_plan_dft_c2r_2d (h, w, p->cx, p->zc, pf);
+  sr_fftw_unlock ();
+  if (!p->fx || !p->fy || !p->inv) {
+    fc_err (err, errlen, "FFTW could not plan a %dx%d transform", w, h);
+    sr_fc_plan_free (p);
+    return NULL;
+  }
+  return p;
+}
+
+void
+sr_fc_solve (SrFcPlan * p, const float *gx, const float *gy, double scale,
+    float *z)
+{
+  int w = p->w, h = p->h, nc = p->nc;
+  double norm = 1.0 / ((double) w * h);
+
+  sr_sfg_fill_gradients (w, h, gx, gy, p->gx, p->gy);
+  fftw_execute (p->fx);
+  fftw_execute (p->fy);
+  for (int l = 0; l < h; l++) {
+    double v = p->wy[l];
+    for (int k = 0; k < nc; k++) {
+      size_t q = (size_t) l * nc + k;
+      double u = p->wx[k], d = u * u + v * v;
+      /* with <complex.h> first, fftw_complex is double complex */
+      double complex zz = 0.0;
+      /* d == 0 at (0,0) and where a Nyquist frequency was zeroed: the
+       * Nyquist row/column carries no derivative information */
+      if (d > 0.0 && !((h % 2 == 0 && l == h / 2) || (w % 2 == 0 && k == w / 2)))
+        zz = -I * (u * p->cx[q] + v * p->cy[q]) / d * norm;
+      p->cx[q] = zz;
+    }
+  }
+  fftw_execute (p->inv);
+  sr_sfg_centres_to_vertices (w, h, p->zc, gx, gy, scale, p->acc, p->cnt, z);
+}
+
+void
+sr_fc_plan_free (SrFcPlan * p)
+{
+  if (!p)
+    return;
+  sr_fftw_lock (1);
+  if (p->fx)
+    fftw_destroy_plan (p->fx);
+  if (p->fy)
+    fftw_destroy_plan (p->fy);
+  if (p->inv)
+    fftw_destroy_plan (p->inv);
+  sr_fftw_unlock ();
+  fftw_free (p->gx);
+  fftw_free (p->gy);
+  fftw_free (p->zc);
+  fftw_free (p->cx);
+  fftw_free (p->cy);
+  free (p->wx);
+  free (p->wy);
+  free (p->acc);
+  free (p->cnt);
+  free (p);
+}

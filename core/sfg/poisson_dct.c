@@ -1,0 +1,144 @@
+/* sfg/poisson_dct.c: the DCT Poisson integrator with Neumann borders (the study's
+ * baseline A2).
+ *
+ * Pixel-centre heights z minimise
+ *   sum_{horizontal pairs} (z[i+1,j] - z[i,j] - tx)^2
+ *     + sum_{vertical pairs} (z[i,j+1] - z[i,j] - ty)^2,
+ * tx = (gx[i,j] + gx[i+1,j]) / 2, ty = (gy[i,j] + gy[i,j+1]) / 2 (the
+ * trapezoidal rule between two centres). Only pairs inside the grid count,
+ * which is the natural (Neumann) border. The normal equations are the
+ * 5-point Laplacian with the backward divergence of t,
+ *   (4 - border) z - sum neighbours = tx[i-1] - tx[i] + ty[j-1] - ty[j],
+ * diagonalised exactly by the DCT-II (eigenvalues 2 - 2 cos(pi k / n) per
+ * axis); REDFT10 forward, REDFT01 back.
+ */
+#include "sfg/baselines.h"
+#include "common/fftw_lock.h"
+
+#include <fftw3.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct SrPoissonPlan {
+  int w, h;
+  double *gx, *gy, *f;          /* W*H; f is transformed in place */
+  double *inv;                  /* W*H: 1 / (eigenvalue * 4WH), 0 at (0,0) */
+  double *acc;                  /* (W+1)*(H+1): vertex rule scratch */
+  unsigned char *cnt;
+  fftw_plan fwd, bwd;
+};
+
+static void
+ps_err (char *err, size_t len, const char *fmt, ...)
+{
+  va_list ap;
+  if (!err || !len)
+    return;
+  va_start (ap, fmt);
+  vsnprintf (err, len, fmt, ap);
+  va_end (ap);
+}
+
+SrPoissonPlan *
+sr_poisson_plan_new (int w, int h, unsigned flags, int threads, char *err,
+    size_t errlen)
+{
+  SrPoissonPlan *p;
+  size_t n;
+  unsigned pf = (flags & SR_SFG_FFTW_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+
+  if (w < 1 || h < 1 || w > 32767 || h > 32767) {
+    ps_err (err, errlen, "a gradient field of %dx%d is not supported", w, h);
+    return NULL;
+  }
+  p = calloc (1, sizeof *p);
+  if (!p) {
+    ps_err (err, errlen, "out of memory");
+    return NULL;
+  }
+  p->w = w;
+  p->h = h;
+  n = (size_t) w * h;
+  p->gx = malloc (sizeof (double) * n);
+  p->gy = malloc (sizeof (double) * n);
+  p->f = fftw_malloc (sizeof (double) * n);
+  p->inv = malloc (sizeof (double) * n);
+  p->acc = malloc (sizeof (double) * (w + 1) * (h + 1));
+  p->cnt = malloc ((size_t) (w + 1) * (h + 1));
+  if (!p->gx || !p->gy || !p->f || !p->inv || !p->acc || !p->cnt) {
+    ps_err (err, errlen, "out of memory for a %dx%d Poisson plan", w, h);
+    sr_poisson_plan_free (p);
+    return NULL;
+  }
+  for (int l = 0; l < h; l++)
+    for (int k = 0; k < w; k++) {
+      double mu = (2.0 - 2.0 * cos (M_PI * k / w)) +
+          (2.0 - 2.0 * cos (M_PI * l / h));
+      p->inv[(size_t) l * w + k] = (k == 0 && l == 0) ? 0.0 :
+          1.0 / (mu * 4.0 * (double) w * h);
+    }
+  sr_fftw_lock (threads);
+  p->fwd = fftw_plan_r2r_2d (h, w, p->f, p->f, FFTW_REDFT10, FFTW_REDFT10, pf);
+  p->bwd = fftw_plan_r2r_2d (h, w, p->f, p->f, FFTW_REDFT01, FFTW_REDFT01, pf);
+  sr_fftw_unlock ();
+  if (!p->fwd || !p->bwd) {
+    ps_err (err, errlen, "FFTW could not plan a %dx%d DCT-II", w, h);
+    sr_poisson_plan_free (p);
+    return NULL;
+  }
+  return p;
+}
+
+void
+sr_poisson_solve (SrPoissonPlan * p, const float *gx, const float *gy,
+    double scale, float *z)
+{
+  int w = p->w, h = p->h;
+  size_t n = (size_t) w * h;
+  double *f = p->f;
+
+  sr_sfg_fill_gradients (w, h, gx, gy, p->gx, p->gy);
+  memset (f, 0, sizeof (double) * n);
+  for (int j = 0; j < h; j++)
+    for (int i = 0; i < w; i++) {
+      size_t q = (size_t) j * w + i;
+      if (i + 1 < w) {
+        double t = 0.5 * (p->gx[q] + p->gx[q + 1]);
+        f[q] -= t;
+        f[q + 1] += t;
+      }
+      if (j + 1 < h) {
+        double t = 0.5 * (p->gy[q] + p->gy[q + w]);
+        f[q] -= t;
+        f[q + w] += t;
+      }
+    }
+  fftw_execute (p->fwd);
+  for (size_t q = 0; q < n; q++)
+    f[q] *= p->inv[q];
+  fftw_execute (p->bwd);
+  sr_sfg_centres_to_vertices (w, h, f, gx, gy, scale, p->acc, p->cnt, z);
+}
+
+void
+sr_poisson_plan_free (SrPoissonPlan * p)
+{
+  if (!p)
+    return;
+  sr_fftw_lock (1);
+  if (p->fwd)
+    fftw_destroy_plan (p->fwd);
+  if (p->bwd)
+    fftw_destroy_plan (p->bwd);
+  sr_fftw_unlock ();
+  free (p->gx);
+  free (p->gy);
+  fftw_free (p->f);
+  free (p->inv);
+  free (p->acc);
+  free (p->cnt);
+  free (p);
+}

@@ -1,0 +1,841 @@
+/* synth/synth.c: synthetic skin height fields, ground truth and rendering.
+ * See synth.h and docs/synthetic-skin.md. */
+#include "synth/synth.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SR_SYNTH_MAX_LESIONS 64
+#define N_TEXTURE_WAVES 6
+#define N_FAMILIES 3
+
+/* Every local term uses the compact kernel phi(s) = (1 - s)^3 on s in
+ * [0, 1) (zero beyond), with s = r^2 / rho^2: it is C2 at the rim, so
+ * heights and gradients are continuous everywhere and finite differences
+ * converge to the analytic gradient. It is close to a Gaussian of sigma =
+ * rho / sqrt (6); the parameters are given as that sigma. */
+#define KERNEL_RHO_PER_SIGMA 2.449489742783178
+
+typedef struct {
+  double nx, ny;                /* unit normal of the valley line */
+  double off;                   /* signed distance of the line from c0 */
+  double dev;                   /* |n - n_family| * domain radius */
+  double depth;
+  double mod_k, mod_phi;        /* depth (1 + 0.7 sin (k t + phi)) */
+} Furrow;
+
+typedef struct {
+  double nx, ny;
+  Furrow *lines;                /* sorted by off */
+  int n;
+  double max_dev;
+} Family;
+
+typedef struct {
+  double x, y;
+  double amp;                   /* signed: < 0 for pits */
+  double rho;                   /* support radius */
+  int plate;                    /* 0: (1 - s)^3, 1: flat top (1 - s^2)^3 */
+} Bump;
+
+typedef struct {
+  double kx, ky, phi;
+} Wave;
+
+struct SrSynthScene {
+  SrSynthParams p;
+  double c0x, c0y;              /* domain centre = frame centre */
+  double x0, y0, x1, y1;        /* domain covered by features */
+  double furrow_rho;
+  Family fam[N_FAMILIES];
+  Bump *bumps;
+  int n_bumps;
+  double cell;
+  int gw, gh;
+  int *cell_start;              /* gw*gh+1 offsets into cell_items */
+  int *cell_items;
+  SrSynthLesion les[SR_SYNTH_MAX_LESIONS];
+  Wave waves[SR_SYNTH_MAX_LESIONS][N_TEXTURE_WAVES];
+  int n_les;
+  double form_ax, form_ay, form_rho;
+  double motion_phi[6];
+};
+
+/* ---- random numbers (splitmix64, fixed for reproducibility) ------------ */
+
+static uint64_t
+rng_u64 (uint64_t * s)
+{
+  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+static double
+rng_uniform (uint64_t * s, double lo, double hi)
+{
+  return lo + (hi - lo) * ((rng_u64 (s) >> 11) * (1.0 / 9007199254740992.0));
+}
+
+/* ---- parameters -------------------------------------------------------- */
+
+void
+sr_synth_params_init (SrSynthParams * p, int width, int height)
+{
+  memset (p, 0, sizeof (*p));
+  p->seed = 1;
+  p->width = width;
+  p->height = height;
+  p->scene = SR_SYNTH_SCENE_NORMAL;
+  p->n_lesions = -1;
+  p->furrow_depth = 1.2;
+  p->furrow_width = 1.6;
+  p->furrow_spacing = 28.0;
+  p->pore_density = 1.5;
+  p->pore_depth = 0.8;
+  p->pore_radius = 1.0;
+  p->form = SR_SYNTH_FORM_DOME;
+  p->curvature = 3.0;
+  p->lesion_size = 0.16;
+  p->lesion_roughness = 1.0;
+  p->motion = SR_SYNTH_MOTION_NONE;
+  p->motion_shift = 6.0;
+  p->motion_rotation = 2.0;
+}
+
+static int
+check_params (const SrSynthParams * p, char *err, size_t errlen)
+{
+#define BAD(...) do { if (err) snprintf (err, errlen, __VA_ARGS__); return 0; } while (0)
+  if (p->width < 1 || p->height < 1 || p->width > 32767 || p->height > 32767)
+    BAD ("frame size %dx%d is outside 1..32767", p->width, p->height);
+  if ((int) p->scene < 0 || p->scene > SR_SYNTH_SCENE_MIXED)
+    BAD ("unknown scene %d", (int) p->scene);
+  if ((int) p->form < 0 || p->form > SR_SYNTH_FORM_FLAT)
+    BAD ("unknown curvature form %d", (int) p->form);
+  if (p->n_lesions > SR_SYNTH_MAX_LESIONS)
+    BAD ("at most %d lesions (asked for %d)", SR_SYNTH_MAX_LESIONS,
+        p->n_lesions);
+  if (!(p->furrow_width > 0) || !(p->furrow_spacing > 2 * p->furrow_width))
+    BAD ("furrow width must be > 0 and spacing more than twice the width");
+  if (!(p->pore_radius > 0) || !(p->pore_density >= 0)
+      || p->pore_density > 100)
+    BAD ("pore radius must be > 0 and density within 0..100 per 1000 px^2");
+  if (!(p->lesion_size > 0) || p->lesion_size > 0.5)
+    BAD ("lesion size must be within (0, 0.5] of the shorter frame side");
+  if (!isfinite (p->furrow_depth) || !isfinite (p->pore_depth)
+      || !isfinite (p->curvature) || !isfinite (p->lesion_roughness)
+      || !isfinite (p->motion_shift) || !isfinite (p->motion_rotation)
+      || fabs (p->motion_rotation) > 45)
+    BAD ("depths, curvature, roughness and motion must be finite "
+        "(rotation within 45 degrees)");
+  return 1;
+#undef BAD
+}
+
+/* ---- construction ------------------------------------------------------ */
+
+static int
+cmp_furrow (const void *a, const void *b)
+{
+  double d = ((const Furrow *) a)->off - ((const Furrow *) b)->off;
+  return (d > 0) - (d < 0);
+}
+
+static int
+add_bump (Bump ** bumps, int *n, int *cap, Bump b)
+{
+  if (*n == *cap) {
+    int nc = *cap ? *cap * 2 : 256;
+    Bump *nb = realloc (*bumps, (size_t) nc * sizeof (Bump));
+    if (!nb)
+      return 0;
+    *bumps = nb;
+    *cap = nc;
+  }
+  (*bumps)[(*n)++] = b;
+  return 1;
+}
+
+/* Plaque plateau envelope: 1 inside 0.75 R, smootherstep down to 0 at R. */
+static double
+plaque_env (double r, double R, double *denv_dr)
+{
+  double r0 = 0.75 * R, u;
+  if (r <= r0) {
+    *denv_dr = 0;
+    return 1;
+  }
+  if (r >= R) {
+    *denv_dr = 0;
+    return 0;
+  }
+  u = (r - r0) / (R - r0);
+  *denv_dr = -(30 * u * u * u * u - 60 * u * u * u + 30 * u * u) / (R - r0);
+  return 1 - u * u * u * (u * (6 * u - 15) + 10);
+}
+
+static int
+build_bump_grid (SrSynthScene * s)
+{
+  int i, ncell;
+  double maxrho = 1;
+  int *count;
+
+  for (i = 0; i < s->n_bumps; i++)
+    if (s->bumps[i].rho > maxrho)
+      maxrho = s->bumps[i].rho;
+  s->cell = maxrho;
+  s->gw = (int) ceil ((s->x1 - s->x0) / s->cell) + 1;
+  s->gh = (int) ceil ((s->y1 - s->y0) / s->cell) + 1;
+  ncell = s->gw * s->gh;
+  s->cell_start = calloc ((size_t) ncell + 1, sizeof (int));
+  s->cell_items = malloc ((size_t) (s->n_bumps ? s->n_bumps : 1) * sizeof (int));
+  count = calloc ((size_t) ncell + 1, sizeof (int));
+  if (!s->cell_start || !s->cell_items || !count) {
+    free (count);
+    return 0;
+  }
+  for (i = 0; i < s->n_bumps; i++) {
+    int cx = (int) floor ((s->bumps[i].x - s->x0) / s->cell);
+    int cy = (int) floor ((s->bumps[i].y - s->y0) / s->cell);
+    cx = cx < 0 ? 0 : cx >= s->gw ? s->gw - 1 : cx;
+    cy = cy < 0 ? 0 : cy >= s->gh ? s->gh - 1 : cy;
+    s->cell_start[cy * s->gw + cx + 1]++;
+  }
+  for (i = 0; i < ncell; i++)
+    s->cell_start[i + 1] += s->cell_start[i];
+  for (i = 0; i < s->n_bumps; i++) {
+    int cx = (int) floor ((s->bumps[i].x - s->x0) / s->cell);
+    int cy = (int) floor ((s->bumps[i].y - s->y0) / s->cell);
+    int c;
+    cx = cx < 0 ? 0 : cx >= s->gw ? s->gw - 1 : cx;
+    cy = cy < 0 ? 0 : cy >= s->gh ? s->gh - 1 : cy;
+    c = cy * s->gw + cx;
+    s->cell_items[s->cell_start[c] + count[c]++] = i;
+  }
+  free (count);
+  return 1;
+}
+
+SrSynthScene *
+sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
+{
+  SrSynthScene *s;
+  uint64_t rng;
+  double W, H, margin, radius, base;
+  int f, i, cap = 0, nl, ok = 1;
+
+  if (!p) {
+    if (err)
+      snprintf (err, errlen, "no parameters");
+    return NULL;
+  }
+  if (!check_params (p, err, errlen))
+    return NULL;
+  s = calloc (1, sizeof (*s));
+  if (!s)
+    goto oom;
+  s->p = *p;
+  rng = p->seed * 0xD1B54A32D192ED03ull + 0x2545F4914F6CDD1Dull;
+  W = p->width;
+  H = p->height;
+  s->c0x = W / 2;
+  s->c0y = H / 2;
+  /* The features cover the frame plus what motion can bring into view. */
+  margin = 8 + 1.5 * fabs (p->motion_shift)
+      + fabs (sin (p->motion_rotation * M_PI / 180)) * hypot (W, H) / 2;
+  if (p->motion == SR_SYNTH_MOTION_NONE)
+    margin = 8;
+  s->x0 = -margin;
+  s->y0 = -margin;
+  s->x1 = W + margin;
+  s->y1 = H + margin;
+  radius = hypot (W / 2 + margin, H / 2 + margin);
+
+  /* Furrow network: three families about 60 degrees apart. */
+  s->furrow_rho = p->furrow_width * KERNEL_RHO_PER_SIGMA;
+  base = rng_uniform (&rng, 0, M_PI);
+  for (f = 0; f < N_FAMILIES; f++) {
+    Family *fa = &s->fam[f];
+    double ang = base + f * M_PI / 3 + rng_uniform (&rng, -0.15, 0.15);
+    double o;
+    int n = 0, capl = (int) (2 * radius / (0.6 * p->furrow_spacing)) + 4;
+    fa->nx = cos (ang);
+    fa->ny = sin (ang);
+    fa->lines = malloc ((size_t) capl * sizeof (Furrow));
+    if (!fa->lines)
+      goto oom;
+    for (o = -radius + rng_uniform (&rng, 0, p->furrow_spacing);
+        o < radius && n < capl;
+        o += p->furrow_spacing * rng_uniform (&rng, 0.6, 1.4)) {
+      Furrow *l = &fa->lines[n++];
+      double a = ang + rng_uniform (&rng, -0.07, 0.07);
+      l->nx = cos (a);
+      l->ny = sin (a);
+      l->off = o;
+      l->dev = hypot (l->nx - fa->nx, l->ny - fa->ny) * radius;
+      /* The third family is shallower, as secondary skin lines are. */
+      l->depth = p->furrow_depth * rng_uniform (&rng, 0.6, 1.2)
+          * (f == 2 ? 0.6 : 1.0);
+      l->mod_k = 2 * M_PI / rng_uniform (&rng, 60, 180);
+      l->mod_phi = rng_uniform (&rng, 0, 2 * M_PI);
+      if (l->dev > fa->max_dev)
+        fa->max_dev = l->dev;
+    }
+    fa->n = n;
+    qsort (fa->lines, (size_t) n, sizeof (Furrow), cmp_furrow);
+  }
+
+  /* Pores. */
+  {
+    double area = (s->x1 - s->x0) * (s->y1 - s->y0);
+    int np = (int) floor (p->pore_density * area / 1000.0 + 0.5);
+    for (i = 0; i < np && ok; i++) {
+      Bump b;
+      b.x = rng_uniform (&rng, s->x0, s->x1);
+      b.y = rng_uniform (&rng, s->y0, s->y1);
+      b.amp = -p->pore_depth * rng_uniform (&rng, 0.5, 1.5);
+      b.rho = p->pore_radius * rng_uniform (&rng, 0.7, 1.3)
+          * KERNEL_RHO_PER_SIGMA;
+      b.plate = 0;
+      ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+    }
+  }
+  if (!ok)
+    goto oom;
+
+  /* Global form. */
+  {
+    double a = rng_uniform (&rng, 0, M_PI);
+    s->form_ax = cos (a);
+    s->form_ay = sin (a);
+    s->form_rho = hypot (W, H) / 2;
+  }
+
+  /* Lesions, placed without overlap inside the frame. */
+  nl = p->n_lesions;
+  if (nl < 0)
+    nl = p->scene == SR_SYNTH_SCENE_NORMAL ? 0 :
+        p->scene == SR_SYNTH_SCENE_MIXED ? 2 : 1;
+  if (p->scene == SR_SYNTH_SCENE_NORMAL)
+    nl = 0;
+  for (i = 0; i < nl; i++) {
+    SrSynthLesion *L = &s->les[s->n_les];
+    double minside = W < H ? W : H;
+    double R = p->lesion_size * minside * rng_uniform (&rng, 0.8, 1.2);
+    int tries, placed = 0, k;
+    if (R < 2)
+      R = 2;
+    for (tries = 0; tries < 200 && !placed; tries++) {
+      double cx = W > 2 * R ? rng_uniform (&rng, R, W - R) : W / 2;
+      double cy = H > 2 * R ? rng_uniform (&rng, R, H - R) : H / 2;
+      int j, clash = 0;
+      for (j = 0; j < s->n_les; j++)
+        if (hypot (cx - s->les[j].cx, cy - s->les[j].cy)
+            < R + s->les[j].radius + 2)
+          clash = 1;
+      if (!clash) {
+        L->cx = cx;
+        L->cy = cy;
+        placed = 1;
+      }
+    }
+    if (!placed)
+      break;                    /* no room left: fewer lesions */
+    L->radius = R;
+    if (p->scene == SR_SYNTH_SCENE_PLAQUE
+        || (p->scene == SR_SYNTH_SCENE_MIXED && (i & 1)))
+      L->kind = SR_SYNTH_LESION_PLAQUE;
+    else
+      L->kind = SR_SYNTH_LESION_PAPULE;
+    for (k = 0; k < N_TEXTURE_WAVES; k++) {
+      double a = rng_uniform (&rng, 0, 2 * M_PI);
+      double lambda = L->kind == SR_SYNTH_LESION_PAPULE ?
+          rng_uniform (&rng, 2.5, 5) : rng_uniform (&rng, 2.5, 5);
+      s->waves[s->n_les][k].kx = 2 * M_PI / lambda * cos (a);
+      s->waves[s->n_les][k].ky = 2 * M_PI / lambda * sin (a);
+      s->waves[s->n_les][k].phi = rng_uniform (&rng, 0, 2 * M_PI);
+    }
+    if (L->kind == SR_SYNTH_LESION_PAPULE) {
+      L->elevation = 0.10 * R;
+      L->texture = 0.5 * p->lesion_roughness;
+      L->pigment = 0.6;
+    } else {
+      double gx, gy, step = 4.0;
+      L->elevation = 0.6;
+      L->texture = 0.25 * p->lesion_roughness;
+      L->pigment = 0.45;
+      /* Scales: flat-topped plates on a jittered grid inside the patch. */
+      for (gy = L->cy - R; gy <= L->cy + R && ok; gy += step)
+        for (gx = L->cx - R; gx <= L->cx + R && ok; gx += step) {
+          Bump b;
+          double d, env;
+          b.x = gx + rng_uniform (&rng, -1.2, 1.2);
+          b.y = gy + rng_uniform (&rng, -1.2, 1.2);
+          b.rho = rng_uniform (&rng, 2.0, 4.0);
+          b.amp = rng_uniform (&rng, 0.4, 0.9) * p->lesion_roughness;
+          b.plate = 1;
+          d = hypot (b.x - L->cx, b.y - L->cy);
+          env = plaque_env (d, R, &(double) {0});
+          if (env <= 0)
+            continue;
+          b.amp *= env;
+          ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+        }
+    }
+    s->n_les++;
+  }
+  if (!ok)
+    goto oom;
+
+  for (i = 0; i < 6; i++)
+    s->motion_phi[i] = rng_uniform (&rng, 0, 2 * M_PI);
+
+  if (!build_bump_grid (s))
+    goto oom;
+  return s;
+
+oom:
+  if (err)
+    snprintf (err, errlen, "out of memory building a %dx%d scene",
+        p->width, p->height);
+  sr_synth_scene_free (s);
+  return NULL;
+}
+
+void
+sr_synth_scene_free (SrSynthScene * s)
+{
+  int f;
+  if (!s)
+    return;
+  for (f = 0; f < N_FAMILIES; f++)
+    free (s->fam[f].lines);
+  free (s->bumps);
+  free (s->cell_start);
+  free (s->cell_items);
+  free (s);
+}
+
+const SrSynthParams *
+sr_synth_scene_params (const SrSynthScene * s)
+{
+  return &s->p;
+}
+
+int
+sr_synth_scene_n_lesions (const SrSynthScene * s)
+{
+  return s->n_les;
+}
+
+const SrSynthLesion *
+sr_synth_scene_lesion (const SrSynthScene * s, int i)
+{
+  return i >= 0 && i < s->n_les ? &s->les[i] : NULL;
+}
+
+/* ---- evaluation -------------------------------------------------------- */
+
+/* Microrelief: furrows and pores. */
+static double
+eval_relief (const SrSynthScene * s, double x, double y, double *gx,
+    double *gy)
+{
+  double h = 0, hx = 0, hy = 0;
+  double rx = x - s->c0x, ry = y - s->c0y;
+  double rho = s->furrow_rho, rho2 = rho * rho;
+  int f, cx, cy, i, j;
+
+  for (f = 0; f < N_FAMILIES; f++) {
+    const Family *fa = &s->fam[f];
+    double fc = fa->nx * rx + fa->ny * ry;
+    double lo = fc - rho - fa->max_dev;
+    int a = 0, b = fa->n;
+    /* First line with off >= lo (binary search). */
+    while (a < b) {
+      int m = (a + b) / 2;
+      if (fa->lines[m].off < lo)
+        a = m + 1;
+      else
+        b = m;
+    }
+    for (i = a; i < fa->n && fa->lines[i].off <= fc + rho + fa->max_dev; i++) {
+      const Furrow *l = &fa->lines[i];
+      double d = l->nx * rx + l->ny * ry - l->off;
+      double t, sn, cs, D, dD, q, k, dk;
+      if (d * d >= rho2)
+        continue;
+      t = -l->ny * rx + l->nx * ry;     /* along the line */
+      sn = sin (l->mod_k * t + l->mod_phi);
+      cs = cos (l->mod_k * t + l->mod_phi);
+      D = l->depth * (1 + 0.7 * sn);
+      dD = l->depth * 0.7 * cs * l->mod_k;      /* dD/dt */
+      q = 1 - d * d / rho2;
+      k = q * q * q;
+      dk = -3 * q * q * 2 * d / rho2;   /* dk/dd */
+      h -= D * k;
+      /* grad d = n, grad t = (-ny, nx) */
+      hx -= dD * k * (-l->ny) + D * dk * l->nx;
+      hy -= dD * k * l->nx + D * dk * l->ny;
+    }
+  }
+
+  cx = (int) floor ((x - s->x0) / s->cell);
+  cy = (int) floor ((y - s->y0) / s->cell);
+  for (j = cy - 1; j <= cy + 1; j++) {
+    if (j < 0 || j >= s->gh)
+      continue;
+    for (i = cx - 1; i <= cx + 1; i++) {
+      int c, e;
+      if (i < 0 || i >= s->gw)
+        continue;
+      c = j * s->gw + i;
+      for (e = s->cell_start[c]; e < s->cell_start[c + 1]; e++) {
+        const Bump *b = &s->bumps[s->cell_items[e]];
+        double dx = x - b->x, dy = y - b->y;
+        double r2 = dx * dx + dy * dy, br2 = b->rho * b->rho, u, q, k, dk;
+        if (r2 >= br2)
+          continue;
+        u = r2 / br2;
+        if (b->plate) {
+          /* (1 - u^2)^3: flat top, steep rim */
+          q = 1 - u * u;
+          k = q * q * q;
+          dk = -3 * q * q * 2 * u;      /* dk/du */
+        } else {
+          q = 1 - u;
+          k = q * q * q;
+          dk = -3 * q * q;
+        }
+        h += b->amp * k;
+        hx += b->amp * dk * 2 * dx / br2;
+        hy += b->amp * dk * 2 * dy / br2;
+      }
+    }
+  }
+  *gx = hx;
+  *gy = hy;
+  return h;
+}
+
+/* Texture: (1 / sqrt (K)) sum_k sin (w_k . (x - c) + phi_k). */
+static double
+eval_texture (const Wave * w, double dx, double dy, double *tx, double *ty)
+{
+  double t = 0, ax = 0, ay = 0;
+  int k;
+  for (k = 0; k < N_TEXTURE_WAVES; k++) {
+    double a = w[k].kx * dx + w[k].ky * dy + w[k].phi;
+    double c = cos (a);
+    t += sin (a);
+    ax += c * w[k].kx;
+    ay += c * w[k].ky;
+  }
+  t /= sqrt (N_TEXTURE_WAVES);
+  *tx = ax / sqrt (N_TEXTURE_WAVES);
+  *ty = ay / sqrt (N_TEXTURE_WAVES);
+  return t;
+}
+
+double
+sr_synth_eval (const SrSynthScene * s, double x, double y, double *hx,
+    double *hy)
+{
+  const SrSynthParams *p = &s->p;
+  double h, gx, gy, rx, ry, flat = 1, fx = 0, fy = 0;
+  double mh, mx, my;
+  int i;
+
+  /* Global form. */
+  rx = x - s->c0x;
+  ry = y - s->c0y;
+  switch (p->form) {
+    case SR_SYNTH_FORM_DOME:
+      h = p->curvature * (1 - (rx * rx + ry * ry) / (s->form_rho * s->form_rho));
+      gx = -p->curvature * 2 * rx / (s->form_rho * s->form_rho);
+      gy = -p->curvature * 2 * ry / (s->form_rho * s->form_rho);
+      break;
+    case SR_SYNTH_FORM_CYLINDER:{
+      double a = s->form_ax * rx + s->form_ay * ry;
+      double r2 = s->form_rho * s->form_rho;
+      h = p->curvature * (1 - a * a / r2);
+      gx = -p->curvature * 2 * a * s->form_ax / r2;
+      gy = -p->curvature * 2 * a * s->form_ay / r2;
+      break;
+    }
+    default:
+      h = gx = gy = 0;
+      break;
+  }
+
+  mh = eval_relief (s, x, y, &mx, &my);
+
+  for (i = 0; i < s->n_les; i++) {
+    const SrSynthLesion *L = &s->les[i];
+    double dx = x - L->cx, dy = y - L->cy, R = L->radius;
+    double r2 = dx * dx + dy * dy, t, tx, ty;
+    if (r2 >= R * R)
+      continue;
+    t = eval_texture (s->waves[i], dx, dy, &tx, &ty);
+    if (L->kind == SR_SYNTH_LESION_PAPULE) {
+      /* E = (1 - r^2/R^2)^3: the dome, the texture envelope, and how much
+       * the stretched skin flattens the furrows. */
+      double q = 1 - r2 / (R * R), E = q * q * q;
+      double dE = -3 * q * q / (R * R);         /* dE/d(r^2) */
+      double Ex = dE * 2 * dx, Ey = dE * 2 * dy;
+      h += L->elevation * E + L->texture * E * t;
+      gx += L->elevation * Ex + L->texture * (Ex * t + E * tx);
+      gy += L->elevation * Ey + L->texture * (Ey * t + E * ty);
+      flat = 1 - E;
+      fx = -Ex;
+      fy = -Ey;
+    } else {
+      double r = sqrt (r2), de, e = plaque_env (r, R, &de);
+      double ex = r > 0 ? de * dx / r : 0, ey = r > 0 ? de * dy / r : 0;
+      h += L->elevation * e + L->texture * e * t;
+      gx += L->elevation * ex + L->texture * (ex * t + e * tx);
+      gy += L->elevation * ey + L->texture * (ey * t + e * ty);
+    }
+  }
+
+  /* Lesions do not overlap, so at most one papule flattens the relief. */
+  h += mh * flat;
+  gx += mx * flat + mh * fx;
+  gy += my * flat + mh * fy;
+  if (hx)
+    *hx = gx;
+  if (hy)
+    *hy = gy;
+  return h;
+}
+
+double
+sr_synth_pigment (const SrSynthScene * s, double x, double y)
+{
+  int i;
+  for (i = 0; i < s->n_les; i++) {
+    const SrSynthLesion *L = &s->les[i];
+    double dx = x - L->cx, dy = y - L->cy, R = L->radius;
+    double r2 = dx * dx + dy * dy;
+    if (r2 >= R * R)
+      continue;
+    if (L->kind == SR_SYNTH_LESION_PAPULE) {
+      /* Broader than the dome, so the papule reads as a pigmented spot. */
+      return L->pigment * (1 - r2 / (R * R));
+    } else {
+      double de;
+      return L->pigment * plaque_env (sqrt (r2), R, &de);
+    }
+  }
+  return 0;
+}
+
+/* ---- frames ------------------------------------------------------------ */
+
+void
+sr_synth_pose (const SrSynthScene * s, int64_t frame, SrSynthPose * pose)
+{
+  const SrSynthParams *p = &s->p;
+  const double *ph = s->motion_phi;
+  double n = (double) frame, tw = 2 * M_PI;
+  if (p->motion == SR_SYNTH_MOTION_NONE) {
+    pose->tx = pose->ty = pose->theta = 0;
+    return;
+  }
+  /* A slow sway plus a faster tremor on each axis, peaks at most the
+   * configured shift and rotation. */
+  pose->tx = p->motion_shift * (0.7 * sin (tw * n / 90 + ph[0])
+      + 0.3 * sin (tw * n / 23 + ph[1]));
+  pose->ty = p->motion_shift * (0.7 * sin (tw * n / 110 + ph[2])
+      + 0.3 * sin (tw * n / 29 + ph[3]));
+  pose->theta = p->motion_rotation * M_PI / 180 *
+      (0.8 * sin (tw * n / 150 + ph[4]) + 0.2 * sin (tw * n / 41 + ph[5]));
+}
+
+void
+sr_synth_frame_to_scene (const SrSynthScene * s, const SrSynthPose * pose,
+    double u, double v, double *x, double *y)
+{
+  double c = cos (pose->theta), sn = sin (pose->theta);
+  double du = u - s->c0x, dv = v - s->c0y;
+  *x = s->c0x + pose->tx + c * du - sn * dv;
+  *y = s->c0y + pose->ty + sn * du + c * dv;
+}
+
+double
+sr_synth_sample (const SrSynthScene * s, int64_t frame, double *vertex_h,
+    double *pix_h, double *pix_gx, double *pix_gy, double *pix_pigment)
+{
+  int W = s->p.width, H = s->p.height, i, j;
+  SrSynthPose pose;
+  double sum = 0, mean, c, sn;
+
+  sr_synth_pose (s, frame, &pose);
+  c = cos (pose.theta);
+  sn = sin (pose.theta);
+
+  if (vertex_h || pix_h) {
+    for (j = 0; j <= H; j++)
+      for (i = 0; i <= W; i++) {
+        double x, y, z;
+        sr_synth_frame_to_scene (s, &pose, i, j, &x, &y);
+        z = sr_synth_eval (s, x, y, NULL, NULL);
+        if (vertex_h)
+          vertex_h[(size_t) j * (W + 1) + i] = z;
+        sum += z;
+      }
+  }
+  mean = sum / ((double) (W + 1) * (H + 1));
+  if (vertex_h)
+    for (i = 0; i < (W + 1) * (H + 1); i++)
+      vertex_h[i] -= mean;
+
+  if (pix_h || pix_gx || pix_gy || pix_pigment) {
+    for (j = 0; j < H; j++)
+      for (i = 0; i < W; i++) {
+        size_t o = (size_t) j * W + i;
+        double x, y, z, hx, hy;
+        sr_synth_frame_to_scene (s, &pose, i + 0.5, j + 0.5, &x, &y);
+        if (pix_h || pix_gx || pix_gy) {
+          z = sr_synth_eval (s, x, y, &hx, &hy);
+          if (pix_h)
+            pix_h[o] = z - mean;
+          /* Chain rule: d/du = J^T grad, J = Rot (theta). */
+          if (pix_gx)
+            pix_gx[o] = c * hx + sn * hy;
+          if (pix_gy)
+            pix_gy[o] = -sn * hx + c * hy;
+        }
+        if (pix_pigment)
+          pix_pigment[o] = sr_synth_pigment (s, x, y);
+      }
+  }
+  return mean;
+}
+
+int
+sr_synth_lesion_rects (const SrSynthScene * s, int64_t frame,
+    SrSynthRect * rects, int max)
+{
+  SrSynthPose pose;
+  int i, W = s->p.width, H = s->p.height;
+  double c, sn;
+  sr_synth_pose (s, frame, &pose);
+  c = cos (pose.theta);
+  sn = sin (pose.theta);
+  for (i = 0; i < s->n_les && i < max; i++) {
+    const SrSynthLesion *L = &s->les[i];
+    /* Scene to frame: u = c + Rot (-theta) (x - c - t). */
+    double dx = L->cx - s->c0x - pose.tx, dy = L->cy - s->c0y - pose.ty;
+    double u = s->c0x + c * dx + sn * dy, v = s->c0y - sn * dx + c * dy;
+    int x0 = (int) floor (u - L->radius), x1 = (int) ceil (u + L->radius);
+    int y0 = (int) floor (v - L->radius), y1 = (int) ceil (v + L->radius);
+    x0 = x0 < 0 ? 0 : x0 > W ? W : x0;
+    x1 = x1 < 0 ? 0 : x1 > W ? W : x1;
+    y0 = y0 < 0 ? 0 : y0 > H ? H : y0;
+    y1 = y1 < 0 ? 0 : y1 > H ? H : y1;
+    rects[i].x = x0;
+    rects[i].y = y0;
+    rects[i].w = x1 - x0;
+    rects[i].h = y1 - y0;
+    if (rects[i].w == 0 || rects[i].h == 0)
+      rects[i].w = rects[i].h = 0;
+  }
+  return s->n_les;
+}
+
+/* ---- rendering --------------------------------------------------------- */
+
+void
+sr_synth_light_init (SrSynthLight * l)
+{
+  l->light[0] = 0;
+  l->light[1] = 0;
+  l->light[2] = 1;
+  l->ambient = 0.30;
+  l->diffuse = 0.50;
+  l->relief = 0.05;
+  l->specular = 0;
+  l->shininess = 30;
+  l->skin_rgb[0] = 0.90;
+  l->skin_rgb[1] = 0.70;
+  l->skin_rgb[2] = 0.58;
+  l->pigment_rgb[0] = 0.42;
+  l->pigment_rgb[1] = 0.25;
+  l->pigment_rgb[2] = 0.17;
+}
+
+void
+sr_synth_light_set_direction (SrSynthLight * l, double azimuth_deg,
+    double elevation_deg)
+{
+  double a = azimuth_deg * M_PI / 180, e = elevation_deg * M_PI / 180;
+  l->light[0] = cos (e) * cos (a);
+  l->light[1] = cos (e) * sin (a);
+  l->light[2] = sin (e);
+}
+
+double
+sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
+    double albedo)
+{
+  double ln = sqrt (l->light[0] * l->light[0] + l->light[1] * l->light[1]
+      + l->light[2] * l->light[2]);
+  double Lx = l->light[0] / ln, Ly = l->light[1] / ln, Lz = l->light[2] / ln;
+  double nn = sqrt (1 + gx * gx + gy * gy);
+  double nx = -gx / nn, ny = -gy / nn, nz = 1 / nn;
+  double ndl = nx * Lx + ny * Ly + nz * Lz;
+  double I = albedo * (l->ambient + l->relief * h
+      + l->diffuse * (ndl > 0 ? ndl : 0));
+  if (l->specular > 0) {
+    double Hx = Lx, Hy = Ly, Hz = Lz + 1;
+    double hn = sqrt (Hx * Hx + Hy * Hy + Hz * Hz);
+    double ndh = hn > 0 ? (nx * Hx + ny * Hy + nz * Hz) / hn : 0;
+    if (ndh > 0)
+      I += l->specular * pow (ndh, l->shininess);
+  }
+  return I;
+}
+
+static inline uint8_t
+quantise (double v)
+{
+  v = v < 0 ? 0 : v > 1 ? 1 : v;
+  return (uint8_t) floor (255 * v + 0.5);
+}
+
+void
+sr_synth_render (const SrSynthLight * l, int width, int height,
+    const double *h, const double *gx, const double *gy,
+    const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off)
+{
+  int i, j, c;
+  for (j = 0; j < height; j++) {
+    uint8_t *row = out + (size_t) j * stride;
+    for (i = 0; i < width; i++) {
+      size_t o = (size_t) j * width + i;
+      double p = pigment ? pigment[o] : 0, I[3];
+      uint8_t *px = row + (size_t) i * pixel_stride;
+      for (c = 0; c < 3; c++) {
+        double a = (1 - p) * l->skin_rgb[c] + p * l->pigment_rgb[c];
+        I[c] = sr_synth_shade (l, h[o], gx[o], gy[o], a);
+        I[c] = I[c] < 0 ? 0 : I[c] > 1 ? 1 : I[c];
+      }
+      if (r_off < 0) {
+        px[0] = quantise (0.299 * I[0] + 0.587 * I[1] + 0.114 * I[2]);
+      } else {
+        px[r_off] = quantise (I[0]);
+        px[g_off] = quantise (I[1]);
+        px[b_off] = quantise (I[2]);
+        if (x_off >= 0)
+          px[x_off] = 255;
+      }
+    }
+  }
+}

@@ -1,0 +1,178 @@
+/* synth/synth.h: synthetic skin with ground truth (no GStreamer).
+ *
+ * A scene is a smooth height field h(x, y) in pixel units (x = column to
+ * the right, y = row downward, h towards the camera), built from a seed:
+ *   - a furrow network: three families of straight valleys (about 60 deg
+ *     apart, the rhombic pattern of skin lines) with a Gaussian
+ *     cross-section whose depth varies slowly along the line;
+ *   - pores: small Gaussian pits;
+ *   - global curvature: a gentle dome or cylinder;
+ *   - lesions: papules (a raised smooth dome with fine sinusoidal texture,
+ *     furrows flattened on it) and scaling plaques (a slightly raised patch
+ *     covered with many small flat-topped plates and fine noise).
+ * Every term is analytic, so sr_synth_eval returns the exact gradient.
+ * docs/synthetic-skin.md gives the formulas and the light model.
+ *
+ * Frames: frame pixel (u, v) sees scene point c + t + Rot(theta) (u - c),
+ * c the frame centre, (t, theta) the frame's pose (identity without
+ * motion, a smooth hand-held wobble with it). Ground truth of a frame is
+ * the height at the (W+1) x (H+1) vertex grid (vertex (i, j) at frame
+ * point (i, j), the pixel corners), with its mean removed; the image is
+ * rendered from height and gradient at the pixel centres (i+0.5, j+0.5).
+ */
+#ifndef SR_SYNTH_H
+#define SR_SYNTH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+  SR_SYNTH_SCENE_NORMAL = 0,    /* furrows, pores, curvature; no lesion */
+  SR_SYNTH_SCENE_PAPULE,        /* normal skin with papules */
+  SR_SYNTH_SCENE_PLAQUE,        /* normal skin with scaling plaques */
+  SR_SYNTH_SCENE_MIXED          /* papules and plaques, alternating */
+} SrSynthSceneKind;
+
+typedef enum {
+  SR_SYNTH_LESION_PAPULE = 0,
+  SR_SYNTH_LESION_PLAQUE
+} SrSynthLesionKind;
+
+typedef enum {
+  SR_SYNTH_FORM_DOME = 0,       /* h = C (1 - |x - c|^2 / rho^2) */
+  SR_SYNTH_FORM_CYLINDER,       /* h = C (1 - (a . (x - c))^2 / rho^2) */
+  SR_SYNTH_FORM_FLAT
+} SrSynthForm;
+
+typedef enum {
+  SR_SYNTH_MOTION_NONE = 0,
+  SR_SYNTH_MOTION_HANDHELD
+} SrSynthMotion;
+
+typedef struct {
+  uint64_t seed;
+  int width, height;            /* frame size, pixels (1..32767) */
+  SrSynthSceneKind scene;
+  int n_lesions;                /* < 0: the scene's default (0, 1, 1, 2) */
+  double furrow_depth;          /* px, default 1.2 */
+  double furrow_width;          /* px, Gaussian-equivalent sigma of the valley, 1.6 */
+  double furrow_spacing;        /* px between parallel furrows, 28 */
+  double pore_density;          /* pores per 1000 px^2, default 1.5 */
+  double pore_depth;            /* px, default 0.8 */
+  double pore_radius;           /* px, Gaussian sigma, default 1.0 */
+  SrSynthForm form;             /* default dome */
+  double curvature;             /* C: form height at the centre, px, 3 */
+  double lesion_size;           /* lesion radius / min(W, H), default 0.16 */
+  double lesion_roughness;      /* texture amplitude factor, default 1 */
+  SrSynthMotion motion;
+  double motion_shift;          /* px, peak translation, default 6 */
+  double motion_rotation;       /* degrees, peak rotation, default 2 */
+} SrSynthParams;
+
+typedef struct {
+  SrSynthLesionKind kind;
+  double cx, cy;                /* centre in scene coordinates, px */
+  double radius;                /* px */
+  double elevation;             /* px: dome top (papule), plateau (plaque) */
+  double texture;               /* px: amplitude of the fine texture */
+  double pigment;               /* melanin-like pigment at the centre, 0..1 */
+} SrSynthLesion;
+
+typedef struct {
+  int x, y, w, h;               /* pixels of the frame, clipped to it */
+} SrSynthRect;
+
+typedef struct {
+  double tx, ty;                /* px */
+  double theta;                 /* radians */
+} SrSynthPose;
+
+typedef struct SrSynthScene SrSynthScene;
+
+/* Defaults above for a width x height frame. */
+void sr_synth_params_init (SrSynthParams * p, int width, int height);
+
+/* Builds the scene (all random draws happen here, from p->seed). Returns
+ * NULL with a sentence in err for invalid parameters. */
+SrSynthScene *sr_synth_scene_new (const SrSynthParams * p, char *err,
+    size_t errlen);
+void sr_synth_scene_free (SrSynthScene * s);
+const SrSynthParams *sr_synth_scene_params (const SrSynthScene * s);
+int sr_synth_scene_n_lesions (const SrSynthScene * s);
+const SrSynthLesion *sr_synth_scene_lesion (const SrSynthScene * s, int i);
+
+/* Height at scene point (x, y) and its exact gradient (hx, hy may be NULL). */
+double sr_synth_eval (const SrSynthScene * s, double x, double y,
+    double *hx, double *hy);
+/* Pigment (0 = normal skin, 1 = full lesion pigment) at a scene point. */
+double sr_synth_pigment (const SrSynthScene * s, double x, double y);
+
+/* Pose of frame n and the map of frame point (u, v) to the scene. */
+void sr_synth_pose (const SrSynthScene * s, int64_t frame, SrSynthPose * pose);
+void sr_synth_frame_to_scene (const SrSynthScene * s, const SrSynthPose * pose,
+    double u, double v, double *x, double *y);
+
+/* Samples frame n. vertex_h: (W+1) x (H+1) vertex heights, zero mean.
+ * pix_h, pix_gx, pix_gy, pix_pigment: W x H values at the pixel centres,
+ * the gradient in frame coordinates (d/du, d/dv), pix_h with the mean of
+ * the vertex heights removed (the same offset as vertex_h). Any output may
+ * be NULL. Returns the mean that was removed. */
+double sr_synth_sample (const SrSynthScene * s, int64_t frame,
+    double *vertex_h, double *pix_h, double *pix_gx, double *pix_gy,
+    double *pix_pigment);
+
+/* Bounding rectangles of the lesions in frame n (clipped to the frame;
+ * a lesion wholly outside gets w = h = 0). Writes at most max, returns the
+ * number of lesions. */
+int sr_synth_lesion_rects (const SrSynthScene * s, int64_t frame,
+    SrSynthRect * rects, int max);
+
+/* ---- rendering ---------------------------------------------------------
+ * For each colour channel c, with n = (-gx, -gy, 1) / sqrt(1 + gx^2 + gy^2)
+ * the unit normal, L the unit light direction (towards the light), V =
+ * (0, 0, 1) the view direction, H = (L + V) / |L + V|, and the albedo
+ * a_c = (1 - p) skin_c + p pigment_c for pigment p:
+ *
+ *   I_c = a_c (k_a + k_h h + k_d max(0, n.L)) + k_s max(0, n.H)^m
+ *
+ * clamped to [0, 1] and stored as round(255 I_c). k_h h is the relief
+ * (cavity) term: lower points receive less of a ring light's diffuse
+ * light, so furrows and pits are darker, which is what the method reads as
+ * height. Grey output is round(255 (0.299 I_R + 0.587 I_G + 0.114 I_B))
+ * of the clamped float channels. */
+typedef struct {
+  double light[3];              /* towards the light, default (0, 0, 1) */
+  double ambient;               /* k_a, default 0.30 */
+  double diffuse;               /* k_d, default 0.50 */
+  double relief;                /* k_h per px of height, default 0.05 */
+  double specular;              /* k_s, default 0 */
+  double shininess;             /* m, default 30 */
+  double skin_rgb[3];           /* default (0.90, 0.70, 0.58) */
+  double pigment_rgb[3];        /* default (0.42, 0.25, 0.17) */
+} SrSynthLight;
+
+void sr_synth_light_init (SrSynthLight * l);
+/* Light direction from azimuth (degrees from +x towards +y) and elevation
+ * (degrees above the skin plane; 90 = along the view axis). */
+void sr_synth_light_set_direction (SrSynthLight * l, double azimuth_deg,
+    double elevation_deg);
+/* Intensity of one channel by the formula above, before quantisation. */
+double sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
+    double albedo);
+
+/* Renders width x height pixels. Layout: pixel_stride bytes a pixel,
+ * r_off/g_off/b_off the byte of each channel; r_off < 0 means grey (one
+ * byte at offset 0). x_off >= 0 names a padding byte set to 255. */
+void sr_synth_render (const SrSynthLight * l, int width, int height,
+    const double *h, const double *gx, const double *gy,
+    const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,560 @@
+/* skinsynth: writes a synthetic skin set with ground truth to a folder:
+ * images, ground-truth height, curvature and roughness, the ground-truth
+ * mesh, and a JSON description of each sample. See --help and
+ * docs/synthetic-skin.md. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/mesh.h"
+#include "io/npy.h"
+#include "io/ply.h"
+#include "rough/surface.h"
+#include "synth/synth.h"
+#include "toolio.h"
+
+static const char help_text[] =
+    "NAME\n"
+    "    skinsynth - write synthetic skin images with ground truth\n"
+    "\n"
+    "SYNOPSIS\n"
+    "    skinsynth -o DIR [--count N] [--seed S] [--size WxH]\n"
+    "              [--scene normal|papule|plaque|mixed] [--lesions N]\n"
+    "              [--form dome|cylinder|flat] [--curvature C]\n"
+    "              [--furrow-depth D] [--lesion-roughness F]\n"
+    "              [--frames F] [--motion none|handheld]\n"
+    "              [--light-azimuth A] [--light-elevation E] [--specular S]\n"
+    "              [--pixel-size P] [--form-degree D] [--help]\n"
+    "\n"
+    "DESCRIPTION\n"
+    "    Builds COUNT scenes of synthetic skin (furrow network, pores, a\n"
+    "    global form, and papules or scaling plaques), sample i from seed\n"
+    "    S + i, renders each under the documented light model and writes,\n"
+    "    for every sample (and every frame with --frames):\n"
+    "\n"
+    "      NAME.png            the image, 8-bit RGB, W x H\n"
+    "      NAME.height.npy     ground-truth vertex heights, float32,\n"
+    "                          shape (H+1, W+1), zero mean, in pixels\n"
+    "      NAME.curvature.npy  its angle-deficit curvature K (eq. 17)\n"
+    "      NAME.roughness.npy  its roughness R (eqs. 18-19)\n"
+    "      NAME.ply            the ground-truth mesh (binary PLY, x y z and\n"
+    "                          quality = R, 2WH triangles)\n"
+    "      NAME.json           seed, parameters, light, pose, lesions with\n"
+    "                          their rectangles (x, y, w, h in pixels, for\n"
+    "                          skinrough --roi) and ground-truth statistics\n"
+    "\n"
+    "    NAME is sample-NNNN, or sample-NNNN-fFFFF with --frames > 1.\n"
+    "    DIR/index.json lists every NAME; DIR/samples.csv has one row a\n"
+    "    sample (name, seed, frame, scene, form, curvature, width, height,\n"
+    "    lesions, and the ground-truth mean, variance, sa, sq, ssk, sku,\n"
+    "    sz). Every file is written atomically (a temporary file renamed\n"
+    "    into place).\n"
+    "\n"
+    "OPTIONS\n"
+    "    -o, --output DIR      folder to write into (created if missing)\n"
+    "    -n, --count N         number of samples (default 1)\n"
+    "    --seed S              seed of the first sample (default 1)\n"
+    "    --size WxH            image size in pixels (default 320x240)\n"
+    "    --scene KIND          normal, papule, plaque or mixed (default mixed)\n"
+    "    --lesions N           lesions per sample (default: 1, or 2 for mixed)\n"
+    "    --form F              dome, cylinder or flat (default dome)\n"
+    "    --curvature C         height of the form at the centre, px (3)\n"
+    "    --furrow-depth D      mean furrow depth, px (1.2)\n"
+    "    --lesion-roughness F  factor on lesion texture and plates (1)\n"
+    "    --frames F            frames per sample (default 1)\n"
+    "    --motion M            none or handheld (default none)\n"
+    "    --light-azimuth A     light direction in the image plane, degrees\n"
+    "                          from +x towards +y (default 0)\n"
+    "    --light-elevation E   light angle above the skin, degrees; 90 is\n"
+    "                          along the view axis (default 90)\n"
+    "    --specular S          highlight strength 0..1 (default 0)\n"
+    "    --pixel-size P        mesh spacing for K, R and the PLY (default 1)\n"
+    "    --form-degree D       form removed before Sa..Sz, 0..4 (default 2)\n"
+    "    -h, --help            print this text and exit\n"
+    "\n"
+    "EXIT STATUS\n"
+    "    0 on success, 1 if a file cannot be written, 2 for a wrong command\n"
+    "    line. Messages go to standard error.\n"
+    "\n"
+    "EXAMPLE\n"
+    "    skinsynth -o set --count 6 --scene mixed --size 256x256\n"
+    "    skinrough set/sample-0000.png -o out --roi $(jq -r \\\n"
+    "        '.lesions[0].roi | join(\",\")' set/sample-0000.json)\n";
+
+static const char *scene_names[] = { "normal", "papule", "plaque", "mixed" };
+static const char *form_names[] = { "dome", "cylinder", "flat" };
+static const char *motion_names[] = { "none", "handheld" };
+
+static int
+lookup (const char *v, const char **names, int n)
+{
+  int i;
+  for (i = 0; i < n; i++)
+    if (strcmp (v, names[i]) == 0)
+      return i;
+  return -1;
+}
+
+typedef struct {
+  const char *out;
+  long count, frames, form_degree;
+  uint64_t seed;
+  SrSynthParams p;
+  SrSynthLight light;
+  double az, el, pixel_size;
+} Options;
+
+static void
+usage_error (const char *msg, const char *arg)
+{
+  fprintf (stderr, "skinsynth: %s%s%s%s\n", msg, arg ? " '" : "",
+      arg ? arg : "", arg ? "'" : "");
+  fprintf (stderr, "Try 'skinsynth --help'.\n");
+  exit (2);
+}
+
+static void
+parse_args (int argc, char **argv, Options * o)
+{
+  enum { O_SEED = 256, O_SIZE, O_SCENE, O_LESIONS, O_FORM, O_CURV, O_FURROW,
+    O_LROUGH, O_FRAMES, O_MOTION, O_AZ, O_EL, O_SPEC, O_PIX, O_FDEG
+  };
+  static const struct option longopts[] = {
+    {"output", required_argument, NULL, 'o'},
+    {"count", required_argument, NULL, 'n'},
+    {"seed", required_argument, NULL, O_SEED},
+    {"size", required_argument, NULL, O_SIZE},
+    {"scene", required_argument, NULL, O_SCENE},
+    {"lesions", required_argument, NULL, O_LESIONS},
+    {"form", required_argument, NULL, O_FORM},
+    {"curvature", required_argument, NULL, O_CURV},
+    {"furrow-depth", required_argument, NULL, O_FURROW},
+    {"lesion-roughness", required_argument, NULL, O_LROUGH},
+    {"frames", required_argument, NULL, O_FRAMES},
+    {"motion", required_argument, NULL, O_MOTION},
+    {"light-azimuth", required_argument, NULL, O_AZ},
+    {"light-elevation", required_argument, NULL, O_EL},
+    {"specular", required_argument, NULL, O_SPEC},
+    {"pixel-size", required_argument, NULL, O_PIX},
+    {"form-degree", required_argument, NULL, O_FDEG},
+    {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}
+  };
+  int c, w = 320, h = 240;
+  long v;
+
+  memset (o, 0, sizeof (*o));
+  o->count = 1;
+  o->frames = 1;
+  o->seed = 1;
+  o->form_degree = 2;
+  o->pixel_size = 1;
+  o->az = 0;
+  o->el = 90;
+  sr_synth_params_init (&o->p, w, h);
+  o->p.scene = SR_SYNTH_SCENE_MIXED;
+  sr_synth_light_init (&o->light);
+
+  opterr = 0;
+  while ((c = getopt_long (argc, argv, ":o:n:h", longopts, NULL)) != -1) {
+    switch (c) {
+      case 'o':
+        o->out = optarg;
+        break;
+      case 'n':
+        if (sr_parse_int (optarg, 1, 100000, &o->count))
+          usage_error ("--count wants a whole number 1..100000, not", optarg);
+        break;
+      case O_SEED:
+        if (sr_parse_int (optarg, 0, 2147483647L, &v))
+          usage_error ("--seed wants a whole number >= 0, not", optarg);
+        o->seed = (uint64_t) v;
+        break;
+      case O_SIZE:
+        if (sscanf (optarg, "%dx%d", &w, &h) != 2 || w < 1 || h < 1
+            || w > 32767 || h > 32767 || !strchr (optarg, 'x'))
+          usage_error ("--size wants WxH (1..32767 each), not", optarg);
+        break;
+      case O_SCENE:
+        if ((c = lookup (optarg, scene_names, 4)) < 0)
+          usage_error ("--scene is normal, papule, plaque or mixed, not",
+              optarg);
+        o->p.scene = c;
+        break;
+      case O_LESIONS:
+        if (sr_parse_int (optarg, 0, 64, &v))
+          usage_error ("--lesions wants 0..64, not", optarg);
+        o->p.n_lesions = (int) v;
+        break;
+      case O_FORM:
+        if ((c = lookup (optarg, form_names, 3)) < 0)
+          usage_error ("--form is dome, cylinder or flat, not", optarg);
+        o->p.form = c;
+        break;
+      case O_CURV:
+        if (sr_parse_double (optarg, &o->p.curvature))
+          usage_error ("--curvature wants a number, not", optarg);
+        break;
+      case O_FURROW:
+        if (sr_parse_double (optarg, &o->p.furrow_depth))
+          usage_error ("--furrow-depth wants a number, not", optarg);
+        break;
+      case O_LROUGH:
+        if (sr_parse_double (optarg, &o->p.lesion_roughness))
+          usage_error ("--lesion-roughness wants a number, not", optarg);
+        break;
+      case O_FRAMES:
+        if (sr_parse_int (optarg, 1, 100000, &o->frames))
+          usage_error ("--frames wants 1..100000, not", optarg);
+        break;
+      case O_MOTION:
+        if ((c = lookup (optarg, motion_names, 2)) < 0)
+          usage_error ("--motion is none or handheld, not", optarg);
+        o->p.motion = c;
+        break;
+      case O_AZ:
+        if (sr_parse_double (optarg, &o->az))
+          usage_error ("--light-azimuth wants degrees, not", optarg);
+        break;
+      case O_EL:
+        if (sr_parse_double (optarg, &o->el) || o->el < 0 || o->el > 90)
+          usage_error ("--light-elevation wants degrees 0..90, not", optarg);
+        break;
+      case O_SPEC:
+        if (sr_parse_double (optarg, &o->light.specular)
+            || o->light.specular < 0 || o->light.specular > 1)
+          usage_error ("--specular wants 0..1, not", optarg);
+        break;
+      case O_PIX:
+        if (sr_parse_double (optarg, &o->pixel_size) || !(o->pixel_size > 0))
+          usage_error ("--pixel-size wants a number > 0, not", optarg);
+        break;
+      case O_FDEG:
+        if (sr_parse_int (optarg, 0, SR_FORM_DEGREE_MAX, &o->form_degree))
+          usage_error ("--form-degree wants 0..4, not", optarg);
+        break;
+      case 'h':
+        fputs (help_text, stdout);
+        exit (0);
+      case ':':
+        usage_error ("missing value after", argv[optind - 1]);
+        break;
+      default:
+        usage_error ("unknown option", argv[optind - 1]);
+    }
+  }
+  if (optind < argc)
+    usage_error ("unexpected argument", argv[optind]);
+  if (!o->out)
+    usage_error ("no output folder: give -o DIR", NULL);
+  o->p.width = w;
+  o->p.height = h;
+  sr_synth_light_set_direction (&o->light, o->az, o->el);
+}
+
+static void
+json_params (GString * j, const Options * o, const SrSynthParams * p)
+{
+  int f = 1;
+  g_string_append (j, "{");
+  sr_json_key (j, &f, "scene");
+  sr_json_string (j, scene_names[p->scene]);
+  sr_json_key (j, &f, "lesions_requested");
+  g_string_append_printf (j, "%d", p->n_lesions);
+#define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
+  NUM ("furrow_depth", p->furrow_depth);
+  NUM ("furrow_width", p->furrow_width);
+  NUM ("furrow_spacing", p->furrow_spacing);
+  NUM ("pore_density", p->pore_density);
+  NUM ("pore_depth", p->pore_depth);
+  NUM ("pore_radius", p->pore_radius);
+  sr_json_key (j, &f, "form");
+  sr_json_string (j, form_names[p->form]);
+  NUM ("curvature", p->curvature);
+  NUM ("lesion_size", p->lesion_size);
+  NUM ("lesion_roughness", p->lesion_roughness);
+  sr_json_key (j, &f, "motion");
+  sr_json_string (j, motion_names[p->motion]);
+  NUM ("motion_shift", p->motion_shift);
+  NUM ("motion_rotation", p->motion_rotation);
+  NUM ("pixel_size", o->pixel_size);
+  sr_json_key (j, &f, "form_degree");
+  g_string_append_printf (j, "%ld", o->form_degree);
+  g_string_append (j, "}");
+  g_string_append (j, ",\n  \"light\": {");
+  f = 1;
+  sr_json_key (j, &f, "direction");
+  g_string_append_printf (j, "[%.10g, %.10g, %.10g]", o->light.light[0],
+      o->light.light[1], o->light.light[2]);
+  NUM ("azimuth", o->az);
+  NUM ("elevation", o->el);
+  NUM ("ambient", o->light.ambient);
+  NUM ("diffuse", o->light.diffuse);
+  NUM ("relief", o->light.relief);
+  NUM ("specular", o->light.specular);
+  NUM ("shininess", o->light.shininess);
+  sr_json_key (j, &f, "skin_rgb");
+  g_string_append_printf (j, "[%.10g, %.10g, %.10g]", o->light.skin_rgb[0],
+      o->light.skin_rgb[1], o->light.skin_rgb[2]);
+  sr_json_key (j, &f, "pigment_rgb");
+  g_string_append_printf (j, "[%.10g, %.10g, %.10g]",
+      o->light.pigment_rgb[0], o->light.pigment_rgb[1],
+      o->light.pigment_rgb[2]);
+  g_string_append (j, "}");
+#undef NUM
+}
+
+typedef struct {
+  int W, H;
+  double *vh, *ph, *gx, *gy, *pig;
+  float *z, *K, *R;
+  uint8_t *rgb;
+  SrSurface *surf;
+} Work;
+
+static int
+work_init (Work * w, int W, int H, int degree)
+{
+  size_t np = (size_t) W * H, nv = (size_t) (W + 1) * (H + 1);
+  memset (w, 0, sizeof (*w));
+  w->W = W;
+  w->H = H;
+  w->vh = malloc (nv * sizeof (double));
+  w->ph = malloc (np * sizeof (double));
+  w->gx = malloc (np * sizeof (double));
+  w->gy = malloc (np * sizeof (double));
+  w->pig = malloc (np * sizeof (double));
+  w->z = malloc (nv * sizeof (float));
+  w->K = malloc (nv * sizeof (float));
+  w->R = malloc (nv * sizeof (float));
+  w->rgb = malloc (np * 3);
+  w->surf = sr_surface_new (W + 1, H + 1, degree);
+  return w->vh && w->ph && w->gx && w->gy && w->pig && w->z && w->K && w->R
+      && w->rgb && w->surf ? 0 : -1;
+}
+
+static void
+work_clear (Work * w)
+{
+  free (w->vh);
+  free (w->ph);
+  free (w->gx);
+  free (w->gy);
+  free (w->pig);
+  free (w->z);
+  free (w->K);
+  free (w->R);
+  free (w->rgb);
+  if (w->surf)
+    sr_surface_free (w->surf);
+}
+
+static int
+write_text_file (const char *path, GString * j, char *err, size_t errlen)
+{
+  return sr_io_write_file (path, j->str, j->len, err, errlen);
+}
+
+/* One frame of one sample. */
+static int
+write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
+    const char *name, GString * index, GString * csv, char *err,
+    size_t errlen)
+{
+  int W = w->W, H = w->H, i, n_les, f = 1;
+  size_t nv = (size_t) (W + 1) * (H + 1);
+  size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
+  SrSynthRect rects[64];
+  SrSynthPose pose;
+  SrSurfStats st;
+  SrMesh mesh;
+  GString *j;
+  gchar *path;
+  int rc = 0;
+
+  sr_synth_sample (scene, frame, w->vh, w->ph, w->gx, w->gy, w->pig);
+  sr_synth_render (&o->light, W, H, w->ph, w->gx, w->gy, w->pig, w->rgb,
+      (size_t) W * 3, 3, 0, 1, 2, -1);
+  for (i = 0; i < (int) nv; i++)
+    w->z[i] = (float) w->vh[i];
+  if (sr_surface_compute (w->surf, w->z, W + 1, o->pixel_size, NULL, w->K,
+          w->R, &st) != 0) {
+    snprintf (err, errlen, "ground-truth roughness failed for %s", name);
+    return -1;
+  }
+
+#define OUT(suffix) (g_free (path), path = g_strdup_printf ("%s/%s%s", o->out, name, suffix))
+  path = NULL;
+  OUT (".png");
+  rc = sr_png_write_atomic (path, w->rgb, (size_t) W * 3, W, H, 3, err,
+      errlen);
+  if (!rc) {
+    OUT (".height.npy");
+    rc = sr_npy_write (path, w->z, 2, shape, err, errlen);
+  }
+  if (!rc) {
+    OUT (".curvature.npy");
+    rc = sr_npy_write (path, w->K, 2, shape, err, errlen);
+  }
+  if (!rc) {
+    OUT (".roughness.npy");
+    rc = sr_npy_write (path, w->R, 2, shape, err, errlen);
+  }
+  if (!rc) {
+    OUT (".ply");
+    sr_mesh_init (&mesh);
+    rc = sr_mesh_from_grid (&mesh, w->z, w->R, W + 1, H + 1, o->pixel_size,
+        err, errlen);
+    if (!rc)
+      rc = sr_ply_write (path, &mesh, err, errlen);
+    sr_mesh_clear (&mesh);
+  }
+  if (rc) {
+    g_free (path);
+    return -1;
+  }
+
+  /* The description. */
+  sr_synth_pose (scene, frame, &pose);
+  n_les = sr_synth_lesion_rects (scene, frame, rects, 64);
+  j = g_string_new ("{\n  ");
+  sr_json_key (j, &f, "name");
+  sr_json_string (j, name);
+  g_string_append_printf (j, ",\n  \"seed\": %" G_GUINT64_FORMAT,
+      (guint64) sr_synth_scene_params (scene)->seed);
+  g_string_append_printf (j, ",\n  \"frame\": %ld", frame);
+  g_string_append_printf (j, ",\n  \"width\": %d, \"height\": %d", W, H);
+  g_string_append (j, ",\n  \"params\": ");
+  json_params (j, o, sr_synth_scene_params (scene));
+  g_string_append_printf (j, ",\n  \"pose\": {\"tx\": %.10g, \"ty\": %.10g, "
+      "\"theta\": %.10g}", pose.tx, pose.ty, pose.theta);
+  g_string_append (j, ",\n  \"lesions\": [");
+  for (i = 0; i < n_les && i < 64; i++) {
+    const SrSynthLesion *L = sr_synth_scene_lesion (scene, i);
+    SrRoi roi = { rects[i].x, rects[i].y, rects[i].w, rects[i].h };
+    SrSurfStats ls;
+    int g = 1;
+    memset (&ls, 0, sizeof ls);
+    sr_roughness_stats (sr_surface_r (w->surf), W + 1, H + 1, &roi, &ls);
+    g_string_append (j, i ? ",\n    {" : "\n    {");
+    sr_json_key (j, &g, "kind");
+    sr_json_string (j, L->kind == SR_SYNTH_LESION_PAPULE ? "papule" :
+        "plaque");
+    g_string_append_printf (j, ", \"center\": [%.10g, %.10g], \"radius\": "
+        "%.10g, \"elevation\": %.10g, \"texture\": %.10g, \"pigment\": %.10g",
+        L->cx, L->cy, L->radius, L->elevation, L->texture, L->pigment);
+    g_string_append_printf (j, ", \"roi\": [%d, %d, %d, %d]", rects[i].x,
+        rects[i].y, rects[i].w, rects[i].h);
+    g_string_append (j, ", \"roi_mean\": ");
+    sr_json_double (j, rects[i].w ? ls.roi_mean : NAN);
+    g_string_append (j, ", \"roi_variance\": ");
+    sr_json_double (j, rects[i].w ? ls.roi_variance : NAN);
+    g_string_append (j, "}");
+  }
+  g_string_append (j, n_les ? "\n  ]" : "]");
+  g_string_append (j, ",\n  \"ground_truth\": {");
+  f = 1;
+#define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
+  NUM ("mean", st.mean);
+  NUM ("variance", st.variance);
+  NUM ("sa", st.sa);
+  NUM ("sq", st.sq);
+  NUM ("ssk", st.ssk);
+  NUM ("sku", st.sku);
+  NUM ("sz", st.sz);
+#undef NUM
+  g_string_append (j, "}");
+  g_string_append_printf (j, ",\n  \"files\": {\"image\": \"%s.png\", "
+      "\"height\": \"%s.height.npy\", \"curvature\": \"%s.curvature.npy\", "
+      "\"roughness\": \"%s.roughness.npy\", \"mesh\": \"%s.ply\"}\n}\n",
+      name, name, name, name, name);
+  OUT (".json");
+  rc = write_text_file (path, j, err, errlen);
+  g_string_free (j, TRUE);
+  g_free (path);
+#undef OUT
+  if (index->len > 1)
+    g_string_append (index, ", ");
+  sr_json_string (index, name);
+  g_string_append_printf (csv, "%s,%" G_GUINT64_FORMAT ",%ld,%s,%s,%.10g,"
+      "%d,%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", name,
+      (guint64) sr_synth_scene_params (scene)->seed, frame,
+      scene_names[sr_synth_scene_params (scene)->scene],
+      form_names[sr_synth_scene_params (scene)->form],
+      sr_synth_scene_params (scene)->curvature, W, H, n_les, st.mean,
+      st.variance, st.sa, st.sq, st.ssk, st.sku, st.sz);
+  return rc;
+}
+
+int
+main (int argc, char **argv)
+{
+  Options o;
+  Work w;
+  GString *index, *csv;
+  char err[512];
+  long i, fr;
+  gchar *path;
+
+  parse_args (argc, argv, &o);
+  if (sr_make_dirs (o.out, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
+    return 1;
+  }
+  if (work_init (&w, o.p.width, o.p.height, (int) o.form_degree)) {
+    fprintf (stderr, "skinsynth: out of memory for %dx%d images\n",
+        o.p.width, o.p.height);
+    work_clear (&w);
+    return 1;
+  }
+  index = g_string_new ("[");
+  csv = g_string_new ("name,seed,frame,scene,form,curvature,width,height,"
+      "lesions,mean,variance,sa,sq,ssk,sku,sz\n");
+  for (i = 0; i < o.count; i++) {
+    SrSynthParams p = o.p;
+    SrSynthScene *scene;
+    p.seed = o.seed + (uint64_t) i;
+    scene = sr_synth_scene_new (&p, err, sizeof err);
+    if (!scene) {
+      fprintf (stderr, "skinsynth: %s\n", err);
+      work_clear (&w);
+      return 2;
+    }
+    for (fr = 0; fr < o.frames; fr++) {
+      gchar *name = o.frames > 1 ?
+          g_strdup_printf ("sample-%04ld-f%04ld", i, fr) :
+          g_strdup_printf ("sample-%04ld", i);
+      int rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
+          sizeof err);
+      g_free (name);
+      if (rc) {
+        fprintf (stderr, "skinsynth: %s\n", err);
+        sr_synth_scene_free (scene);
+        work_clear (&w);
+        return 1;
+      }
+    }
+    sr_synth_scene_free (scene);
+  }
+  g_string_append (index, "]\n");
+  path = g_build_filename (o.out, "index.json", NULL);
+  if (write_text_file (path, index, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
+    work_clear (&w);
+    return 1;
+  }
+  g_free (path);
+  path = g_build_filename (o.out, "samples.csv", NULL);
+  if (write_text_file (path, csv, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
+    work_clear (&w);
+    return 1;
+  }
+  g_free (path);
+  g_string_free (csv, TRUE);
+  g_string_free (index, TRUE);
+  work_clear (&w);
+  return 0;
+}

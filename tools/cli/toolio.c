@@ -1,0 +1,154 @@
+/* toolio.c: see toolio.h. */
+#include "toolio.h"
+
+#include <errno.h>
+#include <glib/gstdio.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "common/cvglue.h"
+
+void
+sr_json_double (GString * s, double v)
+{
+  if (!isfinite (v))
+    g_string_append (s, "null");
+  else
+    g_string_append_printf (s, "%.10g", v);
+}
+
+void
+sr_json_string (GString * s, const char *v)
+{
+  const unsigned char *p;
+  g_string_append_c (s, '"');
+  for (p = (const unsigned char *) v; p && *p; p++) {
+    if (*p == '"' || *p == '\\')
+      g_string_append_printf (s, "\\%c", *p);
+    else if (*p < 0x20)
+      g_string_append_printf (s, "\\u%04x", *p);
+    else
+      g_string_append_c (s, (char) *p);
+  }
+  g_string_append_c (s, '"');
+}
+
+void
+sr_json_key (GString * s, int *first, const char *key)
+{
+  if (!*first)
+    g_string_append (s, ", ");
+  *first = 0;
+  sr_json_string (s, key);
+  g_string_append (s, ": ");
+}
+
+int
+sr_parse_int (const char *s, long lo, long hi, long *out)
+{
+  char *end;
+  long v;
+  if (!s || !*s)
+    return -1;
+  errno = 0;
+  v = strtol (s, &end, 10);
+  if (errno || *end || v < lo || v > hi)
+    return -1;
+  *out = v;
+  return 0;
+}
+
+int
+sr_parse_double (const char *s, double *out)
+{
+  char *end;
+  double v;
+  if (!s || !*s)
+    return -1;
+  errno = 0;
+  v = strtod (s, &end);
+  if (errno || *end || !isfinite (v))
+    return -1;
+  *out = v;
+  return 0;
+}
+
+int
+sr_parse_roi (const char *s, int roi[4])
+{
+  gchar **parts = g_strsplit (s ? s : "", ",", -1);
+  int i, ok = g_strv_length (parts) == 4;
+  for (i = 0; ok && i < 4; i++) {
+    long v;
+    ok = sr_parse_int (g_strstrip (parts[i]), i < 2 ? 0 : 1, 32767, &v) == 0;
+    roi[i] = (int) v;
+  }
+  g_strfreev (parts);
+  return ok ? 0 : -1;
+}
+
+int
+sr_make_dirs (const char *dir, char *err, size_t errlen)
+{
+  if (g_mkdir_with_parents (dir, 0755) != 0) {
+    snprintf (err, errlen, "cannot create the folder '%s': %s", dir,
+        g_strerror (errno));
+    return -1;
+  }
+  if (!g_file_test (dir, G_FILE_TEST_IS_DIR)) {
+    snprintf (err, errlen, "'%s' exists and is not a folder", dir);
+    return -1;
+  }
+  return 0;
+}
+
+int
+sr_png_write_atomic (const char *path, const uint8_t * pixels, size_t stride,
+    int width, int height, int channels, char *err, size_t errlen)
+{
+  /* OpenCV picks the format from the extension, so keep it last. */
+  gchar *dir = g_path_get_dirname (path), *base = g_path_get_basename (path);
+  gchar *tmpname = g_strdup_printf (".%s.%d.tmp.png", base, (int) getpid ());
+  gchar *tmp = g_build_filename (dir, tmpname, NULL);
+  int rc = sr_cv_imwrite (tmp, pixels, stride, width, height, channels, err,
+      errlen);
+  if (rc == 0 && g_rename (tmp, path) != 0) {
+    snprintf (err, errlen, "cannot rename '%s' to '%s': %s", tmp, path,
+        g_strerror (errno));
+    rc = -1;
+  }
+  if (rc != 0)
+    g_unlink (tmp);
+  g_free (dir);
+  g_free (base);
+  g_free (tmpname);
+  g_free (tmp);
+  return rc;
+}
+
+void
+sr_use_build_plugin (const char *tools_dir, const char *plugin_dir)
+{
+  gchar *exe = g_file_read_link ("/proc/self/exe", NULL);
+  char *real_tools = tools_dir ? realpath (tools_dir, NULL) : NULL;
+  if (exe && real_tools && plugin_dir) {
+    gchar *dir = g_path_get_dirname (exe);
+    if (strcmp (dir, real_tools) == 0
+        && g_file_test (plugin_dir, G_FILE_TEST_IS_DIR)) {
+      const gchar *old = g_getenv ("GST_PLUGIN_PATH_1_0");
+      gchar *path;
+      if (!old)
+        old = g_getenv ("GST_PLUGIN_PATH");
+      path = old && *old ? g_strconcat (plugin_dir, ":", old, NULL)
+          : g_strdup (plugin_dir);
+      g_setenv ("GST_PLUGIN_PATH_1_0", path, TRUE);
+      g_free (path);
+    }
+    g_free (dir);
+  }
+  g_free (exe);
+  free (real_tools);
+}
