@@ -1,11 +1,9 @@
-/* gsthapticsink.c: hapticsink. Three threads (docs/haptics.md, "Threads"):
- *   - the streaming thread (render) copies the newest surface into the
- *     triple buffer and feeds the watchdog;
- *   - the servo thread ticks at `rate` on absolute deadlines: read the
- *     probe, render the force (core/haptics/render.c), write it, push a log row;
- *     it takes no lock the stream holds and allocates nothing in its loop;
- *   - the housekeeping thread drains the log ring into the CSV file and
- *     posts the 'haptic-stats' message about once a second.
+/* gsthapticsink.c: hapticsink, the element around the servo runtime of
+ * core/haptics/servo.h (docs/haptics.md, "Threads"). The streaming thread
+ * hands each surface to the runtime (at the buffer's running time: sync is
+ * on, as for every sink); the runtime's servo, I/O and housekeeping
+ * threads do the rest, and this file turns what they report into bus
+ * messages. Properties, caps and messages live here, the loop does not.
  */
 #include "gsthapticsink.h"
 #include "skinelements.h"
@@ -14,19 +12,11 @@
 
 #include "haptics/devices/gpio.h"
 #include "haptics/devices/device.h"
-#include "haptics/servo_tick.h"
 #include "haptics/render.h"
-#include "haptics/log_ring.h"
-#include "haptics/triple_buffer.h"
+#include "haptics/servo.h"
 
-#include <errno.h>
 #include <math.h>
-#include <pthread.h>
-#include <sched.h>
-#include <stdatomic.h>
-#include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 GST_DEBUG_CATEGORY_STATIC (sr_haptic_sink_debug);
 #define GST_CAT_DEFAULT sr_haptic_sink_debug
@@ -51,9 +41,9 @@ GST_DEBUG_CATEGORY_STATIC (sr_haptic_sink_debug);
 #define DEFAULT_SIM_SPEED 20.0
 #define DEFAULT_SIM_DEPTH 0.5
 #define DEFAULT_SIM_LINES 8
-#define LOG_RING_ROWS 16384     /* 16 s at 1 kHz before rows are dropped */
-#define FOOTSWITCH_DEBOUNCE 10  /* ticks */
-#define VIBRO_PERIOD 10         /* ticks: 100 Hz PWM at 1 kHz */
+#define DEFAULT_PRIORITY SR_SERVO_PRIORITY_AUTO
+#define DEFAULT_CPU (-1)
+#define DEFAULT_IO_TIMEOUT 1000
 
 enum {
   PROP_0,
@@ -86,27 +76,15 @@ enum {
   PROP_VIBRO_SCALE,
   PROP_FREEZE,
   PROP_PRIORITY,
+  PROP_CPU,
   PROP_SPIN,
+  PROP_IO_TIMEOUT,
   PROP_MESSAGE,
   PROP_SIM_SPEED,
   PROP_SIM_DEPTH,
   PROP_SIM_LINES,
   PROP_SIM_UNPLUG_AFTER,
 };
-
-/* What the servo publishes about once a second (seqlock below). */
-typedef struct {
-  gdouble rate;                 /* achieved ticks per second, last window */
-  gdouble late_fraction;        /* of the window's ticks, late > 1 period */
-  gdouble max_lateness_us;      /* window */
-  gdouble peak_force;           /* N, window */
-  guint64 ticks;                /* since start */
-  guint64 missed;               /* ticks late by more than one period */
-  guint64 skipped;              /* deadlines given up to catch up */
-  gboolean contact;
-  gboolean frozen;
-  gboolean final;               /* the last, partial window at stop */
-} HapticStats;
 
 struct _SrHapticSink {
   GstBaseSink parent;
@@ -125,55 +103,29 @@ struct _SrHapticSink {
   gint vibro_line;
   gdouble vibro_scale;
   gboolean freeze;
-  gint priority;
-  guint spin_us;
+  gint priority, cpu;
+  guint spin_us, io_timeout_ms;
   gboolean message;
   gdouble sim_speed, sim_depth;
   gint sim_lines;
   guint sim_unplug_after_ms;
 
+  /* params_lock also guards the servo pointer for set_property */
   GMutex params_lock;
   SrHapticParams params;
-  atomic_uint params_gen;       /* bumped on every change */
 
   /* devices, opened at NULL->READY */
   SrHapticDevice *dev;
   SrGpioLine *footswitch, *vibro;
 
+  /* the runtime, from start() to stop() */
+  SrServo *servo;
+  gboolean post_message;
+
   /* stream side */
   gboolean is_video;
   gint field_width, field_height;
-  gboolean warned_no_finite;    /* streaming thread: warned of a NaN frame */
-  SrSurfaceExchange *writer_ex; /* the streaming thread's current exchange */
-  GPtrArray *retired;           /* exchanges the servo may still read */
-
-  /* shared with the servo, lock-free */
-  _Atomic (SrSurfaceExchange *) exchange;
-  _Atomic (SrSurfaceExchange *) hazard; /* the exchange the servo reads */
-  atomic_llong last_frame_ns;   /* CLOCK_MONOTONIC of the newest buffer */
-  atomic_int playing, eos, quit, failed, fs_frozen, running, force_zero;
-  atomic_int stream_error;      /* this element refused a buffer or caps */
-
-  /* servo */
-  GThread *servo_thread;
-  gint64 start_ns;              /* time origin of the log: start() */
-  SrHapticServo servo;
-  guint servo_rate;
-  guint64 servo_watchdog_ns;
-  gint servo_priority;
-  gint64 servo_spin_ns;
-  gdouble servo_vibro_scale;
-  SrFootswitch fs;
-  SrVibro vib;
-
-  /* housekeeping */
-  GThread *house_thread;
-  atomic_int house_quit;
-  SrLogRing ring;
-  FILE *log;
-  atomic_uint stats_seq;
-  HapticStats stats;
-  gboolean post_message;
+  gboolean warned_no_finite;    /* warned of a run of NaN frames */
 };
 
 G_DEFINE_TYPE (SrHapticSink, sr_haptic_sink, GST_TYPE_BASE_SINK);
@@ -221,55 +173,7 @@ sr_haptic_footswitch_mode_get_type (void)
   return type;
 }
 
-/* ---- time --------------------------------------------------------------- */
-
-static inline gint64
-mono_ns (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return (gint64) ts.tv_sec * 1000000000 + ts.tv_nsec;
-}
-
-static inline struct timespec
-ns_to_ts (gint64 ns)
-{
-  struct timespec ts;
-  ts.tv_sec = ns / 1000000000;
-  ts.tv_nsec = ns % 1000000000;
-  return ts;
-}
-
-/* ---- stats seqlock: one writer (servo), one reader (housekeeping) ------- */
-
-static void
-stats_publish (SrHapticSink * self, const HapticStats * s)
-{
-  unsigned q = atomic_load_explicit (&self->stats_seq, memory_order_relaxed);
-  atomic_store_explicit (&self->stats_seq, q + 1, memory_order_relaxed);
-  atomic_thread_fence (memory_order_release);
-  memcpy (&self->stats, s, sizeof *s);
-  atomic_store_explicit (&self->stats_seq, q + 2, memory_order_release);
-}
-
-static gboolean
-stats_read (SrHapticSink * self, HapticStats * s, unsigned *seq)
-{
-  for (int tries = 0; tries < 100; tries++) {
-    unsigned a = atomic_load_explicit (&self->stats_seq, memory_order_acquire);
-    if (a & 1)
-      continue;
-    memcpy (s, &self->stats, sizeof *s);
-    atomic_thread_fence (memory_order_acquire);
-    if (atomic_load_explicit (&self->stats_seq, memory_order_relaxed) == a) {
-      *seq = a;
-      return TRUE;
-    }
-  }
-  return FALSE;
-}
-
-/* ---- servo thread ------------------------------------------------------- */
+/* ---- what the runtime reports ------------------------------------------- */
 
 static void
 post_stream_status (SrHapticSink * self, GstStreamStatusType type)
@@ -284,307 +188,70 @@ post_stream_status (SrHapticSink * self, GstStreamStatusType type)
   gst_element_post_message (GST_ELEMENT_CAST (self), msg);
 }
 
-/* The hazard-pointer read of the current exchange: publish what we are
- * about to read, then check it is still current, so that the streaming
- * thread never frees it under us. */
-static SrSurfaceExchange *
-servo_take_exchange (SrHapticSink * self)
-{
-  for (;;) {
-    SrSurfaceExchange *ex = atomic_load (&self->exchange);
-    atomic_store (&self->hazard, ex);
-    if (atomic_load (&self->exchange) == ex)
-      return ex;
-  }
-}
-
-/* Page faults in the servo loop wait for the process's memory map lock,
- * which a busy streaming thread may hold; fault in the stack and the
- * rendering code once before the first deadline. */
-static void __attribute__ ((noinline))
-servo_warm_up (SrHapticSink * self)
-{
-  volatile char stack[64 * 1024];
-  static const float z[4] = { 0.0f, 0.0f, 0.0f, 1.0f }, R[4] = { 0 };
-  const SrHapticSurface s = { 2, 2, z, R };
-  const double probe[3] = { 0.0, 0.0, -1e-3 };
-  SrHapticState st;
-  SrHapticOutput out;
-  for (size_t i = 0; i < sizeof stack; i += 512)
-    stack[i] = 0;
-  sr_haptic_state_init (&st);
-  sr_haptics_render (&st, &self->servo.params, &s, probe, FALSE, 1e-3, &out);
-  sr_haptics_render (&st, &self->servo.params, &s, probe, TRUE, 1e-3, &out);
-}
-
-/* The window's figures into st (servo_loop's locals). */
-#define STATS_FILL(is_final) G_STMT_START { \
-  st.rate = win_ticks * 1e9 / (now - win_start); \
-  st.late_fraction = win_ticks ? (gdouble) win_late / win_ticks : 0.0; \
-  st.max_lateness_us = win_max_late; \
-  st.peak_force = win_peak; \
-  st.ticks = ticks; \
-  st.missed = missed; \
-  st.skipped = skipped; \
-  st.contact = sv->out.contact; \
-  st.frozen = atomic_load (&self->fs_frozen); \
-  st.final = (is_final); \
-} G_STMT_END
-
-static gpointer
-servo_loop (gpointer data)
-{
-  SrHapticSink *self = data;
-  SrHapticServo *sv = &self->servo;
-  const gint64 period = 1000000000 / self->servo_rate;
-  const gint64 wd_ns = (gint64) self->servo_watchdog_ns;
-  gint64 start, log0, deadline, now, prev, win_start, quit_at = 0;
-  guint64 n = 0, ticks = 0, missed = 0, skipped = 0, win_ticks = 0,
-      win_late = 0;
-  gdouble win_peak = 0.0, win_max_late = 0.0;
-  guint seen_gen = G_MAXUINT;
-  gint vib_level = 0;
-  HapticStats st;
-
-  post_stream_status (self, GST_STREAM_STATUS_TYPE_ENTER);
-  if (self->servo_priority > 0) {
-    struct sched_param sp = { 0 };
-    int r;
-    sp.sched_priority = self->servo_priority;
-    r = pthread_setschedparam (pthread_self (), SCHED_FIFO, &sp);
-    if (r != 0)
-      GST_WARNING_OBJECT (self, "could not give the servo thread SCHED_FIFO "
-          "priority %d: %s", self->servo_priority, g_strerror (r));
-  }
-
-  servo_warm_up (self);
-  start = mono_ns ();
-  log0 = self->start_ns;
-  prev = start - period;
-  win_start = start;
-  deadline = start;
-  memset (&st, 0, sizeof st);
-
-  for (;;) {
-    struct timespec ts = ns_to_ts (deadline - self->servo_spin_ns);
-    const SrHapticSurface *surface = NULL;
-    SrSurfaceExchange *ex;
-    gboolean stopping, wd = FALSE;
-    gint64 late, last_frame;
-    int r;
-
-    while (clock_nanosleep (CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) ==
-        EINTR);
-    /* optional busy wait over the last stretch: the wake-up latency of a
-     * sleeping thread (tens to hundreds of us) becomes a few us */
-    now = mono_ns ();
-    while (now < deadline && self->servo_spin_ns > 0)
-      now = mono_ns ();
-    late = now - deadline;
-    if (late > period)
-      missed++, win_late++;
-    if (late > win_max_late * 1e3)
-      win_max_late = late * 1e-3;
-
-    ex = servo_take_exchange (self);
-    if (ex)
-      surface = sr_surface_exchange_acquire (ex);
-
-    /* property changes, without ever waiting for the lock */
-    if (atomic_load (&self->params_gen) != seen_gen &&
-        g_mutex_trylock (&self->params_lock)) {
-      seen_gen = atomic_load (&self->params_gen);
-      sv->params = self->params;
-      g_mutex_unlock (&self->params_lock);
-    }
-
-    if (self->footswitch) {
-      gboolean f = sr_footswitch_update (&self->fs,
-          sr_gpio_get (self->footswitch));
-      atomic_store (&self->fs_frozen, f);
-    }
-
-    last_frame = atomic_load (&self->last_frame_ns);
-    if (wd_ns > 0 && last_frame > 0 && now - last_frame > wd_ns)
-      wd = TRUE;
-    stopping = !atomic_load (&self->playing) || atomic_load (&self->eos) ||
-        atomic_load (&self->quit) || atomic_load (&self->stream_error) || wd;
-
-    r = sr_haptic_servo_tick (sv, surface, (gdouble) (n * period) * 1e-9,
-        (now - prev) * 1e-9, stopping);
-    prev = now;
-    ticks++;
-    win_ticks++;
-
-    if (self->vibro) {
-      gdouble duty = sv->out.contact ? sv->out.roughness /
-          self->servo_vibro_scale : 0.0;
-      gint level = sr_vibro_update (&self->vib, stopping ? 0.0 : duty);
-      if (level != vib_level && sr_gpio_set (self->vibro, level) == 0)
-        vib_level = level;
-    }
-
-    if (self->log) {
-      SrLogRow row;
-      row.v[0] = (now - log0) * 1e-9;
-      memcpy (&row.v[1], sv->sample.pos, 3 * sizeof (double));
-      memcpy (&row.v[4], sv->out.force, 3 * sizeof (double));
-      sr_log_ring_push (&self->ring, &row);
-    }
-    if (sv->out.magnitude > win_peak)
-      win_peak = sv->out.magnitude;
-    atomic_store (&self->force_zero, sv->out.magnitude == 0.0);
-
-    if (r != SR_HAPTIC_OK) {
-      atomic_store (&self->failed, 1);
-      atomic_store (&self->force_zero, 1);
-      break;
-    }
-
-    if (now - win_start >= 1000000000) {
-      STATS_FILL (FALSE);
-      stats_publish (self, &st);
-      win_start = now;
-      win_ticks = win_late = 0;
-      win_peak = win_max_late = 0.0;
-    }
-
-    if (atomic_load (&self->quit)) {
-      /* ramp down first; bounded in case the ramp never completes */
-      if (!quit_at)
-        quit_at = now;
-      if (sv->out.magnitude == 0.0 || now - quit_at > 500000000)
-        break;
-    }
-
-    n++;
-    deadline = start + (gint64) n * period;
-    if (now - deadline >= period) {
-      /* more than a period behind: give up the deadlines in between */
-      guint64 k = (guint64) ((now - start) / period) + 1;
-      skipped += k - n;
-      n = k;
-      deadline = start + (gint64) n * period;
-    }
-  }
-
-  /* the last, partial window, so totals reach the bus on stop */
-  if (now > win_start) {
-    STATS_FILL (TRUE);
-    stats_publish (self, &st);
-  }
-
-  if (atomic_load (&self->failed)) {
-    SrHapticDevice *d = sv->dev;
-    GST_ELEMENT_ERROR (self, RESOURCE, READ,
-        ("The haptic device %s failed (%s); the force loop has stopped and "
-            "the force is zero.", d->name, sr_haptic_status_name (sv->failed)),
-        ("%s", d->error));
-  } else {
-    const double zero[3] = { 0.0, 0.0, 0.0 };
-    sr_haptic_device_write (sv->dev, zero, 0);
-  }
-  if (self->vibro)
-    sr_gpio_set (self->vibro, 0);
-  atomic_store (&self->hazard, NULL);
-  post_stream_status (self, GST_STREAM_STATUS_TYPE_LEAVE);
-  return NULL;
-}
-
-/* ---- housekeeping thread ------------------------------------------------ */
-
 static void
-drain_log (SrHapticSink * self)
+post_stats (SrHapticSink * self, const SrServoStats * st)
 {
-  SrLogRow rows[256];
-  size_t n;
-  if (!self->log)
-    return;
-  while ((n = sr_log_ring_pop (&self->ring, rows, G_N_ELEMENTS (rows))) > 0) {
-    for (size_t i = 0; i < n; i++) {
-      const double *v = rows[i].v;
-      fprintf (self->log, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", v[0], v[1],
-          v[2], v[3], v[4], v[5], v[6]);
-    }
-  }
+  GstStructure *s = gst_structure_new ("haptic-stats",
+      "rate", G_TYPE_DOUBLE, st->rate,
+      "ticks", G_TYPE_UINT64, st->ticks,
+      "missed-deadlines", G_TYPE_UINT64, st->missed,
+      "skipped-deadlines", G_TYPE_UINT64, st->skipped,
+      "late-fraction", G_TYPE_DOUBLE, st->late_fraction,
+      "max-lateness", G_TYPE_DOUBLE, st->max_lateness_us,
+      "peak-force", G_TYPE_DOUBLE, st->peak_force,
+      "contact", G_TYPE_BOOLEAN, st->contact,
+      "frozen", G_TYPE_BOOLEAN, st->frozen,
+      "final", G_TYPE_BOOLEAN, st->final,
+      "dropped-log-rows", G_TYPE_UINT64, st->dropped_log_rows,
+      "realtime", G_TYPE_BOOLEAN, st->realtime,
+      "priority", G_TYPE_INT, st->priority,
+      "io-stalled", G_TYPE_BOOLEAN, st->io_stalled,
+      "latency-frames", G_TYPE_UINT, st->latency_frames,
+      "latency-median", G_TYPE_DOUBLE, st->latency_median_ms,
+      "latency-p95", G_TYPE_DOUBLE, st->latency_p95_ms,
+      "latency-max", G_TYPE_DOUBLE, st->latency_max_ms,
+      "total-latency-frames", G_TYPE_UINT64, st->total_latency_frames,
+      "total-latency-median", G_TYPE_DOUBLE, st->total_latency_median_ms,
+      "total-latency-p95", G_TYPE_DOUBLE, st->total_latency_p95_ms, NULL);
+  gst_element_post_message (GST_ELEMENT_CAST (self),
+      gst_message_new_element (GST_OBJECT_CAST (self), s));
 }
 
-static gpointer
-house_loop (gpointer data)
-{
-  SrHapticSink *self = data;
-  unsigned posted = 0;
-  for (;;) {
-    HapticStats st;
-    unsigned seq;
-    gboolean last = atomic_load (&self->house_quit);
-    drain_log (self);
-    if (self->post_message && stats_read (self, &st, &seq) && seq != posted
-        && seq != 0) {
-      GstStructure *s = gst_structure_new ("haptic-stats",
-          "rate", G_TYPE_DOUBLE, st.rate,
-          "ticks", G_TYPE_UINT64, st.ticks,
-          "missed-deadlines", G_TYPE_UINT64, st.missed,
-          "skipped-deadlines", G_TYPE_UINT64, st.skipped,
-          "late-fraction", G_TYPE_DOUBLE, st.late_fraction,
-          "max-lateness", G_TYPE_DOUBLE, st.max_lateness_us,
-          "peak-force", G_TYPE_DOUBLE, st.peak_force,
-          "contact", G_TYPE_BOOLEAN, st.contact,
-          "frozen", G_TYPE_BOOLEAN, st.frozen,
-          "final", G_TYPE_BOOLEAN, st.final,
-          "dropped-log-rows", G_TYPE_UINT64,
-          (guint64) atomic_load (&self->ring.dropped), NULL);
-      posted = seq;
-      gst_element_post_message (GST_ELEMENT_CAST (self),
-          gst_message_new_element (GST_OBJECT_CAST (self), s));
-    }
-    if (last)
-      break;
-    g_usleep (10000);
-  }
-  if (self->log)
-    fflush (self->log);
-  return NULL;
-}
-
-/* ---- surface exchange (streaming thread) -------------------------------- */
-
+/* From the runtime's housekeeping thread (stats, warnings, failure) or,
+ * for ENTER and LEAVE, from the servo thread outside its loop. */
 static void
-free_retired (SrHapticSink * self, gboolean all)
+on_servo_event (void *user, const SrServoEvent * ev)
 {
-  SrSurfaceExchange *h = atomic_load (&self->hazard);
-  for (guint i = 0; i < self->retired->len;) {
-    SrSurfaceExchange *ex = g_ptr_array_index (self->retired, i);
-    if (all || ex != h) {
-      sr_surface_exchange_free (ex);
-      g_ptr_array_remove_index_fast (self->retired, i);
-    } else
-      i++;
+  SrHapticSink *self = user;
+  switch (ev->type) {
+    case SR_SERVO_EV_STATS:
+      if (self->post_message)
+        post_stats (self, ev->stats);
+      break;
+    case SR_SERVO_EV_RT_REFUSED:
+      GST_ELEMENT_WARNING (self, RESOURCE, SETTINGS, ("%s", ev->message),
+          (NULL));
+      break;
+    case SR_SERVO_EV_IO_STALL:
+      GST_ELEMENT_WARNING (self, RESOURCE, WRITE, ("%s", ev->message),
+          (NULL));
+      break;
+    case SR_SERVO_EV_IO_RECOVERED:
+      GST_ELEMENT_INFO (self, RESOURCE, WRITE, ("%s", ev->message), (NULL));
+      break;
+    case SR_SERVO_EV_FAILED:
+      GST_ELEMENT_ERROR (self, RESOURCE, READ,
+          ("The haptic device %s failed (%s); the force loop has stopped and "
+              "the force is zero.", self->dev->name,
+              sr_status_name (ev->status)), ("%s", ev->message));
+      break;
+    case SR_SERVO_EV_THREAD_ENTER:
+      post_stream_status (self, GST_STREAM_STATUS_TYPE_ENTER);
+      break;
+    case SR_SERVO_EV_THREAD_LEAVE:
+      post_stream_status (self, GST_STREAM_STATUS_TYPE_LEAVE);
+      break;
   }
-}
-
-/* A new size: new slots, swapped in atomically; the old ones are freed
- * once the servo has let go of them (never while it reads them). */
-static gboolean
-ensure_exchange (SrHapticSink * self, gint w, gint h)
-{
-  SrSurfaceExchange *nex, *old;
-  if (self->writer_ex && self->writer_ex->width == w &&
-      self->writer_ex->height == h) {
-    if (self->retired->len)
-      free_retired (self, FALSE);
-    return TRUE;
-  }
-  nex = sr_surface_exchange_new (w, h);
-  if (!nex)
-    return FALSE;
-  old = atomic_exchange (&self->exchange, nex);
-  self->writer_ex = nex;
-  if (old)
-    g_ptr_array_add (self->retired, old);
-  free_retired (self, FALSE);
-  GST_DEBUG_OBJECT (self, "surface slots for %dx%d", w, h);
-  return TRUE;
 }
 
 /* ---- GstBaseSink -------------------------------------------------------- */
@@ -594,50 +261,65 @@ sr_haptic_sink_set_caps (GstBaseSink * bsink, GstCaps * caps)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (bsink);
   GstStructure *s = gst_caps_get_structure (caps, 0);
+  SrFieldInfo info;
+  gchar *why = NULL;
+  SrError err;
 
   if (gst_structure_has_name (s, "video/x-raw")) {
     /* the surface comes with each buffer's meta, sized there */
     self->is_video = TRUE;
     return TRUE;
-  } else {
-    SrFieldInfo info;
-    gchar *why = NULL;
-    if (!sr_field_info_from_caps (&info, caps, &why)) {
-      GST_ELEMENT_ERROR (self, STREAM, FORMAT,
-          ("hapticsink cannot use these caps: %s", why), (NULL));
-      g_free (why);
-      return FALSE;
-    }
-    if (info.kind != SR_FIELD_SURFACE) {
-      GST_ELEMENT_ERROR (self, STREAM, FORMAT,
-          ("hapticsink takes the surface field, not '%s'",
-              sr_field_kind_name (info.kind)), (NULL));
-      return FALSE;
-    }
-    self->is_video = FALSE;
-    self->field_width = info.width;
-    self->field_height = info.height;
-    if (!ensure_exchange (self, info.width, info.height)) {
-      GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT,
-          ("Out of memory for %dx%d surface slots", info.width, info.height),
-          (NULL));
-      return FALSE;
-    }
+  }
+  if (!sr_field_info_from_caps (&info, caps, &why)) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT,
+        ("hapticsink cannot use these caps: %s", why), (NULL));
+    g_free (why);
+    return FALSE;
+  }
+  if (info.kind != SR_FIELD_SURFACE) {
+    GST_ELEMENT_ERROR (self, STREAM, FORMAT,
+        ("hapticsink takes the surface field, not '%s'",
+            sr_field_kind_name (info.kind)), (NULL));
+    return FALSE;
+  }
+  self->is_video = FALSE;
+  self->field_width = info.width;
+  self->field_height = info.height;
+  if (self->servo && sr_servo_reserve (self->servo, info.width, info.height,
+          &err) != SR_OK) {
+    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, ("%s", err.msg),
+        (NULL));
+    return FALSE;
   }
   return TRUE;
 }
 
-static GstFlowReturn render_surface (SrHapticSink * self, GstBuffer * buf);
-
-static GstFlowReturn
-sr_haptic_sink_render (GstBaseSink * bsink, GstBuffer * buf)
+/* The frame's capture time on the runtime's clock: its running time
+ * against the pipeline clock, carried over by the age it has now. */
+static gint64
+capture_time (SrHapticSink * self, GstBuffer * buf)
 {
-  SrHapticSink *self = SR_HAPTIC_SINK (bsink);
-  GstFlowReturn ret = render_surface (self, buf);
-  /* any error here ramps the force down at once, not after the watchdog */
-  if (ret != GST_FLOW_OK)
-    atomic_store (&self->stream_error, 1);
-  return ret;
+  GstBaseSink *bsink = GST_BASE_SINK (self);
+  GstClockTime ts = GST_BUFFER_PTS_IS_VALID (buf) ? GST_BUFFER_PTS (buf) :
+      GST_BUFFER_DTS (buf), rt, base, now;
+  GstClock *clock;
+  gint64 mono;
+
+  if (!GST_CLOCK_TIME_IS_VALID (ts) ||
+      bsink->segment.format != GST_FORMAT_TIME)
+    return 0;
+  rt = gst_segment_to_running_time (&bsink->segment, GST_FORMAT_TIME, ts);
+  clock = gst_element_get_clock (GST_ELEMENT_CAST (self));
+  if (!clock || !GST_CLOCK_TIME_IS_VALID (rt)) {
+    if (clock)
+      gst_object_unref (clock);
+    return 0;
+  }
+  base = gst_element_get_base_time (GST_ELEMENT_CAST (self));
+  now = gst_clock_get_time (clock);
+  mono = sr_servo_now_ns ();
+  gst_object_unref (clock);
+  return mono - GST_CLOCK_DIFF (base + rt, now);
 }
 
 static GstFlowReturn
@@ -647,11 +329,11 @@ render_surface (SrHapticSink * self, GstBuffer * buf)
   GstMapInfo map;
   gint w, h;
   gsize plane, need;
-  gboolean freeze;
+  gboolean freeze, all_nan;
+  SrError err;
 
-  atomic_store (&self->last_frame_ns, mono_ns ());
-  if (atomic_load (&self->failed))
-    return GST_FLOW_ERROR;      /* the servo already posted the error */
+  if (!self->servo || sr_servo_failed (self->servo))
+    return GST_FLOW_ERROR;      /* the runtime already posted the error */
 
   GST_OBJECT_LOCK (self);
   freeze = self->freeze;
@@ -679,14 +361,16 @@ render_surface (SrHapticSink * self, GstBuffer * buf)
         ("The surface has an invalid size %dx%d.", w, h), (NULL));
     return GST_FLOW_ERROR;
   }
-  if (!ensure_exchange (self, w, h)) {
-    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT,
-        ("Out of memory for %dx%d surface slots", w, h), (NULL));
+  if (sr_servo_reserve (self->servo, w, h, &err) != SR_OK) {
+    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, ("%s", err.msg),
+        (NULL));
     return GST_FLOW_ERROR;
   }
   /* the footswitch (or the freeze property) holds the palpated frame */
-  if (freeze || atomic_load (&self->fs_frozen))
+  if (freeze || sr_servo_frozen (self->servo)) {
+    sr_servo_feed (self->servo);
     return GST_FLOW_OK;
+  }
 
   plane = (gsize) w * (gsize) h * sizeof (gfloat);
   need = 3 * plane;
@@ -703,47 +387,68 @@ render_surface (SrHapticSink * self, GstBuffer * buf)
             w, h, need), (NULL));
     return GST_FLOW_ERROR;
   }
-  memcpy (sr_surface_exchange_back_z (self->writer_ex), map.data, plane);
-  memcpy (sr_surface_exchange_back_R (self->writer_ex), map.data + 2 * plane,
-      plane);
   {
     /* a frame with no finite height renders zero force (docs/haptics.md,
      * H9); say so once per run of such frames */
     const gfloat *z = (const gfloat *) map.data;
     gsize i, n = (gsize) w * h;
     for (i = 0; i < n && !isfinite (z[i]); i++);
-    if (i == n && !self->warned_no_finite)
-      GST_ELEMENT_WARNING (self, STREAM, FORMAT,
-          ("The %dx%d surface has no finite height (all NaN or Inf): the "
-              "force is zero until a valid frame arrives.", w, h), (NULL));
-    self->warned_no_finite = (i == n);
+    all_nan = (i == n);
+  }
+  if (all_nan && !self->warned_no_finite)
+    GST_ELEMENT_WARNING (self, STREAM, FORMAT,
+        ("The %dx%d surface has no finite height (all NaN or Inf): the "
+            "force is zero until a valid frame arrives.", w, h), (NULL));
+  self->warned_no_finite = all_nan;
+  if (sr_servo_publish (self->servo, w, h, (const float *) map.data,
+          (const float *) (map.data + 2 * plane), capture_time (self, buf),
+          &err) != SR_OK) {
+    gst_buffer_unmap (surf, &map);
+    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, ("%s", err.msg),
+        (NULL));
+    return GST_FLOW_ERROR;
   }
   gst_buffer_unmap (surf, &map);
-  sr_surface_exchange_publish (self->writer_ex);
   return GST_FLOW_OK;
+}
+
+static GstFlowReturn
+sr_haptic_sink_render (GstBaseSink * bsink, GstBuffer * buf)
+{
+  SrHapticSink *self = SR_HAPTIC_SINK (bsink);
+  GstFlowReturn ret = render_surface (self, buf);
+  /* any error here ramps the force down at once, not after the watchdog */
+  if (ret != GST_FLOW_OK && self->servo)
+    sr_servo_set_stream_error (self->servo, TRUE);
+  return ret;
 }
 
 static gboolean
 sr_haptic_sink_event (GstBaseSink * bsink, GstEvent * event)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (bsink);
-  switch (GST_EVENT_TYPE (event)) {
-    case GST_EVENT_EOS:
-      atomic_store (&self->eos, 1);
-      /* the force is zero before anyone hears of the EOS */
-      if (atomic_load (&self->running)) {
-        gint64 until = mono_ns () + 600000000;
-        while (!atomic_load (&self->force_zero) && mono_ns () < until)
-          g_usleep (1000);
-      }
-      break;
-    case GST_EVENT_STREAM_START:
-    case GST_EVENT_FLUSH_STOP:
-      atomic_store (&self->eos, 0);
-      atomic_store (&self->stream_error, 0);
-      break;
-    default:
-      break;
+  SrServo *sv = self->servo;
+  if (sv) {
+    switch (GST_EVENT_TYPE (event)) {
+      case GST_EVENT_FLUSH_START:
+        /* on the seeking thread: the force ramps down while the frames on
+         * the way are dropped */
+        sr_servo_set_flushing (sv, TRUE);
+        break;
+      case GST_EVENT_EOS:
+        /* the force is zero before anyone hears of the EOS */
+        sr_servo_set_eos (sv, TRUE);
+        sr_servo_wait_force_zero (sv, 600);
+        break;
+      case GST_EVENT_STREAM_START:
+      case GST_EVENT_FLUSH_STOP:
+        sr_servo_set_eos (sv, FALSE);
+        sr_servo_set_stream_error (sv, FALSE);
+        sr_servo_set_flushing (sv, FALSE);
+        break;
+      default:
+        break;
+    }
   }
   return GST_BASE_SINK_CLASS (sr_haptic_sink_parent_class)->event (bsink,
       event);
@@ -753,80 +458,48 @@ static gboolean
 sr_haptic_sink_start (GstBaseSink * bsink)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (bsink);
+  SrServoConfig cfg;
+  SrHapticParams params;
   gchar *log_file;
-  GError *err = NULL;
+  SrError err;
+  SrServo *sv;
 
+  sr_servo_config_init (&cfg);
   GST_OBJECT_LOCK (self);
   log_file = g_strdup (self->log_file);
-  self->servo_rate = self->rate;
-  self->servo_watchdog_ns = (guint64) self->watchdog_ms * 1000000;
-  self->servo_priority = self->priority;
-  self->servo_spin_ns = MIN ((gint64) self->spin_us * 1000,
-      1000000000 / self->rate / 2);
-  self->servo_vibro_scale = self->vibro_scale;
+  cfg.rate = self->rate;
+  cfg.watchdog_ms = self->watchdog_ms;
+  cfg.priority = self->priority;
+  cfg.cpu = self->cpu;
+  cfg.spin_us = self->spin_us;
+  cfg.io_timeout_ms = self->io_timeout_ms;
+  cfg.vibro_scale = self->vibro_scale;
+  cfg.footswitch_mode = (SrFootswitchMode) self->footswitch_mode;
   self->post_message = self->message;
-  sr_footswitch_init (&self->fs, (SrFootswitchMode) self->footswitch_mode,
-      FOOTSWITCH_DEBOUNCE);
   GST_OBJECT_UNLOCK (self);
-  sr_vibro_init (&self->vib, VIBRO_PERIOD);
-
-  if (log_file && log_file[0]) {
-    self->log = fopen (log_file, "w");
-    if (!self->log) {
-      GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE,
-          ("Could not open the log file '%s' for writing: %s", log_file,
-              g_strerror (errno)), (NULL));
-      g_free (log_file);
-      return FALSE;
-    }
-    setvbuf (self->log, NULL, _IOFBF, 1 << 16);
-    fputs ("t,x,y,z,fx,fy,fz\n", self->log);
-    if (!sr_log_ring_init (&self->ring, LOG_RING_ROWS)) {
-      fclose (self->log);
-      self->log = NULL;
-      g_free (log_file);
-      GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT,
-          ("Out of memory for the log ring"), (NULL));
-      return FALSE;
-    }
-  } else {
-    atomic_init (&self->ring.dropped, 0);
-  }
-  g_free (log_file);
+  cfg.log_path = log_file && log_file[0] ? log_file : NULL;
+  /* a surface reaches the probe at the next tick: up to one period */
+  gst_base_sink_set_render_delay (bsink, GST_SECOND / cfg.rate);
 
   g_mutex_lock (&self->params_lock);
-  sr_haptic_servo_init (&self->servo, self->dev, &self->params);
+  params = self->params;
   g_mutex_unlock (&self->params_lock);
-  atomic_store (&self->params_gen, atomic_load (&self->params_gen) + 1);
-  atomic_store (&self->playing, 0);
-  atomic_store (&self->eos, 0);
-  atomic_store (&self->quit, 0);
-  atomic_store (&self->failed, 0);
-  atomic_store (&self->stream_error, 0);
-  atomic_store (&self->force_zero, 1);
-  atomic_store (&self->last_frame_ns, 0);
-  atomic_store (&self->house_quit, 0);
-  atomic_store (&self->stats_seq, 0);
-
-  self->start_ns = mono_ns ();
-  self->house_thread = g_thread_try_new ("hapticsink-house", house_loop, self,
-      &err);
-  if (self->house_thread)
-    self->servo_thread = g_thread_try_new ("hapticsink-servo", servo_loop,
-        self, &err);
-  if (!self->servo_thread) {
-    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
-        ("Could not start the haptic servo thread: %s",
-            err ? err->message : "unknown error"), (NULL));
-    g_clear_error (&err);
-    if (self->house_thread) {
-      atomic_store (&self->house_quit, 1);
-      g_thread_join (self->house_thread);
-      self->house_thread = NULL;
-    }
+  sv = sr_servo_start (self->dev, self->footswitch, self->vibro, &cfg,
+      &params, on_servo_event, self, &err);
+  g_free (log_file);
+  if (!sv) {
+    if (err.status == SR_ERR_IO)
+      GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE, ("%s", err.msg),
+          (NULL));
+    else
+      GST_ELEMENT_ERROR (self, RESOURCE, FAILED, ("%s", err.msg), (NULL));
     return FALSE;
   }
-  atomic_store (&self->running, 1);
+  g_mutex_lock (&self->params_lock);
+  self->servo = sv;
+  g_mutex_unlock (&self->params_lock);
+  if (GST_STATE (self) == GST_STATE_PLAYING)
+    sr_servo_set_playing (sv, TRUE);
   return TRUE;
 }
 
@@ -834,27 +507,12 @@ static gboolean
 sr_haptic_sink_stop (GstBaseSink * bsink)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (bsink);
-  atomic_store (&self->playing, 0);
-  atomic_store (&self->quit, 1);
-  if (self->servo_thread) {
-    g_thread_join (self->servo_thread);
-    self->servo_thread = NULL;
-  }
-  atomic_store (&self->running, 0);
-  atomic_store (&self->house_quit, 1);
-  if (self->house_thread) {
-    g_thread_join (self->house_thread);
-    self->house_thread = NULL;
-  }
-  if (self->log) {
-    fclose (self->log);
-    self->log = NULL;
-    sr_log_ring_clear (&self->ring);
-  }
-  /* the servo is gone: every exchange can go */
-  free_retired (self, TRUE);
-  sr_surface_exchange_free (atomic_exchange (&self->exchange, NULL));
-  self->writer_ex = NULL;
+  SrServo *sv;
+  g_mutex_lock (&self->params_lock);
+  sv = self->servo;
+  self->servo = NULL;
+  g_mutex_unlock (&self->params_lock);
+  sr_servo_stop (sv);
   return TRUE;
 }
 
@@ -901,11 +559,17 @@ open_devices (SrHapticSink * self)
         ("Out of memory for the haptic device"), (NULL));
     goto fail;
   }
-  if (sr_haptic_device_open (self->dev) != SR_HAPTIC_OK) {
-    GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND,
-        ("The haptic device %s is not available (not attached, or no "
-            "permission to open it).", self->dev->name),
-        ("%s", self->dev->error));
+  if (sr_haptic_device_open (self->dev) != SR_OK) {
+    if (self->dev->err.status == SR_ERR_UNSUPPORTED)
+      GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND,
+          ("The haptic device %s is not available: skinrough was built "
+              "without its backend.", self->dev->name),
+          ("%s", self->dev->err.msg));
+    else
+      GST_ELEMENT_ERROR (self, RESOURCE, NOT_FOUND,
+          ("The haptic device %s is not available (not attached, or no "
+              "permission to open it).", self->dev->name),
+          ("%s", self->dev->err.msg));
     goto fail;
   }
   if ((fs_line >= 0 || vib_line >= 0) && (!chip || !chip[0])) {
@@ -954,7 +618,6 @@ close_devices (SrHapticSink * self)
   self->footswitch = self->vibro = NULL;
   sr_haptic_device_free (self->dev);
   self->dev = NULL;
-  atomic_store (&self->fs_frozen, 0);
 }
 
 static GstStateChangeReturn
@@ -969,11 +632,13 @@ sr_haptic_sink_change_state (GstElement * element, GstStateChange transition)
         return GST_STATE_CHANGE_FAILURE;
       break;
     case GST_STATE_CHANGE_PAUSED_TO_PLAYING:
-      atomic_store (&self->playing, 1);
+      if (self->servo)
+        sr_servo_set_playing (self->servo, TRUE);
       break;
     case GST_STATE_CHANGE_PLAYING_TO_PAUSED:
       /* before the base class: the ramp down starts at once */
-      atomic_store (&self->playing, 0);
+      if (self->servo)
+        sr_servo_set_playing (self->servo, FALSE);
       break;
     default:
       break;
@@ -1004,8 +669,9 @@ set_param (SrHapticSink * self, double *field, double value)
 {
   g_mutex_lock (&self->params_lock);
   *field = value;
+  if (self->servo)
+    sr_servo_set_params (self->servo, &self->params);
   g_mutex_unlock (&self->params_lock);
-  atomic_fetch_add (&self->params_gen, 1);
 }
 
 static double
@@ -1123,8 +789,14 @@ sr_haptic_sink_set_property (GObject * object, guint prop_id,
     case PROP_PRIORITY:
       self->priority = g_value_get_int (value);
       break;
+    case PROP_CPU:
+      self->cpu = g_value_get_int (value);
+      break;
     case PROP_SPIN:
       self->spin_us = g_value_get_uint (value);
+      break;
+    case PROP_IO_TIMEOUT:
+      self->io_timeout_ms = g_value_get_uint (value);
       break;
     case PROP_MESSAGE:
       self->message = g_value_get_boolean (value);
@@ -1250,8 +922,14 @@ sr_haptic_sink_get_property (GObject * object, guint prop_id, GValue * value,
     case PROP_PRIORITY:
       g_value_set_int (value, self->priority);
       break;
+    case PROP_CPU:
+      g_value_set_int (value, self->cpu);
+      break;
     case PROP_SPIN:
       g_value_set_uint (value, self->spin_us);
+      break;
+    case PROP_IO_TIMEOUT:
+      g_value_set_uint (value, self->io_timeout_ms);
       break;
     case PROP_MESSAGE:
       g_value_set_boolean (value, self->message);
@@ -1280,9 +958,6 @@ sr_haptic_sink_finalize (GObject * object)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (object);
   close_devices (self);
-  free_retired (self, TRUE);
-  g_ptr_array_unref (self->retired);
-  sr_surface_exchange_free (atomic_load (&self->exchange));
   g_free (self->log_file);
   g_free (self->serial);
   g_free (self->path);
@@ -1320,14 +995,25 @@ sr_haptic_sink_class_init (SrHapticSinkClass * klass)
           "Default 1000", 100, 10000, DEFAULT_RATE, PFLAGS_READY));
   g_object_class_install_property (gobject_class, PROP_PRIORITY,
       g_param_spec_int ("priority", "Priority", "SCHED_FIFO priority of the "
-          "servo thread (1 to 99; 0 leaves the scheduling alone, for an "
-          "application to set on the STREAM_STATUS message). Default 0",
-          0, 99, 0, PFLAGS_READY));
+          "servo thread: -1 = automatic (tries 50, and where that is refused "
+          "runs normally with one warning saying how to allow it), 1 to 99 "
+          "= that priority, 0 = leave the scheduling alone (for an "
+          "application to set on the STREAM_STATUS message). Default -1",
+          -1, 99, DEFAULT_PRIORITY, PFLAGS_READY));
+  g_object_class_install_property (gobject_class, PROP_CPU,
+      g_param_spec_int ("cpu", "CPU", "Pin the servo thread to this CPU "
+          "(-1 = any, up to 1023). Default -1", -1, 1023, DEFAULT_CPU,
+          PFLAGS_READY));
   g_object_class_install_property (gobject_class, PROP_SPIN,
       g_param_spec_uint ("spin", "Spin", "Microseconds the servo busy-waits "
           "before each deadline instead of sleeping (0 to 5000, at most half "
           "a period): better timing for that much CPU. Default 0", 0, 5000, 0,
           PFLAGS_READY));
+  g_object_class_install_property (gobject_class, PROP_IO_TIMEOUT,
+      g_param_spec_uint ("io-timeout", "I/O timeout", "Milliseconds a device "
+          "write or read may block before the device counts as failed (an "
+          "error; after 20 ms a warning names the stall). 20 to 60000. "
+          "Default 1000", 20, 60000, DEFAULT_IO_TIMEOUT, PFLAGS_READY));
   /* rendering */
   g_object_class_install_property (gobject_class, PROP_STIFFNESS,
       g_param_spec_double ("stiffness", "Stiffness", "Penalty stiffness k in "
@@ -1502,6 +1188,9 @@ sr_haptic_sink_init (SrHapticSink * self)
   self->sim_speed = DEFAULT_SIM_SPEED;
   self->sim_depth = DEFAULT_SIM_DEPTH;
   self->sim_lines = DEFAULT_SIM_LINES;
+  self->priority = DEFAULT_PRIORITY;
+  self->cpu = DEFAULT_CPU;
+  self->io_timeout_ms = DEFAULT_IO_TIMEOUT;
 
   g_mutex_init (&self->params_lock);
   sr_haptic_params_init (&self->params);
@@ -1515,22 +1204,6 @@ sr_haptic_sink_init (SrHapticSink * self)
   self->params.friction_base = DEFAULT_FRICTION;
   self->params.friction_gain = DEFAULT_FRICTION_GAIN;
   self->params.friction_max = DEFAULT_FRICTION_MAX;
-  atomic_init (&self->params_gen, 0);
-
-  self->retired = g_ptr_array_new ();
-  atomic_init (&self->exchange, NULL);
-  atomic_init (&self->hazard, NULL);
-  atomic_init (&self->last_frame_ns, 0);
-  atomic_init (&self->playing, 0);
-  atomic_init (&self->eos, 0);
-  atomic_init (&self->quit, 0);
-  atomic_init (&self->failed, 0);
-  atomic_init (&self->stream_error, 0);
-  atomic_init (&self->fs_frozen, 0);
-  atomic_init (&self->running, 0);
-  atomic_init (&self->force_zero, 1);
-  atomic_init (&self->house_quit, 0);
-  atomic_init (&self->stats_seq, 0);
-  /* the surface is rendered when it arrives, not at its timestamp */
-  gst_base_sink_set_sync (GST_BASE_SINK (self), FALSE);
+  /* sync stays on (the base class default): the surface under the probe
+   * is the frame on screen at that moment */
 }

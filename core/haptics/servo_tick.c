@@ -1,4 +1,4 @@
-/* haptics/servo_tick.c: see haptic_servo.h. */
+/* haptics/servo_tick.c: see servo_tick.h. */
 #include "haptics/servo_tick.h"
 
 #include <string.h>
@@ -13,43 +13,56 @@ sr_haptic_servo_init (SrHapticServo * sv, SrHapticDevice * dev,
   sr_haptic_state_init (&sv->state);
 }
 
-static int
-fail (SrHapticServo * sv, int status)
+void
+sr_haptic_servo_zero (SrHapticServo * sv)
 {
-  const double zero[3] = { 0.0, 0.0, 0.0 };
   memset (sv->out.force, 0, sizeof sv->out.force);
   sv->out.magnitude = 0.0;
+  sv->out.contact = false;
   sv->state.gain = 0.0;
   sv->state.contact = false;
   memset (sv->state.slewed, 0, sizeof sv->state.slewed);
+}
+
+static SrStatus
+fail (SrHapticServo * sv, SrStatus status)
+{
+  const double zero[3] = { 0.0, 0.0, 0.0 };
+  sr_haptic_servo_zero (sv);
   /* keep the device's own message, the zero write may overwrite it */
   if (sv->dev) {
-    char keep[sizeof sv->dev->error];
-    memcpy (keep, sv->dev->error, sizeof keep);
+    SrError keep = sv->dev->err;
     sr_haptic_device_write (sv->dev, zero, 0);
-    memcpy (sv->dev->error, keep, sizeof keep);
+    sv->dev->err = keep;
   }
   sv->failed = status;
   return status;
 }
 
-int
+unsigned
+sr_haptic_servo_render (SrHapticServo * sv, const SrHapticSurface * surface,
+    double dt, bool stopping)
+{
+  sr_haptics_render (&sv->state, &sv->params, surface, sv->sample.pos,
+      stopping, dt, &sv->out);
+  return sv->state.gain > 0.0 ? SR_HAPTIC_WRITE_ENABLE : 0;
+}
+
+SrStatus
 sr_haptic_servo_tick (SrHapticServo * sv, const SrHapticSurface * surface,
     double t, double dt, bool stopping)
 {
-  int r;
+  SrStatus r;
   unsigned flags;
   if (sv->failed)
     return sv->failed;
   sr_haptic_device_sim_set_surface (sv->dev, surface, &sv->params);
   r = sr_haptic_device_read (sv->dev, t, &sv->sample);
-  if (r != SR_HAPTIC_OK)
+  if (r != SR_OK)
     return fail (sv, r);
-  sr_haptics_render (&sv->state, &sv->params, surface, sv->sample.pos,
-      stopping, dt, &sv->out);
-  flags = sv->state.gain > 0.0 ? SR_HAPTIC_WRITE_ENABLE : 0;
+  flags = sr_haptic_servo_render (sv, surface, dt, stopping);
   r = sr_haptic_device_write (sv->dev, sv->out.force, flags);
-  if (r != SR_HAPTIC_OK)
+  if (r != SR_OK)
     return fail (sv, r);
-  return SR_HAPTIC_OK;
+  return SR_OK;
 }

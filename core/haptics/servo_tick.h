@@ -1,6 +1,8 @@
 /* haptics/servo_tick.h: one servo tick, device to device: read the probe, render
- * (haptics.h), write the force. The hapticsink servo thread calls it at
- * `rate`; tests call it with a fake device transport.
+ * (render.h), write the force. The servo runtime (servo.h) calls it at
+ * `rate` for a device without blocking I/O (sim); tests call it with a fake
+ * device transport. For a device on the I/O thread the runtime calls
+ * sr_haptic_servo_render() and hands the force over itself.
  *
  * On any device error the commanded force becomes zero, one last
  * zero-force, force-disabled report is attempted, and the servo stays
@@ -23,15 +25,21 @@ typedef struct {
   SrHapticState state;
   SrHapticSample sample;        /* the last probe reading */
   SrHapticOutput out;           /* the last commanded force */
-  int failed;                   /* 0, or the device error that stopped it */
+  SrStatus failed;              /* SR_OK, or the device error that stopped it */
 } SrHapticServo;
 
 void sr_haptic_servo_init (SrHapticServo * sv, SrHapticDevice * dev,
     const SrHapticParams * params);
 /* t: scheduled time since start (s), dt: time since the previous tick (s).
- * Returns SR_HAPTIC_OK or the device error (dev->error says more). */
-int sr_haptic_servo_tick (SrHapticServo * sv, const SrHapticSurface * surface,
+ * Returns SR_OK or the device error (dev->err says more). */
+SrStatus sr_haptic_servo_tick (SrHapticServo * sv, const SrHapticSurface * surface,
     double t, double dt, bool stopping);
+
+/* Render only, from sv->sample: fills sv->out; returns the write flags. */
+unsigned sr_haptic_servo_render (SrHapticServo * sv,
+    const SrHapticSurface * surface, double dt, bool stopping);
+/* Commanded force and ramp gain to zero, out of contact. */
+void sr_haptic_servo_zero (SrHapticServo * sv);
 
 #ifdef __cplusplus
 }

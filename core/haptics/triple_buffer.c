@@ -62,6 +62,14 @@ sr_surface_exchange_back_R (SrSurfaceExchange * ex)
 void
 sr_surface_exchange_publish (SrSurfaceExchange * ex)
 {
+  sr_surface_exchange_publish_stamped (ex, 0);
+}
+
+void
+sr_surface_exchange_publish_stamped (SrSurfaceExchange * ex, int64_t stamp)
+{
+  ex->stamp[ex->back] = stamp;
+  ex->serial[ex->back] = ex->published + 1;
   /* release: the slot's contents are visible before the index */
   unsigned old = atomic_exchange_explicit (&ex->middle, ex->back | SR_TB_NEW,
       memory_order_acq_rel);
@@ -79,4 +87,12 @@ sr_surface_exchange_acquire (SrSurfaceExchange * ex)
     ex->reader_has = true;
   }
   return ex->reader_has ? &ex->view[ex->front] : NULL;
+}
+
+void
+sr_surface_exchange_front_info (const SrSurfaceExchange * ex, int64_t * stamp,
+    uint64_t * serial)
+{
+  *stamp = ex->reader_has ? ex->stamp[ex->front] : 0;
+  *serial = ex->reader_has ? ex->serial[ex->front] : 0;
 }

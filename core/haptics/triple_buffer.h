@@ -29,6 +29,8 @@ typedef struct {
   unsigned front;               /* reader's slot */
   bool reader_has;              /* front holds a published surface */
   uint64_t published;           /* writer side count */
+  int64_t stamp[3];             /* per slot: the caller's time stamp */
+  uint64_t serial[3];           /* per slot: publish count when filled */
 } SrSurfaceExchange;
 
 /* NULL when out of memory. */
@@ -39,10 +41,18 @@ void sr_surface_exchange_free (SrSurfaceExchange * ex);
 float *sr_surface_exchange_back_z (SrSurfaceExchange * ex);
 float *sr_surface_exchange_back_R (SrSurfaceExchange * ex);
 void sr_surface_exchange_publish (SrSurfaceExchange * ex);
+/* The same, with a time stamp that travels with the slot (e.g. the
+ * frame's capture time). */
+void sr_surface_exchange_publish_stamped (SrSurfaceExchange * ex,
+    int64_t stamp);
 
 /* Reader: the newest published surface (valid until the next acquire), or
  * NULL before the first publish. */
 const SrHapticSurface *sr_surface_exchange_acquire (SrSurfaceExchange * ex);
+/* Reader: the stamp and serial (1, 2, ... in publish order) of the surface
+ * the last acquire returned; 0 and 0 before the first. */
+void sr_surface_exchange_front_info (const SrSurfaceExchange * ex,
+    int64_t * stamp, uint64_t * serial);
 
 #ifdef __cplusplus
 }

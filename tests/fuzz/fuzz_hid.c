@@ -146,15 +146,15 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
   d = sr_haptic_device_new_hid (&c, ft_open, &ft);
   if (!d)
     abort ();
-  if (sr_haptic_device_open (d) == SR_HAPTIC_OK) {
+  if (sr_haptic_device_open (d) == SR_OK) {
     for (int k = 0; k < 16 && ft.pos < size; k++) {
       SrHapticSample s;
       int r = sr_haptic_device_read (d, k * 1e-3, &s);
-      if (r == SR_HAPTIC_OK) {
+      if (r == SR_OK) {
         for (int a = 0; a < 3; a++)
           if (!isfinite (s.pos[a]))
             abort ();
-      } else if (d->error[0] == 0) {
+      } else if (d->err.msg[0] == 0) {
         abort ();               /* an error must say what */
       }
       /* forces from the fuzz bytes, also huge and non-finite ones */
@@ -167,7 +167,7 @@ LLVMFuzzerTestOneInput (const uint8_t * data, size_t size)
           !isfinite (force[2]);
       r = sr_haptic_device_write (d, force, k & 1 ? SR_HAPTIC_WRITE_ENABLE :
           0);
-      if (r != SR_HAPTIC_OK && d->error[0] == 0)
+      if (r != SR_OK && d->err.msg[0] == 0)
         abort ();
     }
     sr_haptic_device_close (d);

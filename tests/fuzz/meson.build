@@ -52,6 +52,6 @@ if get_option('fuzzing')
   executable('fuzz_hid', [files('fuzz_hid.c')] + sr_haptic_devices_sources
       + files('../../core/haptics/render.c') + sr_common_c_sources,
     c_args : fuzz_flags, link_args : fuzz_flags,
-    include_directories : core_inc,
+    include_directories : [core_inc, config_inc],
     dependencies : [hidapi_dep, gpiod_dep, thread_dep, m_dep])
 endif

@@ -135,7 +135,7 @@ open_fake (Fake * f)
   snprintf (c.serial, sizeof c.serial, "T1");
   d = sr_haptic_device_new_hid (&c, fake_open, f);
   ck_assert_ptr_nonnull (d);
-  ck_assert_int_eq (sr_haptic_device_open (d), SR_HAPTIC_OK);
+  ck_assert_int_eq (sr_haptic_device_open (d), SR_OK);
   return d;
 }
 
@@ -148,8 +148,8 @@ START_TEST (test_output_bytes)
   ck_assert_int_eq (f.seen.product_id, 0x0001);
   ck_assert_str_eq (f.seen_serial, "T1");
   ck_assert_int_eq (sr_haptic_device_write (d, F0, SR_HAPTIC_WRITE_ENABLE),
-      SR_HAPTIC_OK);
-  ck_assert_int_eq (sr_haptic_device_write (d, F1, 0), SR_HAPTIC_OK);
+      SR_OK);
+  ck_assert_int_eq (sr_haptic_device_write (d, F1, 0), SR_OK);
   ck_assert_int_eq (f.n_written, 2);
   ck_assert_int_eq (f.written_len[0], 64);
   for (int i = 0; i < 64; i++) {
@@ -161,7 +161,7 @@ START_TEST (test_output_bytes)
   /* a NaN force never reaches the device: all-zero force bytes */
   const double Fn[3] = { NAN, 1.0, 1.0 };
   ck_assert_int_eq (sr_haptic_device_write (d, Fn, SR_HAPTIC_WRITE_ENABLE),
-      SR_HAPTIC_OK);
+      SR_OK);
   for (int i = 8; i < 20; i++)
     ck_assert_int_eq (f.written[2][i], 0);
   ck_assert_int_eq (f.written[2][2], 0x03);     /* heartbeat toggled back on */
@@ -184,7 +184,7 @@ START_TEST (test_input_decode)
   uint8_t other[64] = { 0x05, 0x01 };   /* another report ID: skipped */
   queue (&f, other, 64);
   queue (&f, doc_in, 64);
-  ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &s), SR_HAPTIC_OK);
+  ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &s), SR_OK);
   ck_assert (s.fresh);
   ck_assert_double_eq_tol (s.pos[0], 1.5e-3, 1e-12);
   ck_assert_double_eq_tol (s.pos[1], -2.0e-3, 1e-12);
@@ -192,12 +192,12 @@ START_TEST (test_input_decode)
   ck_assert_uint_eq (s.buttons, 5);
   ck_assert_uint_eq (s.seq, 7);
   /* nothing new: the last position, not fresh */
-  ck_assert_int_eq (sr_haptic_device_read (d, 0.1, &s), SR_HAPTIC_OK);
+  ck_assert_int_eq (sr_haptic_device_read (d, 0.1, &s), SR_OK);
   ck_assert (!s.fresh);
   ck_assert_double_eq_tol (s.pos[0], 1.5e-3, 1e-12);
   /* silence past the stale timeout (0.25 s) is an error */
-  ck_assert_int_eq (sr_haptic_device_read (d, 0.4, &s), SR_HAPTIC_ETIMEDOUT);
-  ck_assert_ptr_nonnull (strstr (d->error, "1209:0001"));
+  ck_assert_int_eq (sr_haptic_device_read (d, 0.4, &s), SR_ERR_TIMEOUT);
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "1209:0001"));
   /* the decoder on its own, and a wrong version */
   SrHidInput in;
   uint8_t v2[64];
@@ -210,8 +210,8 @@ START_TEST (test_input_decode)
   ck_assert_int_eq (sr_hid_decode_input (v2, 64, &in), -1);
   ck_assert_int_eq (sr_hid_decode_input (doc_in, 27, &in), -1);
   queue (&f, v2, 64);
-  ck_assert_int_eq (sr_haptic_device_read (d, 0.4, &s), SR_HAPTIC_EPROTO);
-  ck_assert_ptr_nonnull (strstr (d->error, "version"));
+  ck_assert_int_eq (sr_haptic_device_read (d, 0.4, &s), SR_ERR_PROTO);
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "version"));
   sr_haptic_device_free (d);
 }
 END_TEST
@@ -253,7 +253,7 @@ START_TEST (test_unplug)
   sr_haptic_servo_init (&sv, d, &p);
   queue (&f, in, 64);
   ck_assert_int_eq (sr_haptic_servo_tick (&sv, &s, 0.0, 1e-3, false),
-      SR_HAPTIC_OK);
+      SR_OK);
   /* 400 N/m * 1 mm = 0.4 N = 400 mN = 0x190 up, ENABLE set */
   ck_assert_int_eq (f.n_written, 1);
   ck_assert_int_eq (f.written[0][2] & 0x01, 0x01);
@@ -261,12 +261,12 @@ START_TEST (test_unplug)
   ck_assert_int_eq (f.written[0][17], 0x01);
   f.unplugged = 1;
   ck_assert_int_eq (sr_haptic_servo_tick (&sv, &s, 1e-3, 1e-3, false),
-      SR_HAPTIC_EIO);
+      SR_ERR_IO);
   ck_assert_double_eq (sv.out.force[0], 0.0);
   ck_assert_double_eq (sv.out.force[1], 0.0);
   ck_assert_double_eq (sv.out.force[2], 0.0);
-  ck_assert_ptr_nonnull (strstr (d->error, "1209:0001"));
-  ck_assert_ptr_nonnull (strstr (d->error, "unplugged"));
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "1209:0001"));
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "unplugged"));
   /* one zero-force, disabled report was attempted */
   ck_assert_int_eq (f.n_written, 2);
   ck_assert_int_eq (f.written[1][2] & 0x01, 0);
@@ -274,7 +274,7 @@ START_TEST (test_unplug)
     ck_assert_int_eq (f.written[1][i], 0);
   /* stays failed, the device is left alone */
   ck_assert_int_eq (sr_haptic_servo_tick (&sv, &s, 2e-3, 1e-3, false),
-      SR_HAPTIC_EIO);
+      SR_ERR_IO);
   ck_assert_int_eq (f.n_written, 2);
   /* unplug on write: same */
   sr_haptic_device_free (d);
@@ -284,11 +284,11 @@ START_TEST (test_unplug)
   /* make the first write fail: unplug after the read */
   {
     SrHapticSample smp;
-    ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &smp), SR_HAPTIC_OK);
+    ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &smp), SR_OK);
     f.unplugged = 1;
     const double F[3] = { 0, 0, 1 };
-    ck_assert_int_eq (sr_haptic_device_write (d, F, 1), SR_HAPTIC_EIO);
-    ck_assert_ptr_nonnull (strstr (d->error, "unplugged"));
+    ck_assert_int_eq (sr_haptic_device_write (d, F, 1), SR_ERR_IO);
+    ck_assert_ptr_nonnull (strstr (d->err.msg, "unplugged"));
   }
   sr_haptic_device_free (d);
 }
@@ -303,13 +303,13 @@ START_TEST (test_absent)
   f.absent = 1;
   sr_hid_config_init (&c);
   d = sr_haptic_device_new_hid (&c, fake_open, &f);
-  ck_assert_int_eq (sr_haptic_device_open (d), SR_HAPTIC_ENODEV);
-  ck_assert_ptr_nonnull (strstr (d->error, "hid 1209:0001"));
+  ck_assert_int_eq (sr_haptic_device_open (d), SR_ERR_NODEV);
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "hid 1209:0001"));
   /* not open: reads and writes fail, nothing crashes */
   SrHapticSample s;
   const double F[3] = { 0, 0, 0 };
-  ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &s), SR_HAPTIC_EINVAL);
-  ck_assert_int_eq (sr_haptic_device_write (d, F, 0), SR_HAPTIC_EINVAL);
+  ck_assert_int_eq (sr_haptic_device_read (d, 0.0, &s), SR_ERR_STATE);
+  ck_assert_int_eq (sr_haptic_device_write (d, F, 0), SR_ERR_STATE);
   sr_haptic_device_free (d);
 }
 END_TEST
@@ -336,8 +336,8 @@ START_TEST (test_hidapi_no_device)
   SrHidConfig c;
   sr_hid_config_init (&c);
   SrHapticDevice *d = sr_haptic_device_new_hid (&c, NULL, NULL);
-  ck_assert_int_eq (sr_haptic_device_open (d), SR_HAPTIC_ENODEV);
-  ck_assert_ptr_nonnull (strstr (d->error, "hid 1209:0001"));
+  ck_assert_int_eq (sr_haptic_device_open (d), SR_ERR_NODEV);
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "hid 1209:0001"));
   sr_haptic_device_free (d);
 }
 END_TEST

@@ -117,7 +117,7 @@ rig_init (Rig * r, double max_force)
   c.max_force = max_force;
   r->dev = sr_haptic_device_new_hid (&c, fake_open, &r->fake);
   ck_assert_ptr_nonnull (r->dev);
-  ck_assert_int_eq (sr_haptic_device_open (r->dev), SR_HAPTIC_OK);
+  ck_assert_int_eq (sr_haptic_device_open (r->dev), SR_OK);
   sr_haptic_params_init (&r->p);
   r->p.max_force = max_force;
   r->p.ramp_time = 0.0;
@@ -161,11 +161,11 @@ run (Rig * r, const SrHapticSurface * s, int n)
 {
   for (int k = 0; k < n; k++) {
     int st = tick (r, s);
-    if (st != SR_HAPTIC_OK)
+    if (st != SR_OK)
       return st;
     usleep (1000);
   }
-  return SR_HAPTIC_OK;
+  return SR_OK;
 }
 
 static void
@@ -175,14 +175,14 @@ expect_zero_end (Rig * r)
   ck_assert (r->fake.last_force_N[0] == 0.0 && r->fake.last_force_N[1] == 0.0
       && r->fake.last_force_N[2] == 0.0);
   ck_assert ((r->fake.last_flags & SR_HID_FLAG_ENABLE) == 0);
-  ck_assert (r->dev->error[0] != 0);
+  ck_assert (r->dev->err.msg[0] != 0);
 }
 
 /* In contact before every fault: a real force, within the limit. */
 static void
 press (Rig * r)
 {
-  ck_assert_int_eq (run (r, &r->s, 50), SR_HAPTIC_OK);
+  ck_assert_int_eq (run (r, &r->s, 50), SR_OK);
   ck_assert_msg (r->sv.out.magnitude > 0.1, "no contact force: %g",
       r->sv.out.magnitude);
 }
@@ -196,13 +196,13 @@ START_TEST (test_overrun)
   /* every write now blocks 40 ms (40 periods): answers are lost */
   r.fake.block_us = 40000;
   st = run (&r, &r.s, 20);
-  ck_assert_int_eq (st, SR_HAPTIC_ETIMEDOUT);
-  ck_assert_ptr_nonnull (strstr (r.dev->error, "no input report"));
+  ck_assert_int_eq (st, SR_ERR_TIMEOUT);
+  ck_assert_ptr_nonnull (strstr (r.dev->err.msg, "no input report"));
   expect_zero_end (&r);
   /* and it stays failed, without touching the device */
   r.fake.block_us = 0;
   int w = r.fake.writes;
-  ck_assert_int_eq (tick (&r, &r.s), SR_HAPTIC_ETIMEDOUT);
+  ck_assert_int_eq (tick (&r, &r.s), SR_ERR_TIMEOUT);
   ck_assert_int_eq (r.fake.writes, w);
   rig_free (&r);
 }
@@ -214,7 +214,7 @@ START_TEST (test_stall)
   rig_init (&r, 3.3);
   press (&r);
   r.fake.stall = 1;
-  ck_assert_int_eq (run (&r, &r.s, 1000), SR_HAPTIC_ETIMEDOUT);
+  ck_assert_int_eq (run (&r, &r.s, 1000), SR_ERR_TIMEOUT);
   expect_zero_end (&r);
   rig_free (&r);
 }
@@ -226,8 +226,8 @@ START_TEST (test_unplug_in_contact)
   rig_init (&r, 3.3);
   press (&r);
   r.fake.unplugged = 1;
-  ck_assert_int_eq (run (&r, &r.s, 10), SR_HAPTIC_EIO);
-  ck_assert_ptr_nonnull (strstr (r.dev->error, "unplugged"));
+  ck_assert_int_eq (run (&r, &r.s, 10), SR_ERR_IO);
+  ck_assert_ptr_nonnull (strstr (r.dev->err.msg, "unplugged"));
   ck_assert (r.sv.out.magnitude == 0.0);
   rig_free (&r);
 }
@@ -244,19 +244,19 @@ START_TEST (test_nan_frame)
   rig_init (&r, 0.5);
   r.p.stiffness = 10000.0;      /* 10 N at 1 mm: the clamp must hold */
   sr_haptic_servo_init (&r.sv, r.dev, &r.p);
-  ck_assert_int_eq (run (&r, &r.s, 50), SR_HAPTIC_OK);
+  ck_assert_int_eq (run (&r, &r.s, 50), SR_OK);
   ck_assert (fabs (r.sv.out.magnitude - 0.5) < 1e-9);
   for (int i = 0; i < N * N; i++)
     zn[i] = NAN;
   sn = r.s;
   sn.z = zn;
   for (int k = 0; k < 20; k++) {
-    ck_assert_int_eq (tick (&r, &sn), SR_HAPTIC_OK);
+    ck_assert_int_eq (tick (&r, &sn), SR_OK);
     ck_assert (r.sv.out.magnitude == 0.0);
     ck_assert (r.fake.last_force_N[2] == 0.0);
     usleep (1000);
   }
-  ck_assert_int_eq (run (&r, &r.s, 50), SR_HAPTIC_OK);
+  ck_assert_int_eq (run (&r, &r.s, 50), SR_OK);
   ck_assert (r.sv.out.magnitude > 0.1);
   rig_free (&r);
 }

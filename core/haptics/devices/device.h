@@ -1,15 +1,18 @@
 /* haptics/devices/device.h: one small interface over haptic devices.
  *
- *   open   -> SR_HAPTIC_OK or an error code, with a sentence in dev->error
+ *   open   -> SR_OK or an SrStatus (common/status.h), with the sentence in
+ *             dev->err
  *   read   -> probe position (device frame, metres) and buttons
  *   write  -> force (N) and flags
  *   close
  *
- * Backends: "sim" (a probe on a documented scan path, docs/haptics.md) and
- * "hid" (the raw-HID protocol of hid_protocol.h over a transport, hidapi by
- * default, a fake one in the tests). read only polls and write is one
- * system call (a HID device that stops taking reports can block a write
- * up to the kernel's USB timeout: docs/haptics.md).
+ * Backends, one file each: sim.c (a probe on a documented scan path,
+ * docs/haptics.md) and hid.c (the raw-HID protocol of hid_protocol.h over
+ * a transport, hidapi by default, a fake one in the tests). read only
+ * polls and write is one system call; a HID device that stops taking
+ * reports can block a write up to the kernel's USB timeout, so the servo
+ * runtime (haptics/servo.h) calls a device that does real I/O from its
+ * own I/O thread (sr_haptic_device_does_io).
  */
 #ifndef SR_HAPTIC_DEVICE_H
 #define SR_HAPTIC_DEVICE_H
@@ -17,6 +20,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "common/status.h"
 #include "haptics/render.h"
 #include "haptics/devices/hid_protocol.h"
 
@@ -24,16 +28,6 @@
 extern "C" {
 #endif
 
-typedef enum {
-  SR_HAPTIC_OK = 0,
-  SR_HAPTIC_ENODEV = -1,        /* no such device */
-  SR_HAPTIC_EIO = -2,           /* I/O failed: unplugged or broken */
-  SR_HAPTIC_EPROTO = -3,        /* the device sent a malformed report */
-  SR_HAPTIC_ETIMEDOUT = -4,     /* the device stopped sending reports */
-  SR_HAPTIC_EINVAL = -5,        /* bad argument or not open */
-} SrHapticStatus;
-
-const char *sr_haptic_status_name (int status);
 
 typedef struct {
   double pos[3];                /* metres, device frame */
@@ -45,12 +39,14 @@ typedef struct {
 typedef struct SrHapticDevice SrHapticDevice;
 
 typedef struct {
-  int (*open) (SrHapticDevice * d);
+  SrStatus (*open) (SrHapticDevice * d);
   /* t: seconds since the servo started, on its schedule */
-  int (*read) (SrHapticDevice * d, double t, SrHapticSample * s);
-  int (*write) (SrHapticDevice * d, const double force[3], unsigned flags);
+  SrStatus (*read) (SrHapticDevice * d, double t, SrHapticSample * s);
+  SrStatus (*write) (SrHapticDevice * d, const double force[3],
+      unsigned flags);
   void (*close) (SrHapticDevice * d);
   void (*destroy) (SrHapticDevice * d);
+  bool does_io;                 /* system calls that may block: I/O thread */
 } SrHapticDeviceOps;
 
 /* write flags */
@@ -61,17 +57,21 @@ struct SrHapticDevice {
   void *impl;
   bool is_open;
   char name[300];               /* says which device, for messages */
-  char error[1024];             /* last error, a sentence */
+  SrError err;                  /* the last error, with its sentence */
 };
 
-int sr_haptic_device_open (SrHapticDevice * d);
-int sr_haptic_device_read (SrHapticDevice * d, double t, SrHapticSample * s);
-int sr_haptic_device_write (SrHapticDevice * d, const double force[3],
+SrStatus sr_haptic_device_open (SrHapticDevice * d);
+SrStatus sr_haptic_device_read (SrHapticDevice * d, double t,
+    SrHapticSample * s);
+SrStatus sr_haptic_device_write (SrHapticDevice * d, const double force[3],
     unsigned flags);
+/* The backend makes system calls that may block (hid), so a servo calls it
+ * off its own thread; false for the sim. */
+bool sr_haptic_device_does_io (const SrHapticDevice * d);
 void sr_haptic_device_close (SrHapticDevice * d);
 void sr_haptic_device_free (SrHapticDevice * d);
 
-/* ---- sim ---------------------------------------------------------------- */
+/* ---- sim (sim.c) ---------------------------------------------------------- */
 
 typedef struct {
   double speed_mm_s;            /* along the path (default 20) */
@@ -96,7 +96,7 @@ void sr_sim_path_position (const SrSimPath * path, const SrHapticSurface * s,
 void sr_haptic_device_sim_last_force (SrHapticDevice * d, double f[3],
     unsigned *flags);
 
-/* ---- hid ---------------------------------------------------------------- */
+/* ---- hid (hid.c) ---------------------------------------------------------- */
 
 typedef SrHidTransport *(*SrHidOpenFunc) (const SrHidMatch * m, void *user,
     char *err, size_t errlen);
@@ -106,11 +106,12 @@ typedef struct {
   char serial[64];
   char path[256];
   double max_force;             /* N, sent in every output report */
-  double stale_timeout_s;       /* no input report this long -> ETIMEDOUT */
+  double stale_timeout_s;       /* no input report this long: SR_ERR_TIMEOUT */
 } SrHidConfig;
 
 void sr_hid_config_init (SrHidConfig * c);
-/* open_fn NULL: hidapi. */
+/* open_fn NULL: hidapi; in a build without hidapi (meson -Dhidapi=disabled)
+ * opening it then fails with SR_ERR_UNSUPPORTED and a sentence saying so. */
 SrHapticDevice *sr_haptic_device_new_hid (const SrHidConfig * c,
     SrHidOpenFunc open_fn, void *open_user);
 

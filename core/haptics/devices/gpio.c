@@ -1,12 +1,17 @@
-/* haptics/devices/gpio.c: libgpiod v1 lines, footswitch debouncing, vibro PWM. */
+/* haptics/devices/gpio.c: libgpiod v1 lines (or, in a build without libgpiod,
+ * the sentence saying so), footswitch debouncing, vibro PWM. */
 #include "haptics/devices/gpio.h"
 
+#include "config.h"
+
 #include <errno.h>
-#include <gpiod.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#if SR_HAVE_GPIOD
+#include <gpiod.h>
 
 typedef struct {
   struct gpiod_chip *chip;
@@ -103,6 +108,21 @@ open_line (const char *chip, unsigned offset, bool output, bool active_low,
   l->release = gpiod_release_line;
   return l;
 }
+
+#else /* !SR_HAVE_GPIOD */
+
+static SrGpioLine *
+open_line (const char *chip, unsigned offset, bool output, bool active_low,
+    const char *consumer, char *err, size_t errlen)
+{
+  snprintf (err, errlen, "GPIO chip '%s' line %u: skinrough was built "
+      "without libgpiod (meson -Dgpiod=disabled, or libgpiod 1.6 was not "
+      "found), so footswitch and vibro lines are not available; install "
+      "libgpiod-dev and rebuild", chip ? chip : "", offset);
+  return NULL;
+}
+
+#endif
 
 SrGpioLine *
 sr_gpio_open_input (const char *chip, unsigned offset, bool active_low,
