@@ -46,73 +46,26 @@ GST_DEBUG_CATEGORY_STATIC (sr_haptic_sink_debug);
 #define DEFAULT_IO_TIMEOUT 1000
 
 enum {
-  PROP_0,
-  PROP_DEVICE,
-  PROP_RATE,
-  PROP_MAX_FORCE,
-  PROP_STIFFNESS,
-  PROP_WATCHDOG,
-  PROP_RAMP_TIME,
-  PROP_SLEW_RATE,
-  PROP_LOG_FILE,
-  PROP_MM_PER_PIXEL,
-  PROP_MM_PER_HEIGHT,
-  PROP_ORIGIN_X,
-  PROP_ORIGIN_Y,
-  PROP_ORIGIN_Z,
-  PROP_TEXTURE_GAIN,
-  PROP_FRICTION,
-  PROP_FRICTION_GAIN,
-  PROP_FRICTION_MAX,
-  PROP_VENDOR_ID,
-  PROP_PRODUCT_ID,
-  PROP_SERIAL,
-  PROP_PATH,
-  PROP_GPIO_CHIP,
-  PROP_FOOTSWITCH_LINE,
-  PROP_FOOTSWITCH_MODE,
-  PROP_FOOTSWITCH_ACTIVE_LOW,
-  PROP_VIBRO_LINE,
-  PROP_VIBRO_SCALE,
-  PROP_FREEZE,
-  PROP_PRIORITY,
-  PROP_CPU,
-  PROP_SPIN,
-  PROP_IO_TIMEOUT,
-  PROP_MESSAGE,
-  PROP_SIM_SPEED,
-  PROP_SIM_DEPTH,
-  PROP_SIM_LINES,
+  PROP_0, PROP_DEVICE, PROP_RATE, PROP_MAX_FORCE, PROP_STIFFNESS,
+  PROP_WATCHDOG, PROP_RAMP_TIME, PROP_SLEW_RATE, PROP_LOG_FILE,
+  PROP_MM_PER_PIXEL, PROP_MM_PER_HEIGHT, PROP_ORIGIN_X, PROP_ORIGIN_Y,
+  PROP_ORIGIN_Z, PROP_TEXTURE_GAIN, PROP_FRICTION, PROP_FRICTION_GAIN,
+  PROP_FRICTION_MAX, PROP_VENDOR_ID, PROP_PRODUCT_ID, PROP_SERIAL,
+  PROP_PATH, PROP_GPIO_CHIP, PROP_FOOTSWITCH_LINE, PROP_FOOTSWITCH_MODE,
+  PROP_FOOTSWITCH_ACTIVE_LOW, PROP_VIBRO_LINE, PROP_VIBRO_SCALE,
+  PROP_FREEZE, PROP_PRIORITY, PROP_CPU, PROP_SPIN, PROP_IO_TIMEOUT,
+  PROP_MESSAGE, PROP_SIM_SPEED, PROP_SIM_DEPTH, PROP_SIM_LINES,
   PROP_SIM_UNPLUG_AFTER,
 };
+
+#define N_PROPS (PROP_SIM_UNPLUG_AFTER + 1)
 
 struct _SrHapticSink {
   GstBaseSink parent;
 
-  /* properties, under the object lock (params: under params_lock) */
-  SrHapticDeviceKind device;
-  guint rate;
-  guint watchdog_ms;
-  gchar *log_file;
-  guint vendor_id, product_id;
-  gchar *serial, *path;
-  gchar *gpio_chip;
-  gint footswitch_line;
-  SrHapticFootswitchMode footswitch_mode;
-  gboolean footswitch_active_low;
-  gint vibro_line;
-  gdouble vibro_scale;
-  gboolean freeze;
-  gint priority, cpu;
-  guint spin_us, io_timeout_ms;
-  gboolean message;
-  gdouble sim_speed, sim_depth;
-  gint sim_lines;
-  guint sim_unplug_after_ms;
-
-  /* params_lock also guards the servo pointer for set_property */
-  GMutex params_lock;
-  SrHapticParams params;
+  /* every property, initialised from its pspec's default; under the object
+   * lock, which also guards the servo pointer */
+  GValue values[N_PROPS];
 
   /* devices, opened at NULL->READY */
   SrHapticDevice *dev;
@@ -127,6 +80,17 @@ struct _SrHapticSink {
   gint field_width, field_height;
   gboolean warned_no_finite;    /* warned of a run of NaN frames */
 };
+
+static GParamSpec *pspecs[N_PROPS];
+
+/* property values, under the object lock */
+#define V(id) (&self->values[id])
+#define VD(id) g_value_get_double (V (id))
+#define VU(id) g_value_get_uint (V (id))
+#define VI(id) g_value_get_int (V (id))
+#define VB(id) g_value_get_boolean (V (id))
+#define VS(id) g_value_get_string (V (id))
+#define VE(id) g_value_get_enum (V (id))
 
 G_DEFINE_TYPE (SrHapticSink, sr_haptic_sink, GST_TYPE_BASE_SINK);
 GST_ELEMENT_REGISTER_DEFINE (hapticsink, "hapticsink", GST_RANK_NONE,
@@ -171,6 +135,26 @@ sr_haptic_footswitch_mode_get_type (void)
     g_once_init_leave (&type, t);
   }
   return type;
+}
+
+/* The rendering parameters from the properties (object lock held). */
+static void
+params_from_values (SrHapticSink * self, SrHapticParams * p)
+{
+  sr_haptic_params_init (p);
+  p->max_force = VD (PROP_MAX_FORCE);
+  p->stiffness = VD (PROP_STIFFNESS);
+  p->ramp_time = VU (PROP_RAMP_TIME) * 1e-3;
+  p->slew_rate = VD (PROP_SLEW_RATE);
+  p->mm_per_pixel = VD (PROP_MM_PER_PIXEL);
+  p->mm_per_height = VD (PROP_MM_PER_HEIGHT);
+  p->origin_mm[0] = VD (PROP_ORIGIN_X);
+  p->origin_mm[1] = VD (PROP_ORIGIN_Y);
+  p->origin_mm[2] = VD (PROP_ORIGIN_Z);
+  p->texture_gain = VD (PROP_TEXTURE_GAIN);
+  p->friction_base = VD (PROP_FRICTION);
+  p->friction_gain = VD (PROP_FRICTION_GAIN);
+  p->friction_max = VD (PROP_FRICTION_MAX);
 }
 
 /* ---- what the runtime reports ------------------------------------------- */
@@ -336,7 +320,7 @@ render_surface (SrHapticSink * self, GstBuffer * buf)
     return GST_FLOW_ERROR;      /* the runtime already posted the error */
 
   GST_OBJECT_LOCK (self);
-  freeze = self->freeze;
+  freeze = VB (PROP_FREEZE);
   GST_OBJECT_UNLOCK (self);
 
   if (self->is_video) {
@@ -466,24 +450,22 @@ sr_haptic_sink_start (GstBaseSink * bsink)
 
   sr_servo_config_init (&cfg);
   GST_OBJECT_LOCK (self);
-  log_file = g_strdup (self->log_file);
-  cfg.rate = self->rate;
-  cfg.watchdog_ms = self->watchdog_ms;
-  cfg.priority = self->priority;
-  cfg.cpu = self->cpu;
-  cfg.spin_us = self->spin_us;
-  cfg.io_timeout_ms = self->io_timeout_ms;
-  cfg.vibro_scale = self->vibro_scale;
-  cfg.footswitch_mode = (SrFootswitchMode) self->footswitch_mode;
-  self->post_message = self->message;
+  log_file = g_value_dup_string (V (PROP_LOG_FILE));
+  cfg.rate = VU (PROP_RATE);
+  cfg.watchdog_ms = VU (PROP_WATCHDOG);
+  cfg.priority = VI (PROP_PRIORITY);
+  cfg.cpu = VI (PROP_CPU);
+  cfg.spin_us = VU (PROP_SPIN);
+  cfg.io_timeout_ms = VU (PROP_IO_TIMEOUT);
+  cfg.vibro_scale = VD (PROP_VIBRO_SCALE);
+  cfg.footswitch_mode = (SrFootswitchMode) VE (PROP_FOOTSWITCH_MODE);
+  self->post_message = VB (PROP_MESSAGE);
+  params_from_values (self, &params);
   GST_OBJECT_UNLOCK (self);
   cfg.log_path = log_file && log_file[0] ? log_file : NULL;
   /* a surface reaches the probe at the next tick: up to one period */
   gst_base_sink_set_render_delay (bsink, GST_SECOND / cfg.rate);
 
-  g_mutex_lock (&self->params_lock);
-  params = self->params;
-  g_mutex_unlock (&self->params_lock);
   sv = sr_servo_start (self->dev, self->footswitch, self->vibro, &cfg,
       &params, on_servo_event, self, &err);
   g_free (log_file);
@@ -495,9 +477,9 @@ sr_haptic_sink_start (GstBaseSink * bsink)
       GST_ELEMENT_ERROR (self, RESOURCE, FAILED, ("%s", err.msg), (NULL));
     return FALSE;
   }
-  g_mutex_lock (&self->params_lock);
+  GST_OBJECT_LOCK (self);
   self->servo = sv;
-  g_mutex_unlock (&self->params_lock);
+  GST_OBJECT_UNLOCK (self);
   if (GST_STATE (self) == GST_STATE_PLAYING)
     sr_servo_set_playing (sv, TRUE);
   return TRUE;
@@ -508,10 +490,10 @@ sr_haptic_sink_stop (GstBaseSink * bsink)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (bsink);
   SrServo *sv;
-  g_mutex_lock (&self->params_lock);
+  GST_OBJECT_LOCK (self);
   sv = self->servo;
   self->servo = NULL;
-  g_mutex_unlock (&self->params_lock);
+  GST_OBJECT_UNLOCK (self);
   sr_servo_stop (sv);
   return TRUE;
 }
@@ -532,23 +514,22 @@ open_devices (SrHapticSink * self)
   sr_hid_config_init (&hc);
   sr_sim_path_init (&sp);
   GST_OBJECT_LOCK (self);
-  kind = self->device;
-  hc.vendor_id = self->vendor_id;
-  hc.product_id = self->product_id;
-  g_strlcpy (hc.serial, self->serial ? self->serial : "", sizeof hc.serial);
-  g_strlcpy (hc.path, self->path ? self->path : "", sizeof hc.path);
-  sp.speed_mm_s = self->sim_speed;
-  sp.depth_mm = self->sim_depth;
-  sp.lines = self->sim_lines;
-  sp.fail_after_s = self->sim_unplug_after_ms * 1e-3;
-  chip = g_strdup (self->gpio_chip);
-  fs_line = self->footswitch_line;
-  vib_line = self->vibro_line;
-  active_low = self->footswitch_active_low;
+  kind = VE (PROP_DEVICE);
+  hc.vendor_id = VU (PROP_VENDOR_ID);
+  hc.product_id = VU (PROP_PRODUCT_ID);
+  g_strlcpy (hc.serial, VS (PROP_SERIAL) ? VS (PROP_SERIAL) : "",
+      sizeof hc.serial);
+  g_strlcpy (hc.path, VS (PROP_PATH) ? VS (PROP_PATH) : "", sizeof hc.path);
+  hc.max_force = VD (PROP_MAX_FORCE);
+  sp.speed_mm_s = VD (PROP_SIM_SPEED);
+  sp.depth_mm = VD (PROP_SIM_DEPTH);
+  sp.lines = VI (PROP_SIM_LINES);
+  sp.fail_after_s = VU (PROP_SIM_UNPLUG_AFTER) * 1e-3;
+  chip = g_value_dup_string (V (PROP_GPIO_CHIP));
+  fs_line = VI (PROP_FOOTSWITCH_LINE);
+  vib_line = VI (PROP_VIBRO_LINE);
+  active_low = VB (PROP_FOOTSWITCH_ACTIVE_LOW);
   GST_OBJECT_UNLOCK (self);
-  g_mutex_lock (&self->params_lock);
-  hc.max_force = self->params.max_force;
-  g_mutex_unlock (&self->params_lock);
 
   if (kind == SR_HAPTIC_DEVICE_HID)
     self->dev = sr_haptic_device_new_hid (&hc, NULL, NULL);
@@ -664,24 +645,19 @@ sr_haptic_sink_change_state (GstElement * element, GstStateChange transition)
 
 /* ---- properties --------------------------------------------------------- */
 
-static void
-set_param (SrHapticSink * self, double *field, double value)
+static gboolean
+is_render_param (guint id)
 {
-  g_mutex_lock (&self->params_lock);
-  *field = value;
-  if (self->servo)
-    sr_servo_set_params (self->servo, &self->params);
-  g_mutex_unlock (&self->params_lock);
-}
-
-static double
-get_param (SrHapticSink * self, const double *field)
-{
-  double v;
-  g_mutex_lock (&self->params_lock);
-  v = *field;
-  g_mutex_unlock (&self->params_lock);
-  return v;
+  switch (id) {
+    case PROP_MAX_FORCE: case PROP_STIFFNESS: case PROP_RAMP_TIME:
+    case PROP_SLEW_RATE: case PROP_MM_PER_PIXEL: case PROP_MM_PER_HEIGHT:
+    case PROP_ORIGIN_X: case PROP_ORIGIN_Y: case PROP_ORIGIN_Z:
+    case PROP_TEXTURE_GAIN: case PROP_FRICTION: case PROP_FRICTION_GAIN:
+    case PROP_FRICTION_MAX:
+      return TRUE;
+    default:
+      return FALSE;
+  }
 }
 
 static void
@@ -689,133 +665,17 @@ sr_haptic_sink_set_property (GObject * object, guint prop_id,
     const GValue * value, GParamSpec * pspec)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (object);
-  SrHapticParams *p = &self->params;
-
-  switch (prop_id) {
-    case PROP_MAX_FORCE:
-      set_param (self, &p->max_force, g_value_get_double (value));
-      return;
-    case PROP_STIFFNESS:
-      set_param (self, &p->stiffness, g_value_get_double (value));
-      return;
-    case PROP_RAMP_TIME:
-      set_param (self, &p->ramp_time, g_value_get_uint (value) * 1e-3);
-      return;
-    case PROP_SLEW_RATE:
-      set_param (self, &p->slew_rate, g_value_get_double (value));
-      return;
-    case PROP_MM_PER_PIXEL:
-      set_param (self, &p->mm_per_pixel, g_value_get_double (value));
-      return;
-    case PROP_MM_PER_HEIGHT:
-      set_param (self, &p->mm_per_height, g_value_get_double (value));
-      return;
-    case PROP_ORIGIN_X:
-      set_param (self, &p->origin_mm[0], g_value_get_double (value));
-      return;
-    case PROP_ORIGIN_Y:
-      set_param (self, &p->origin_mm[1], g_value_get_double (value));
-      return;
-    case PROP_ORIGIN_Z:
-      set_param (self, &p->origin_mm[2], g_value_get_double (value));
-      return;
-    case PROP_TEXTURE_GAIN:
-      set_param (self, &p->texture_gain, g_value_get_double (value));
-      return;
-    case PROP_FRICTION:
-      set_param (self, &p->friction_base, g_value_get_double (value));
-      return;
-    case PROP_FRICTION_GAIN:
-      set_param (self, &p->friction_gain, g_value_get_double (value));
-      return;
-    case PROP_FRICTION_MAX:
-      set_param (self, &p->friction_max, g_value_get_double (value));
-      return;
-    default:
-      break;
+  if (prop_id == 0 || prop_id >= N_PROPS) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
   }
-
   GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_DEVICE:
-      self->device = g_value_get_enum (value);
-      break;
-    case PROP_RATE:
-      self->rate = g_value_get_uint (value);
-      break;
-    case PROP_WATCHDOG:
-      self->watchdog_ms = g_value_get_uint (value);
-      break;
-    case PROP_LOG_FILE:
-      g_free (self->log_file);
-      self->log_file = g_value_dup_string (value);
-      break;
-    case PROP_VENDOR_ID:
-      self->vendor_id = g_value_get_uint (value);
-      break;
-    case PROP_PRODUCT_ID:
-      self->product_id = g_value_get_uint (value);
-      break;
-    case PROP_SERIAL:
-      g_free (self->serial);
-      self->serial = g_value_dup_string (value);
-      break;
-    case PROP_PATH:
-      g_free (self->path);
-      self->path = g_value_dup_string (value);
-      break;
-    case PROP_GPIO_CHIP:
-      g_free (self->gpio_chip);
-      self->gpio_chip = g_value_dup_string (value);
-      break;
-    case PROP_FOOTSWITCH_LINE:
-      self->footswitch_line = g_value_get_int (value);
-      break;
-    case PROP_FOOTSWITCH_MODE:
-      self->footswitch_mode = g_value_get_enum (value);
-      break;
-    case PROP_FOOTSWITCH_ACTIVE_LOW:
-      self->footswitch_active_low = g_value_get_boolean (value);
-      break;
-    case PROP_VIBRO_LINE:
-      self->vibro_line = g_value_get_int (value);
-      break;
-    case PROP_VIBRO_SCALE:
-      self->vibro_scale = g_value_get_double (value);
-      break;
-    case PROP_FREEZE:
-      self->freeze = g_value_get_boolean (value);
-      break;
-    case PROP_PRIORITY:
-      self->priority = g_value_get_int (value);
-      break;
-    case PROP_CPU:
-      self->cpu = g_value_get_int (value);
-      break;
-    case PROP_SPIN:
-      self->spin_us = g_value_get_uint (value);
-      break;
-    case PROP_IO_TIMEOUT:
-      self->io_timeout_ms = g_value_get_uint (value);
-      break;
-    case PROP_MESSAGE:
-      self->message = g_value_get_boolean (value);
-      break;
-    case PROP_SIM_SPEED:
-      self->sim_speed = g_value_get_double (value);
-      break;
-    case PROP_SIM_DEPTH:
-      self->sim_depth = g_value_get_double (value);
-      break;
-    case PROP_SIM_LINES:
-      self->sim_lines = g_value_get_int (value);
-      break;
-    case PROP_SIM_UNPLUG_AFTER:
-      self->sim_unplug_after_ms = g_value_get_uint (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
+  g_value_copy (value, V (prop_id));
+  /* rendering parameters reach a running servo at its next tick */
+  if (self->servo && is_render_param (prop_id)) {
+    SrHapticParams p;
+    params_from_values (self, &p);
+    sr_servo_set_params (self->servo, &p);
   }
   GST_OBJECT_UNLOCK (self);
 }
@@ -825,131 +685,12 @@ sr_haptic_sink_get_property (GObject * object, guint prop_id, GValue * value,
     GParamSpec * pspec)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (object);
-  SrHapticParams *p = &self->params;
-
-  switch (prop_id) {
-    case PROP_MAX_FORCE:
-      g_value_set_double (value, get_param (self, &p->max_force));
-      return;
-    case PROP_STIFFNESS:
-      g_value_set_double (value, get_param (self, &p->stiffness));
-      return;
-    case PROP_RAMP_TIME:
-      g_value_set_uint (value,
-          (guint) lround (get_param (self, &p->ramp_time) * 1e3));
-      return;
-    case PROP_SLEW_RATE:
-      g_value_set_double (value, get_param (self, &p->slew_rate));
-      return;
-    case PROP_MM_PER_PIXEL:
-      g_value_set_double (value, get_param (self, &p->mm_per_pixel));
-      return;
-    case PROP_MM_PER_HEIGHT:
-      g_value_set_double (value, get_param (self, &p->mm_per_height));
-      return;
-    case PROP_ORIGIN_X:
-      g_value_set_double (value, get_param (self, &p->origin_mm[0]));
-      return;
-    case PROP_ORIGIN_Y:
-      g_value_set_double (value, get_param (self, &p->origin_mm[1]));
-      return;
-    case PROP_ORIGIN_Z:
-      g_value_set_double (value, get_param (self, &p->origin_mm[2]));
-      return;
-    case PROP_TEXTURE_GAIN:
-      g_value_set_double (value, get_param (self, &p->texture_gain));
-      return;
-    case PROP_FRICTION:
-      g_value_set_double (value, get_param (self, &p->friction_base));
-      return;
-    case PROP_FRICTION_GAIN:
-      g_value_set_double (value, get_param (self, &p->friction_gain));
-      return;
-    case PROP_FRICTION_MAX:
-      g_value_set_double (value, get_param (self, &p->friction_max));
-      return;
-    default:
-      break;
+  if (prop_id == 0 || prop_id >= N_PROPS) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
   }
-
   GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_DEVICE:
-      g_value_set_enum (value, self->device);
-      break;
-    case PROP_RATE:
-      g_value_set_uint (value, self->rate);
-      break;
-    case PROP_WATCHDOG:
-      g_value_set_uint (value, self->watchdog_ms);
-      break;
-    case PROP_LOG_FILE:
-      g_value_set_string (value, self->log_file);
-      break;
-    case PROP_VENDOR_ID:
-      g_value_set_uint (value, self->vendor_id);
-      break;
-    case PROP_PRODUCT_ID:
-      g_value_set_uint (value, self->product_id);
-      break;
-    case PROP_SERIAL:
-      g_value_set_string (value, self->serial);
-      break;
-    case PROP_PATH:
-      g_value_set_string (value, self->path);
-      break;
-    case PROP_GPIO_CHIP:
-      g_value_set_string (value, self->gpio_chip);
-      break;
-    case PROP_FOOTSWITCH_LINE:
-      g_value_set_int (value, self->footswitch_line);
-      break;
-    case PROP_FOOTSWITCH_MODE:
-      g_value_set_enum (value, self->footswitch_mode);
-      break;
-    case PROP_FOOTSWITCH_ACTIVE_LOW:
-      g_value_set_boolean (value, self->footswitch_active_low);
-      break;
-    case PROP_VIBRO_LINE:
-      g_value_set_int (value, self->vibro_line);
-      break;
-    case PROP_VIBRO_SCALE:
-      g_value_set_double (value, self->vibro_scale);
-      break;
-    case PROP_FREEZE:
-      g_value_set_boolean (value, self->freeze);
-      break;
-    case PROP_PRIORITY:
-      g_value_set_int (value, self->priority);
-      break;
-    case PROP_CPU:
-      g_value_set_int (value, self->cpu);
-      break;
-    case PROP_SPIN:
-      g_value_set_uint (value, self->spin_us);
-      break;
-    case PROP_IO_TIMEOUT:
-      g_value_set_uint (value, self->io_timeout_ms);
-      break;
-    case PROP_MESSAGE:
-      g_value_set_boolean (value, self->message);
-      break;
-    case PROP_SIM_SPEED:
-      g_value_set_double (value, self->sim_speed);
-      break;
-    case PROP_SIM_DEPTH:
-      g_value_set_double (value, self->sim_depth);
-      break;
-    case PROP_SIM_LINES:
-      g_value_set_int (value, self->sim_lines);
-      break;
-    case PROP_SIM_UNPLUG_AFTER:
-      g_value_set_uint (value, self->sim_unplug_after_ms);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
+  g_value_copy (V (prop_id), value);
   GST_OBJECT_UNLOCK (self);
 }
 
@@ -958,11 +699,8 @@ sr_haptic_sink_finalize (GObject * object)
 {
   SrHapticSink *self = SR_HAPTIC_SINK (object);
   close_devices (self);
-  g_free (self->log_file);
-  g_free (self->serial);
-  g_free (self->path);
-  g_free (self->gpio_chip);
-  g_mutex_clear (&self->params_lock);
+  for (guint i = 1; i < N_PROPS; i++)
+    g_value_unset (V (i));
   G_OBJECT_CLASS (sr_haptic_sink_parent_class)->finalize (object);
 }
 
@@ -985,170 +723,135 @@ sr_haptic_sink_class_init (SrHapticSinkClass * klass)
   gobject_class->finalize = sr_haptic_sink_finalize;
 
   /* device */
-  g_object_class_install_property (gobject_class, PROP_DEVICE,
-      g_param_spec_enum ("device", "Device", "Haptic device backend: sim (a "
+  pspecs[PROP_DEVICE] = g_param_spec_enum ("device", "Device", "Haptic device backend: sim (a "
           "probe on a scan path) or hid (the raw-HID protocol of "
           "docs/haptics.md). Default sim", SR_TYPE_HAPTIC_DEVICE_KIND,
-          DEFAULT_DEVICE, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_RATE,
-      g_param_spec_uint ("rate", "Rate", "Servo rate in Hz (100 to 10000). "
-          "Default 1000", 100, 10000, DEFAULT_RATE, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_PRIORITY,
-      g_param_spec_int ("priority", "Priority", "SCHED_FIFO priority of the "
+          DEFAULT_DEVICE, PFLAGS_READY);
+  pspecs[PROP_RATE] = g_param_spec_uint ("rate", "Rate", "Servo rate in Hz (100 to 10000). "
+          "Default 1000", 100, 10000, DEFAULT_RATE, PFLAGS_READY);
+  pspecs[PROP_PRIORITY] = g_param_spec_int ("priority", "Priority", "SCHED_FIFO priority of the "
           "servo thread: -1 = automatic (tries 50, and where that is refused "
           "runs normally with one warning saying how to allow it), 1 to 99 "
           "= that priority, 0 = leave the scheduling alone (for an "
           "application to set on the STREAM_STATUS message). Default -1",
-          -1, 99, DEFAULT_PRIORITY, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_CPU,
-      g_param_spec_int ("cpu", "CPU", "Pin the servo thread to this CPU "
+          -1, 99, DEFAULT_PRIORITY, PFLAGS_READY);
+  pspecs[PROP_CPU] = g_param_spec_int ("cpu", "CPU", "Pin the servo thread to this CPU "
           "(-1 = any, up to 1023). Default -1", -1, 1023, DEFAULT_CPU,
-          PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_SPIN,
-      g_param_spec_uint ("spin", "Spin", "Microseconds the servo busy-waits "
+          PFLAGS_READY);
+  pspecs[PROP_SPIN] = g_param_spec_uint ("spin", "Spin", "Microseconds the servo busy-waits "
           "before each deadline instead of sleeping (0 to 5000, at most half "
           "a period): better timing for that much CPU. Default 0", 0, 5000, 0,
-          PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_IO_TIMEOUT,
-      g_param_spec_uint ("io-timeout", "I/O timeout", "Milliseconds a device "
+          PFLAGS_READY);
+  pspecs[PROP_IO_TIMEOUT] = g_param_spec_uint ("io-timeout", "I/O timeout", "Milliseconds a device "
           "write or read may block before the device counts as failed (an "
           "error; after 20 ms a warning names the stall). 20 to 60000. "
-          "Default 1000", 20, 60000, DEFAULT_IO_TIMEOUT, PFLAGS_READY));
+          "Default 1000", 20, 60000, DEFAULT_IO_TIMEOUT, PFLAGS_READY);
   /* rendering */
-  g_object_class_install_property (gobject_class, PROP_STIFFNESS,
-      g_param_spec_double ("stiffness", "Stiffness", "Penalty stiffness k in "
+  pspecs[PROP_STIFFNESS] = g_param_spec_double ("stiffness", "Stiffness", "Penalty stiffness k in "
           "N/m (0 to 10000). Default 400", 0.0, 10000.0, DEFAULT_STIFFNESS,
-          PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_TEXTURE_GAIN,
-      g_param_spec_double ("texture-gain", "Texture gain", "Lateral texture "
+          PFLAGS_PLAYING);
+  pspecs[PROP_TEXTURE_GAIN] = g_param_spec_double ("texture-gain", "Texture gain", "Lateral texture "
           "force per unit slope and newton of normal force (0 to 10). "
-          "Default 0.3", 0.0, 10.0, DEFAULT_TEXTURE_GAIN, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_FRICTION,
-      g_param_spec_double ("friction", "Friction", "Friction coefficient on "
+          "Default 0.3", 0.0, 10.0, DEFAULT_TEXTURE_GAIN, PFLAGS_PLAYING);
+  pspecs[PROP_FRICTION] = g_param_spec_double ("friction", "Friction", "Friction coefficient on "
           "a smooth surface, mu0 (0 to 2). Default 0.2", 0.0, 2.0,
-          DEFAULT_FRICTION, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_FRICTION_GAIN,
-      g_param_spec_double ("friction-gain", "Friction gain", "Increase of the "
+          DEFAULT_FRICTION, PFLAGS_PLAYING);
+  pspecs[PROP_FRICTION_GAIN] = g_param_spec_double ("friction-gain", "Friction gain", "Increase of the "
           "friction coefficient per unit of roughness R: mu = mu0 + gain R "
           "(0 to 100). Default 1", 0.0, 100.0, DEFAULT_FRICTION_GAIN,
-          PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_FRICTION_MAX,
-      g_param_spec_double ("friction-max", "Friction max", "Upper limit of "
+          PFLAGS_PLAYING);
+  pspecs[PROP_FRICTION_MAX] = g_param_spec_double ("friction-max", "Friction max", "Upper limit of "
           "the friction coefficient (0 to 5). Default 1.5", 0.0, 5.0,
-          DEFAULT_FRICTION_MAX, PFLAGS_PLAYING));
+          DEFAULT_FRICTION_MAX, PFLAGS_PLAYING);
   /* workspace */
-  g_object_class_install_property (gobject_class, PROP_MM_PER_PIXEL,
-      g_param_spec_double ("mm-per-pixel", "mm per pixel", "Workspace scale: "
+  pspecs[PROP_MM_PER_PIXEL] = g_param_spec_double ("mm-per-pixel", "mm per pixel", "Workspace scale: "
           "device millimetres per grid step of the surface (0.001 to 100). "
-          "Default 0.1", 0.001, 100.0, DEFAULT_MM_PER_PIXEL, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_MM_PER_HEIGHT,
-      g_param_spec_double ("mm-per-height", "mm per height unit", "Workspace "
+          "Default 0.1", 0.001, 100.0, DEFAULT_MM_PER_PIXEL, PFLAGS_PLAYING);
+  pspecs[PROP_MM_PER_HEIGHT] = g_param_spec_double ("mm-per-height", "mm per height unit", "Workspace "
           "scale: device millimetres per unit of surface height (0 to 100). "
-          "Default 0.1", 0.0, 100.0, DEFAULT_MM_PER_HEIGHT, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_ORIGIN_X,
-      g_param_spec_double ("origin-x", "Origin x", "Device x in mm under the "
+          "Default 0.1", 0.0, 100.0, DEFAULT_MM_PER_HEIGHT, PFLAGS_PLAYING);
+  pspecs[PROP_ORIGIN_X] = g_param_spec_double ("origin-x", "Origin x", "Device x in mm under the "
           "surface centre (-1000 to 1000). Default 0", -1000.0, 1000.0, 0.0,
-          PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_ORIGIN_Y,
-      g_param_spec_double ("origin-y", "Origin y", "Device y in mm under the "
+          PFLAGS_PLAYING);
+  pspecs[PROP_ORIGIN_Y] = g_param_spec_double ("origin-y", "Origin y", "Device y in mm under the "
           "surface centre (-1000 to 1000). Default 0", -1000.0, 1000.0, 0.0,
-          PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_ORIGIN_Z,
-      g_param_spec_double ("origin-z", "Origin z", "Device z in mm of "
+          PFLAGS_PLAYING);
+  pspecs[PROP_ORIGIN_Z] = g_param_spec_double ("origin-z", "Origin z", "Device z in mm of "
           "surface height 0 (-1000 to 1000). Default 0", -1000.0, 1000.0, 0.0,
-          PFLAGS_PLAYING));
+          PFLAGS_PLAYING);
   /* safety */
-  g_object_class_install_property (gobject_class, PROP_MAX_FORCE,
-      g_param_spec_double ("max-force", "Max force", "Limit of the force "
+  pspecs[PROP_MAX_FORCE] = g_param_spec_double ("max-force", "Max force", "Limit of the force "
           "magnitude in N (0 to 50). Default 3.3", 0.0, 50.0,
-          DEFAULT_MAX_FORCE, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_SLEW_RATE,
-      g_param_spec_double ("slew-rate", "Slew rate", "Limit of the rate of "
+          DEFAULT_MAX_FORCE, PFLAGS_PLAYING);
+  pspecs[PROP_SLEW_RATE] = g_param_spec_double ("slew-rate", "Slew rate", "Limit of the rate of "
           "change of the force in N/s (0 = no limit, up to 1000000). "
-          "Default 1000", 0.0, 1e6, DEFAULT_SLEW_RATE, PFLAGS_PLAYING));
-  g_object_class_install_property (gobject_class, PROP_WATCHDOG,
-      g_param_spec_uint ("watchdog", "Watchdog", "Milliseconds without a new "
+          "Default 1000", 0.0, 1e6, DEFAULT_SLEW_RATE, PFLAGS_PLAYING);
+  pspecs[PROP_WATCHDOG] = g_param_spec_uint ("watchdog", "Watchdog", "Milliseconds without a new "
           "frame after which the force ramps to zero (0 = off, up to 60000). "
-          "Default 100", 0, 60000, DEFAULT_WATCHDOG, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_RAMP_TIME,
-      g_param_spec_uint ("ramp-time", "Ramp time", "Milliseconds for the "
+          "Default 100", 0, 60000, DEFAULT_WATCHDOG, PFLAGS_READY);
+  pspecs[PROP_RAMP_TIME] = g_param_spec_uint ("ramp-time", "Ramp time", "Milliseconds for the "
           "force gain to ramp from 1 to 0 on EOS, PAUSED, watchdog, and back "
           "up (0 = immediate, up to 1000). Default 20", 0, 1000,
-          DEFAULT_RAMP_TIME, PFLAGS_PLAYING));
+          DEFAULT_RAMP_TIME, PFLAGS_PLAYING);
   /* log and messages */
-  g_object_class_install_property (gobject_class, PROP_LOG_FILE,
-      g_param_spec_string ("log-file", "Log file", "CSV file, one row per "
+  pspecs[PROP_LOG_FILE] = g_param_spec_string ("log-file", "Log file", "CSV file, one row per "
           "servo tick: t,x,y,z,fx,fy,fz (s since start, probe m, force N). "
-          "Default none", NULL, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_MESSAGE,
-      g_param_spec_boolean ("message", "Message", "Post the 'haptic-stats' "
+          "Default none", NULL, PFLAGS_READY);
+  pspecs[PROP_MESSAGE] = g_param_spec_boolean ("message", "Message", "Post the 'haptic-stats' "
           "element message about once a second. Default true", TRUE,
-          PFLAGS_READY));
+          PFLAGS_READY);
   /* hid */
-  g_object_class_install_property (gobject_class, PROP_VENDOR_ID,
-      g_param_spec_uint ("vendor-id", "Vendor ID", "USB vendor ID of the HID "
+  pspecs[PROP_VENDOR_ID] = g_param_spec_uint ("vendor-id", "Vendor ID", "USB vendor ID of the HID "
           "device (0 to 0xffff). Default 0x1209 (pid.codes)", 0, 0xffff,
-          DEFAULT_VENDOR_ID, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_PRODUCT_ID,
-      g_param_spec_uint ("product-id", "Product ID", "USB product ID of the "
+          DEFAULT_VENDOR_ID, PFLAGS_READY);
+  pspecs[PROP_PRODUCT_ID] = g_param_spec_uint ("product-id", "Product ID", "USB product ID of the "
           "HID device (0 to 0xffff). Default 0x0001", 0, 0xffff,
-          DEFAULT_PRODUCT_ID, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_SERIAL,
-      g_param_spec_string ("serial", "Serial", "Serial number of the HID "
-          "device, to pick one of several. Default any", NULL, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_PATH,
-      g_param_spec_string ("path", "Path", "hidraw path of the HID device "
+          DEFAULT_PRODUCT_ID, PFLAGS_READY);
+  pspecs[PROP_SERIAL] = g_param_spec_string ("serial", "Serial", "Serial number of the HID "
+          "device, to pick one of several. Default any", NULL, PFLAGS_READY);
+  pspecs[PROP_PATH] = g_param_spec_string ("path", "Path", "hidraw path of the HID device "
           "(e.g. /dev/hidraw3); overrides the IDs. Default none", NULL,
-          PFLAGS_READY));
+          PFLAGS_READY);
   /* gpio */
-  g_object_class_install_property (gobject_class, PROP_GPIO_CHIP,
-      g_param_spec_string ("gpio-chip", "GPIO chip", "GPIO chip of the "
+  pspecs[PROP_GPIO_CHIP] = g_param_spec_string ("gpio-chip", "GPIO chip", "GPIO chip of the "
           "footswitch and vibro lines: name, path, label or number "
-          "(libgpiod). Default none", NULL, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_FOOTSWITCH_LINE,
-      g_param_spec_int ("footswitch-line", "Footswitch line", "GPIO line "
+          "(libgpiod). Default none", NULL, PFLAGS_READY);
+  pspecs[PROP_FOOTSWITCH_LINE] = g_param_spec_int ("footswitch-line", "Footswitch line", "GPIO line "
           "offset of the footswitch, which freezes the palpated frame (-1 = "
-          "none, up to 1023). Default -1", -1, 1023, -1, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_FOOTSWITCH_MODE,
-      g_param_spec_enum ("footswitch-mode", "Footswitch mode", "hold: frozen "
+          "none, up to 1023). Default -1", -1, 1023, -1, PFLAGS_READY);
+  pspecs[PROP_FOOTSWITCH_MODE] = g_param_spec_enum ("footswitch-mode", "Footswitch mode", "hold: frozen "
           "while pressed; toggle: each press freezes or unfreezes. Default "
           "hold", SR_TYPE_HAPTIC_FOOTSWITCH_MODE, DEFAULT_FOOTSWITCH_MODE,
-          PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_FOOTSWITCH_ACTIVE_LOW,
-      g_param_spec_boolean ("footswitch-active-low", "Footswitch active low",
+          PFLAGS_READY);
+  pspecs[PROP_FOOTSWITCH_ACTIVE_LOW] = g_param_spec_boolean ("footswitch-active-low", "Footswitch active low",
           "The footswitch pulls the line low when pressed (pull-up bias on). "
-          "Default true", TRUE, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_VIBRO_LINE,
-      g_param_spec_int ("vibro-line", "Vibro line", "GPIO line offset of a "
+          "Default true", TRUE, PFLAGS_READY);
+  pspecs[PROP_VIBRO_LINE] = g_param_spec_int ("vibro-line", "Vibro line", "GPIO line offset of a "
           "vibrotactile actuator, pulsed with a duty cycle R / vibro-scale "
           "while in contact (-1 = none, up to 1023). Default -1", -1, 1023,
-          -1, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_VIBRO_SCALE,
-      g_param_spec_double ("vibro-scale", "Vibro scale", "Roughness R that "
+          -1, PFLAGS_READY);
+  pspecs[PROP_VIBRO_SCALE] = g_param_spec_double ("vibro-scale", "Vibro scale", "Roughness R that "
           "gives a 100% vibro duty cycle (0.000001 to 1000000). Default 1",
-          1e-6, 1e6, DEFAULT_VIBRO_SCALE, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_FREEZE,
-      g_param_spec_boolean ("freeze", "Freeze", "Keep palpating the current "
+          1e-6, 1e6, DEFAULT_VIBRO_SCALE, PFLAGS_READY);
+  pspecs[PROP_FREEZE] = g_param_spec_boolean ("freeze", "Freeze", "Keep palpating the current "
           "frame while the video goes on (as the footswitch does). Default "
-          "false", FALSE, PFLAGS_PLAYING));
+          "false", FALSE, PFLAGS_PLAYING);
   /* sim */
-  g_object_class_install_property (gobject_class, PROP_SIM_SPEED,
-      g_param_spec_double ("sim-speed", "Sim speed", "Speed of the sim probe "
+  pspecs[PROP_SIM_SPEED] = g_param_spec_double ("sim-speed", "Sim speed", "Speed of the sim probe "
           "along its scan path in mm/s (0.01 to 1000). Default 20", 0.01,
-          1000.0, DEFAULT_SIM_SPEED, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_SIM_DEPTH,
-      g_param_spec_double ("sim-depth", "Sim depth", "Depth of the sim probe "
+          1000.0, DEFAULT_SIM_SPEED, PFLAGS_READY);
+  pspecs[PROP_SIM_DEPTH] = g_param_spec_double ("sim-depth", "Sim depth", "Depth of the sim probe "
           "below the surface in mm (0 to 10). Default 0.5", 0.0, 10.0,
-          DEFAULT_SIM_DEPTH, PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_SIM_LINES,
-      g_param_spec_int ("sim-lines", "Sim lines", "Raster lines of the sim "
+          DEFAULT_SIM_DEPTH, PFLAGS_READY);
+  pspecs[PROP_SIM_LINES] = g_param_spec_int ("sim-lines", "Sim lines", "Raster lines of the sim "
           "scan path (1 to 1000). Default 8", 1, 1000, DEFAULT_SIM_LINES,
-          PFLAGS_READY));
-  g_object_class_install_property (gobject_class, PROP_SIM_UNPLUG_AFTER,
-      g_param_spec_uint ("sim-unplug-after", "Sim unplug after", "The sim "
+          PFLAGS_READY);
+  pspecs[PROP_SIM_UNPLUG_AFTER] = g_param_spec_uint ("sim-unplug-after", "Sim unplug after", "The sim "
           "device acts as unplugged this many ms after the servo starts, to "
           "try an application's error handling (0 = never, up to 3600000). "
-          "Default 0", 0, 3600000, 0, PFLAGS_READY));
+          "Default 0", 0, 3600000, 0, PFLAGS_READY);
+
+  g_object_class_install_properties (gobject_class, N_PROPS, pspecs);
 
   gst_element_class_add_static_pad_template (element_class, &sink_template);
   gst_element_class_set_static_metadata (element_class,
@@ -1174,36 +877,10 @@ sr_haptic_sink_class_init (SrHapticSinkClass * klass)
 static void
 sr_haptic_sink_init (SrHapticSink * self)
 {
-  self->device = DEFAULT_DEVICE;
-  self->rate = DEFAULT_RATE;
-  self->watchdog_ms = DEFAULT_WATCHDOG;
-  self->vendor_id = DEFAULT_VENDOR_ID;
-  self->product_id = DEFAULT_PRODUCT_ID;
-  self->footswitch_line = -1;
-  self->footswitch_mode = DEFAULT_FOOTSWITCH_MODE;
-  self->footswitch_active_low = TRUE;
-  self->vibro_line = -1;
-  self->vibro_scale = DEFAULT_VIBRO_SCALE;
-  self->message = TRUE;
-  self->sim_speed = DEFAULT_SIM_SPEED;
-  self->sim_depth = DEFAULT_SIM_DEPTH;
-  self->sim_lines = DEFAULT_SIM_LINES;
-  self->priority = DEFAULT_PRIORITY;
-  self->cpu = DEFAULT_CPU;
-  self->io_timeout_ms = DEFAULT_IO_TIMEOUT;
-
-  g_mutex_init (&self->params_lock);
-  sr_haptic_params_init (&self->params);
-  self->params.max_force = DEFAULT_MAX_FORCE;
-  self->params.stiffness = DEFAULT_STIFFNESS;
-  self->params.slew_rate = DEFAULT_SLEW_RATE;
-  self->params.ramp_time = DEFAULT_RAMP_TIME * 1e-3;
-  self->params.mm_per_pixel = DEFAULT_MM_PER_PIXEL;
-  self->params.mm_per_height = DEFAULT_MM_PER_HEIGHT;
-  self->params.texture_gain = DEFAULT_TEXTURE_GAIN;
-  self->params.friction_base = DEFAULT_FRICTION;
-  self->params.friction_gain = DEFAULT_FRICTION_GAIN;
-  self->params.friction_max = DEFAULT_FRICTION_MAX;
+  for (guint i = 1; i < N_PROPS; i++) {
+    g_value_init (V (i), G_PARAM_SPEC_VALUE_TYPE (pspecs[i]));
+    g_param_value_set_default (pspecs[i], V (i));
+  }
   /* sync stays on (the base class default): the surface under the probe
    * is the frame on screen at that moment */
 }

@@ -69,7 +69,7 @@ if build_benchmarks
     c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
     dependencies : [sr_benchutil_dep, gst_dep, gstapp_dep, sr_pre_dep])
   skinhapticbench = executable('skinhapticbench', files('bench/hapticbench.c'),
-    c_args : tool_c_args, dependencies : [sr_benchutil_dep, gst_dep])
+    c_args : tool_c_args, dependencies : [sr_benchutil_dep, sr_haptics_dep, gst_dep])
   skinsoak = executable('skinsoak', files('bench/soak.c'),
     c_args : tool_c_args, dependencies : [gst_dep])
   configure_file(input : 'bench/skinbench.py', output : 'skinbench',

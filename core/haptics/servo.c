@@ -5,7 +5,9 @@
 #include "haptics/servo_tick.h"
 #include "haptics/triple_buffer.h"
 
+#include <dlfcn.h>
 #include <errno.h>
+#include <link.h>
 #include <math.h>
 #include <pthread.h>
 #include <sched.h>
@@ -24,8 +26,10 @@
 #define SERVO_STACK (256 * 1024)
 #define MAX_RETIRED 64
 #define LAT_WINDOW 512          /* latency samples kept per window */
-#define LAT_BIN_MS 0.1
-#define LAT_BINS 10000          /* 0 to 1 s; the last bin holds the rest */
+/* latency histogram: 0.1 ms bins to 100 ms, then 1 ms bins to 10 s; the
+ * last bin holds the rest */
+#define LAT_FINE 1000
+#define LAT_BINS (LAT_FINE + 9900)
 #define QUIT_RAMP_NS 500000000  /* the longest ramp down at stop */
 
 typedef struct {
@@ -207,6 +211,42 @@ unlock_pages (const void *p, size_t n)
 {
   if (p && n)
     (void) munlock (p, n);
+}
+
+/* The code the loop runs (this library, libc, libm) is mapped and locked
+ * before the first deadline, so no tick waits for a page fault. */
+typedef struct {
+  const void *addr[3];
+} TextWanted;
+
+static int
+lock_text_of (struct dl_phdr_info *info, size_t size, void *data)
+{
+  TextWanted *w = data;
+  for (int i = 0; i < info->dlpi_phnum; i++) {
+    const ElfW (Phdr) * ph = &info->dlpi_phdr[i];
+    uintptr_t lo = info->dlpi_addr + ph->p_vaddr, hi = lo + ph->p_memsz;
+    bool wanted = false;
+    if (ph->p_type != PT_LOAD || !(ph->p_flags & PF_X))
+      continue;
+    for (int k = 0; k < 3; k++)
+      if ((uintptr_t) w->addr[k] >= lo && (uintptr_t) w->addr[k] < hi)
+        wanted = true;
+    if (wanted) {
+      uintptr_t page = (uintptr_t) sysconf (_SC_PAGESIZE);
+      lo &= ~(page - 1);
+      lock_pages ((const void *) lo, hi - lo);
+    }
+  }
+  return 0;
+}
+
+static void
+lock_code (void)
+{
+  TextWanted w = { {(const void *) sr_servo_start,
+          (const void *) clock_nanosleep, (const void *) sqrt} };
+  dl_iterate_phdr (lock_text_of, &w);
 }
 
 static void
@@ -393,9 +433,9 @@ hist_quantile (const uint32_t * hist, uint64_t total, double q)
   for (int b = 0; b < LAT_BINS; b++) {
     acc += hist[b];
     if (acc >= want)
-      return (b + 0.5) * LAT_BIN_MS;
+      return b < LAT_FINE ? (b + 0.5) * 0.1 : 100.0 + (b - LAT_FINE) + 0.5;
   }
-  return LAT_BINS * LAT_BIN_MS;
+  return 10000.0;
 }
 
 /* The first tick that renders a newly published surface. */
@@ -418,7 +458,7 @@ note_latency (SrServo * s, SrSurfaceExchange * ex, int64_t now)
     s->lat_win[s->lat_n++] = ms;
   if (ms > s->lat_max)
     s->lat_max = ms;
-  bin = (int) (ms / LAT_BIN_MS);
+  bin = ms < 100.0 ? (int) (ms * 10.0) : LAT_FINE + (int) (ms - 100.0);
   s->lat_hist[bin < LAT_BINS ? bin : LAT_BINS - 1]++;
   s->lat_total++;
 }
@@ -461,6 +501,7 @@ io_loop (void *data)
   int vib_level = 0;
   SrHapticSample smp;
 
+  pthread_setname_np (pthread_self (), "sr-servo-io");
   /* the servo's first post: its own scheduling is settled */
   while (sem_wait (&s->io_wake) != 0 && errno == EINTR);
   if (atomic_load (&s->rt_state) > 0)
@@ -689,7 +730,9 @@ servo_loop (void *data)
   Counters k;
 
   event (s, SR_SERVO_EV_THREAD_ENTER, SR_OK, NULL, NULL);
+  pthread_setname_np (pthread_self (), "sr-servo");
   servo_schedule (s);
+  lock_code ();
   if (s->io_thread_on)
     sem_post (&s->io_wake);     /* the I/O thread may start (rt_state set) */
   servo_warm_up (s);
@@ -871,6 +914,7 @@ house_loop (void *data)
   SrServo *s = data;
   unsigned posted = 0, begun = 0, ended = 0;
   bool rt_done = false;
+  pthread_setname_np (pthread_self (), "sr-servo-house");
   for (;;) {
     SrServoStats st;
     unsigned seq, b, e;
