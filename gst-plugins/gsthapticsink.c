@@ -882,5 +882,8 @@ sr_haptic_sink_init (SrHapticSink * self)
     g_param_value_set_default (pspecs[i], V (i));
   }
   /* sync stays on (the base class default): the surface under the probe
-   * is the frame on screen at that moment */
+   * is the frame on screen at that moment. Rendering is one copy into a
+   * slot, so no processing deadline; the render delay (one servo period)
+   * is set at start */
+  gst_base_sink_set_processing_deadline (GST_BASE_SINK (self), 0);
 }

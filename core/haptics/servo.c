@@ -547,7 +547,8 @@ io_loop (void *data)
       IoSample out = { smp, true };
       seq_write (&s->smp_seq, &s->smp, &out, sizeof out);
     }
-    if (atomic_load (&s->io_quit))
+    /* at stop, the last command (zero force) is written first */
+    if (atomic_load (&s->io_quit) && atomic_load (&s->cmd_seq) == seen)
       break;
   }
   if (s->vibro && vib_level)

@@ -3,6 +3,7 @@
 core_tests += [['test_haptics', files('test_haptics.c'), [sr_haptics_dep]]]
 core_tests += [['test_hid', files('test_hid.c'), [sr_haptics_dep]]]
 core_tests += [['test_gpio', files('test_gpio.c'), [sr_haptics_dep]]]
+core_tests += [['test_servo', files('test_servo.c'), [sr_haptics_dep]]]
 core_tests += [['test_servo_buffers', files('test_servo_buffers.c'), [sr_haptics_dep]]]
 element_tests += [['test_hapticsink', files('test_hapticsink.c'), []]]
 script_tests += [['hidtest_nodevice', files('hidtest_nodevice.sh'), []]]

@@ -136,8 +136,9 @@ make_sink (const gchar * log)
 {
   GstElement *s = gst_element_factory_make ("hapticsink", NULL);
   fail_unless (s != NULL);
-  /* a real-time servo when the system allows it, else a warning */
-  g_object_set (s, "device", 0, "priority", 50, NULL);
+  /* default priority: a real-time servo when the system allows it, else
+   * one warning */
+  g_object_set (s, "device", 0, NULL);
   if (log)
     g_object_set (s, "log-file", log, NULL);
   return s;
@@ -669,6 +670,81 @@ START_TEST (test_resize)
 }
 END_TEST
 
+/* A flushing seek: from FLUSH_START the force ramps to zero; after
+ * FLUSH_STOP and a new segment the next frames bring it back. */
+START_TEST (test_flush)
+{
+  gchar *log = tmp_log ("hapticsink-flush");
+  GstElement *sink = make_sink (log);
+  Rig r;
+  GArray *rows;
+  GstSegment seg;
+  double a, b;
+  int n_zero = 0, n_back = 0;
+
+  rig_start (&r, sink, SURFACE_CAPS);
+  push_for (&r, 0.3, 0.02, 0.0, 0.0, 0.0);
+  a = now_s ();
+  fail_unless (gst_harness_push_event (r.h, gst_event_new_flush_start ()));
+  g_usleep (250000);
+  b = now_s ();
+  fail_unless (gst_harness_push_event (r.h, gst_event_new_flush_stop (TRUE)));
+  gst_segment_init (&seg, GST_FORMAT_TIME);
+  fail_unless (gst_harness_push_event (r.h, gst_event_new_segment (&seg)));
+  push_for (&r, 0.3, 0.02, 0.0, 0.0, 0.0);
+  rig_stop (&r);
+  rig_free (&r);
+  rows = read_log (log);
+  for (guint i = 0; i < rows->len; i++) {
+    Row *x = &g_array_index (rows, Row, i);
+    fail_unless (mag (x) <= 3.3 + 1e-9);
+    /* zero 20 ms ramp + 5 ms after FLUSH_START, until FLUSH_STOP */
+    if (x->t > a - r.t_before + 0.025 && x->t < b - r.t_after) {
+      fail_unless (mag (x) == 0.0, "row %u at %.4f s, flushing: |F| = %g",
+          i, x->t, mag (x));
+      n_zero++;
+    } else if (x->t > b - r.t_before + 0.1 && mag (x) > 0.05)
+      n_back++;
+  }
+  fail_unless (n_zero > 100, "%d rows while flushing", n_zero);
+  fail_unless (n_back > 100, "%d rows in contact after the flush", n_back);
+  fail_unless (mag (&g_array_index (rows, Row, rows->len - 1)) == 0.0);
+  g_array_unref (rows);
+  g_unlink (log);
+  g_free (log);
+}
+END_TEST
+
+/* sync is on by default, and the latency the sink adds is one servo
+ * period (a surface reaches the probe at the next tick). */
+START_TEST (test_sync_latency)
+{
+  GstElement *sink = make_sink (NULL);
+  gboolean sync = FALSE;
+  GstHarness *h;
+  g_object_get (sink, "sync", &sync, NULL);
+  fail_unless (sync);
+  g_object_set (sink, "rate", 500, NULL);
+  h = gst_harness_new_with_element (sink, "sink", NULL);
+  /* the harness turns sync off on the sinks it holds */
+  g_object_set (sink, "sync", TRUE, NULL);
+  gst_harness_set_live (h, TRUE);
+  gst_harness_set_upstream_latency (h, 40 * GST_MSECOND);
+  gst_harness_set_src_caps_str (h, SURFACE_CAPS);
+  {
+    GstQuery *q = gst_query_new_latency ();
+    gboolean live;
+    GstClockTime min, max;
+    fail_unless (gst_element_query (sink, q));
+    gst_query_parse_latency (q, &live, &min, &max);
+    fail_unless (live);
+    fail_unless_equals_uint64 (min, 40 * GST_MSECOND + GST_SECOND / 500);
+    gst_query_unref (q);
+  }
+  gst_harness_teardown (h);
+}
+END_TEST
+
 static void
 expect_ready_error (GstElement * e, const gchar * text, const gchar * debug)
 {
@@ -738,6 +814,8 @@ hapticsink_suite (void)
   tcase_add_test (tc, test_freeze);
   tcase_add_test (tc, test_unplug);
   tcase_add_test (tc, test_resize);
+  tcase_add_test (tc, test_flush);
+  tcase_add_test (tc, test_sync_latency);
   suite_add_tcase (s, tc);
   tc = tcase_create ("errors");
   tcase_add_test (tc, test_hid_absent);
