@@ -1,5 +1,7 @@
 /* test_gpio.c: footswitch and vibro logic through a fake line; the real
  * libgpiod path with a chip that does not exist. */
+#include "config.h"
+
 #include <check.h>
 #include <math.h>
 #include <stdio.h>
@@ -122,6 +124,10 @@ START_TEST (test_missing_chip)
   ck_assert_ptr_nonnull (strstr (err, "/dev/gpiochip-none"));
   l = sr_gpio_open_input ("", 0, false, "test", err, sizeof err);
   ck_assert_ptr_null (l);
+#if !SR_HAVE_GPIOD
+  /* a build without libgpiod says so */
+  ck_assert_ptr_nonnull (strstr (err, "built without libgpiod"));
+#endif
   /* NULL lines are handled */
   ck_assert_int_lt (sr_gpio_get (NULL), 0);
   ck_assert_int_lt (sr_gpio_set (NULL, 1), 0);

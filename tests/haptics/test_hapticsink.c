@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "config.h"
 #include "skinmeta.h"
 
 #define W 65
@@ -772,6 +773,12 @@ expect_ready_error (GstElement * e, const gchar * text, const gchar * debug)
 START_TEST (test_hid_absent)
 {
   GstElement *e = gst_element_factory_make ("hapticsink", NULL);
+#if !SR_HAVE_HIDAPI
+  /* a build without hidapi says so, whatever the device */
+  gst_util_set_object_arg (G_OBJECT (e), "device", "hid");
+  expect_ready_error (e, "built without its backend", "built without hidapi");
+  return;
+#endif
   gst_util_set_object_arg (G_OBJECT (e), "device", "hid");
   expect_ready_error (e, "hid 1209:0001", "no HID device");
   e = gst_element_factory_make ("hapticsink", NULL);
@@ -793,7 +800,8 @@ START_TEST (test_gpio_absent)
   expect_ready_error (e, "chip 'gpiochip-none', line 3", "gpiochip-none");
   e = gst_element_factory_make ("hapticsink", NULL);
   g_object_set (e, "gpio-chip", "/dev/gpiochip-none", "vibro-line", 1, NULL);
-  expect_ready_error (e, "vibrotactile", "could not be opened");
+  expect_ready_error (e, "vibrotactile", SR_HAVE_GPIOD ? "could not be opened"
+      : "built without libgpiod");
   e = gst_element_factory_make ("hapticsink", NULL);
   g_object_set (e, "footswitch-line", 2, NULL);
   expect_ready_error (e, "no gpio-chip", "");

@@ -1,6 +1,8 @@
 /* test_hid.c: the hid backend through a fake transport, checked byte by
  * byte against the report layout of docs/haptics.md ("HID report
  * protocol"); unplug; the real hidapi path with no device attached. */
+#include "config.h"
+
 #include <check.h>
 #include <math.h>
 #include <stdint.h>
@@ -314,6 +316,7 @@ START_TEST (test_absent)
 }
 END_TEST
 
+#if SR_HAVE_HIDAPI
 /* The real hidapi path: no HID device here, so every open fails with a
  * sentence. */
 START_TEST (test_hidapi_no_device)
@@ -341,6 +344,25 @@ START_TEST (test_hidapi_no_device)
   sr_haptic_device_free (d);
 }
 END_TEST
+#else
+/* A build without hidapi: opening the hidapi transport or the hid device
+ * says that skinrough was built without it. */
+START_TEST (test_hidapi_no_device)
+{
+  char err[512] = "";
+  SrHidMatch m = { 0x1209, 0x0001, NULL, NULL };
+  ck_assert_ptr_null (sr_hid_transport_open_hidapi (&m, err, sizeof err));
+  ck_assert_ptr_nonnull (strstr (err, "built without hidapi"));
+  SrHidConfig c;
+  sr_hid_config_init (&c);
+  SrHapticDevice *d = sr_haptic_device_new_hid (&c, NULL, NULL);
+  ck_assert_int_eq (sr_haptic_device_open (d), SR_ERR_UNSUPPORTED);
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "hid 1209:0001"));
+  ck_assert_ptr_nonnull (strstr (d->err.msg, "built without hidapi"));
+  sr_haptic_device_free (d);
+}
+END_TEST
+#endif
 
 static Suite *
 hid_suite (void)
