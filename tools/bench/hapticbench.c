@@ -3,12 +3,14 @@
  * glass-to-force latency (docs/haptics.md, "Measured figures").
  *
  *   skinhapticbench [--seconds S] [--size WxH] [--priority P] [--rate HZ]
- *                   [--spin US] [--cpu N] [--live] [--encoder] [--no-sync]
+ *                   [--spin US] [--cpu N] [--live [--fps F]] [--encoder]
+ *                   [--no-sync]
  *                   [--verbose] [--pipeline "DESC with hapticsink name=hs"]
  *       a pipeline into hapticsink device=sim with its default properties
  *       (priority, spin, cpu: only when given). Default: videotestsrc
  *       pattern=ball ! WxH ! skinstretch ! bilateral ! sobelgrad ! sfgblend
- *       ! roughness ! hapticsink. --live: skintestsrc is-live=true at 30 fps
+ *       ! roughness ! hapticsink. --live: skintestsrc is-live=true at F fps
+ *       (30)
  *       with queues between the stages, as tools/main-job.sh runs it;
  *       --encoder adds its tee to x264enc tune=zerolatency.
  *   skinhapticbench --baseline [--seconds S] [--priority P] [--rate HZ]
@@ -164,7 +166,8 @@ baseline (const SrServoConfig * cfg, gdouble seconds)
 /* ---- a pipeline into hapticsink ----------------------------------------- */
 
 static gchar *
-build_desc (gint w, gint h, gboolean live, gboolean encoder, const char *hs)
+build_desc (gint w, gint h, gint fps, gboolean live, gboolean encoder,
+    const char *hs)
 {
   if (!live)
     return g_strdup_printf ("videotestsrc pattern=ball ! "
@@ -172,9 +175,9 @@ build_desc (gint w, gint h, gboolean live, gboolean encoder, const char *hs)
         "sobelgrad ! sfgblend ! roughness ! %s", w, h, hs);
   return g_strdup_printf ("skintestsrc scene=mixed motion=handheld seed=7 "
       "is-live=true ! video/x-raw,format=RGB,width=%d,height=%d,"
-      "framerate=30/1 ! skinstretch ! queue ! bilateral ! queue ! sobelgrad "
+      "framerate=%d/1 ! skinstretch ! queue ! bilateral ! queue ! sobelgrad "
       "! queue ! sfgblend ! queue ! roughness scale-mode=fixed ! tee name=t "
-      "%s t. ! queue leaky=downstream max-size-buffers=2 ! %s", w, h,
+      "%s t. ! queue leaky=downstream max-size-buffers=2 ! %s", w, h, fps,
       encoder ? "t. ! queue ! videoconvert ! x264enc speed-preset=veryfast "
       "tune=zerolatency ! fakesink" : "", hs);
 }
@@ -184,7 +187,7 @@ main (int argc, char **argv)
 {
   gboolean base = FALSE, live = FALSE, encoder = FALSE, nosync = FALSE;
   gdouble seconds = 10.0;
-  gint w = 640, h = 480;
+  gint w = 640, h = 480, fps = 30;
   SrServoConfig cfg;
   gboolean prio_set = FALSE, spin_set = FALSE, cpu_set = FALSE;
   const gchar *desc_opt = NULL;
@@ -209,6 +212,8 @@ main (int argc, char **argv)
       }
     } else if (!strcmp (a, "--priority") && i + 1 < argc)
       cfg.priority = atoi (argv[++i]), prio_set = TRUE;
+    else if (!strcmp (a, "--fps") && i + 1 < argc)
+      fps = MAX (1, atoi (argv[++i]));
     else if (!strcmp (a, "--rate") && i + 1 < argc)
       cfg.rate = (unsigned) atoi (argv[++i]);
     else if (!strcmp (a, "--spin") && i + 1 < argc)
@@ -229,7 +234,7 @@ main (int argc, char **argv)
       verbose = TRUE;
     else {
       fprintf (stderr, "usage: skinhapticbench [--seconds S] [--size WxH] "
-          "[--priority P] [--rate HZ] [--spin US] [--cpu N] [--live] "
+          "[--priority P] [--rate HZ] [--spin US] [--cpu N] [--live] [--fps F] "
           "[--encoder] [--no-sync] [--pipeline DESC] [--baseline] "
           "[--verbose]\n");
       return 2;
@@ -256,8 +261,8 @@ main (int argc, char **argv)
       g_string_append_printf (g, " cpu=%d", cfg.cpu);
     hs_desc = g_string_free (g, FALSE);
   }
-  desc = desc_opt ? g_strdup (desc_opt) : build_desc (w, h, live, encoder,
-      hs_desc);
+  desc = desc_opt ? g_strdup (desc_opt) : build_desc (w, h, fps, live,
+      encoder, hs_desc);
   if (verbose)
     fprintf (stderr, "%s\n", desc);
   pipe = gst_parse_launch (desc, &err);
@@ -319,7 +324,7 @@ main (int argc, char **argv)
   gst_element_set_state (pipe, GST_STATE_NULL);
   {
     gdouble el = (t1 - t0) * 1e-3;
-    printf ("{\"live\": %s, \"encoder\": %s, \"sync\": %s, \"spin\": %u, "
+    printf ("{\"live\": %s, \"fps_source\": %d, \"encoder\": %s, \"sync\": %s, \"spin\": %u, "
         "\"seconds\": %.2f, \"size\": \"%dx%d\", \"priority\": %d, "
         "\"realtime\": %s, \"fps\": %.2f, \"servo_rate\": %.1f, \"ticks\": %"
         G_GUINT64_FORMAT ", \"missed\": %" G_GUINT64_FORMAT ", "
@@ -327,7 +332,7 @@ main (int argc, char **argv)
         "\"worst_window_late_fraction\": %.5f, \"min_window_rate\": %.1f, "
         "\"max_lateness_us\": %.0f, \"peak_force\": %.3f, "
         "\"latency_frames\": %" G_GUINT64_FORMAT ", \"latency_median_ms\": "
-        "%.2f, \"latency_p95_ms\": %.2f}\n", live ? "true" : "false",
+        "%.2f, \"latency_p95_ms\": %.2f}\n", live ? "true" : "false", fps,
         encoder ? "true" : "false", nosync ? "false" : "true", cfg.spin_us,
         el, w, h, t.priority, t.realtime ? "true" : "false", frames / el,
         t.windows ? t.sum_rate / t.windows : 0.0, t.ticks, t.missed,
