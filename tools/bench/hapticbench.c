@@ -213,7 +213,7 @@ main (int argc, char **argv)
     } else if (!strcmp (a, "--priority") && i + 1 < argc)
       cfg.priority = atoi (argv[++i]), prio_set = TRUE;
     else if (!strcmp (a, "--fps") && i + 1 < argc)
-      fps = MAX (1, atoi (argv[++i]));
+      fps = atoi (argv[++i]), fps = fps < 1 ? 1 : fps;
     else if (!strcmp (a, "--rate") && i + 1 < argc)
       cfg.rate = (unsigned) atoi (argv[++i]);
     else if (!strcmp (a, "--spin") && i + 1 < argc)
