@@ -26,10 +26,11 @@
 #define SERVO_STACK (256 * 1024)
 #define MAX_RETIRED 64
 #define LAT_WINDOW 512          /* latency samples kept per window */
-/* latency histogram: 0.1 ms bins to 100 ms, then 1 ms bins to 10 s; the
- * last bin holds the rest */
+/* latency histogram: 0.1 ms bins to 100 ms, 1 ms bins to 10 s, 100 ms
+ * bins to 100 s; the last bin holds the rest */
 #define LAT_FINE 1000
-#define LAT_BINS (LAT_FINE + 9900)
+#define LAT_MID (LAT_FINE + 9900)
+#define LAT_BINS (LAT_MID + 900)
 #define QUIT_RAMP_NS 500000000  /* the longest ramp down at stop */
 
 typedef struct {
@@ -433,9 +434,10 @@ hist_quantile (const uint32_t * hist, uint64_t total, double q)
   for (int b = 0; b < LAT_BINS; b++) {
     acc += hist[b];
     if (acc >= want)
-      return b < LAT_FINE ? (b + 0.5) * 0.1 : 100.0 + (b - LAT_FINE) + 0.5;
+      return b < LAT_FINE ? (b + 0.5) * 0.1 : b < LAT_MID ?
+          100.0 + (b - LAT_FINE) + 0.5 : 10000.0 + (b - LAT_MID + 0.5) * 100.0;
   }
-  return 10000.0;
+  return 100000.0;
 }
 
 /* The first tick that renders a newly published surface. */
@@ -458,7 +460,8 @@ note_latency (SrServo * s, SrSurfaceExchange * ex, int64_t now)
     s->lat_win[s->lat_n++] = ms;
   if (ms > s->lat_max)
     s->lat_max = ms;
-  bin = ms < 100.0 ? (int) (ms * 10.0) : LAT_FINE + (int) (ms - 100.0);
+  bin = ms < 100.0 ? (int) (ms * 10.0) : ms < 10000.0 ?
+      LAT_FINE + (int) (ms - 100.0) : LAT_MID + (int) ((ms - 10000.0) / 100.0);
   s->lat_hist[bin < LAT_BINS ? bin : LAT_BINS - 1]++;
   s->lat_total++;
 }
