@@ -6,8 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/fileio.h"
-
 struct SrBvhNode {
   double lo[3], hi[3];
   uint32_t first;      /* leaf: first tree slot; inner: left child */
@@ -240,8 +238,8 @@ build_node (Builder * bd, size_t first, size_t count)
   return self;
 }
 
-int
-sr_bvh_build (SrBvh * b, const SrMesh * m, char *err, size_t errlen)
+SrStatus
+sr_bvh_build (SrBvh * b, const SrMesh * m, SrError * err)
 {
   Builder bd;
   size_t n = m->n_triangles, i;
@@ -249,9 +247,9 @@ sr_bvh_build (SrBvh * b, const SrMesh * m, char *err, size_t errlen)
 
   memset (b, 0, sizeof (*b));
   if (n == 0)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "the mesh has no triangles");
+    return sr_error_set (err, SR_ERR_ARG, "the mesh has no triangles");
   if (n > UINT32_MAX / 2)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "too many triangles");
+    return sr_error_set (err, SR_ERR_ARG, "too many triangles (%zu)", n);
   memset (&bd, 0, sizeof (bd));
   bd.m = m;
   bd.cen = malloc (n * 3 * sizeof (double));
@@ -264,7 +262,8 @@ sr_bvh_build (SrBvh * b, const SrMesh * m, char *err, size_t errlen)
     free (bd.nodes);
     free (b->tv);
     b->tv = NULL;
-    return sr_io_fail (err, errlen, SR_IO_ERR_NOMEM, "out of memory");
+    return sr_error_set (err, SR_ERR_NOMEM,
+        "out of memory for the search tree of %zu triangles", n);
   }
   for (i = 0; i < n; i++) {
     int d;
@@ -287,7 +286,7 @@ sr_bvh_build (SrBvh * b, const SrMesh * m, char *err, size_t errlen)
   b->nodes = bd.nodes;
   b->n_nodes = bd.n_nodes;
   b->n_triangles = n;
-  return SR_IO_OK;
+  return SR_OK;
 }
 
 static inline double

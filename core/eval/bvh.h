@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "common/status.h"
 #include "io/mesh.h"
 
 typedef struct SrBvhNode SrBvhNode;
@@ -31,9 +32,9 @@ double sr_closest_point_triangle (const double p[3], const double a[3],
     const double b[3], const double c[3], double q[3]);
 
 /* Builds the tree over m's triangles (copied; m may change afterwards).
- * Returns SR_IO_OK, SR_IO_ERR_ARG for a mesh without triangles, or
- * SR_IO_ERR_NOMEM. */
-int sr_bvh_build (SrBvh * b, const SrMesh * m, char *err, size_t errlen);
+ * Returns SR_OK, SR_ERR_ARG for a mesh without triangles, or
+ * SR_ERR_NOMEM (err, when not NULL, says which). */
+SrStatus sr_bvh_build (SrBvh * b, const SrMesh * m, SrError * err);
 
 /* Nearest point of the mesh to p: returns the squared distance and, when
  * not NULL, the point q and the original index of its triangle. */

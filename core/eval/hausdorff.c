@@ -4,7 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "io/fileio.h"
 
 void
 sr_hausdorff_one_sided (const SrMesh * a, const SrBvh * b_tree,
@@ -33,29 +32,28 @@ sr_hausdorff_one_sided (const SrMesh * a, const SrBvh * b_tree,
   }
 }
 
-int
+SrStatus
 sr_hausdorff (const SrMesh * a, const SrMesh * b,
-    SrDistanceStats * a_to_b, SrDistanceStats * b_to_a, char *err,
-    size_t errlen)
+    SrDistanceStats * a_to_b, SrDistanceStats * b_to_a, SrError * err)
 {
   SrBvh tree;
-  int rc;
+  SrStatus rc;
 
   if (b->n_triangles == 0)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "mesh B has no triangles "
+    return sr_error_set (err, SR_ERR_ARG, "mesh B has no triangles "
         "to measure distances to");
   if (a->n_triangles == 0)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "mesh A has no triangles "
+    return sr_error_set (err, SR_ERR_ARG, "mesh A has no triangles "
         "to measure distances to");
-  rc = sr_bvh_build (&tree, b, err, errlen);
-  if (rc != SR_IO_OK)
+  rc = sr_bvh_build (&tree, b, err);
+  if (rc != SR_OK)
     return rc;
   sr_hausdorff_one_sided (a, &tree, a_to_b);
   sr_bvh_clear (&tree);
-  rc = sr_bvh_build (&tree, a, err, errlen);
-  if (rc != SR_IO_OK)
+  rc = sr_bvh_build (&tree, a, err);
+  if (rc != SR_OK)
     return rc;
   sr_hausdorff_one_sided (b, &tree, b_to_a);
   sr_bvh_clear (&tree);
-  return SR_IO_OK;
+  return SR_OK;
 }

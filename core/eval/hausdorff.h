@@ -23,9 +23,9 @@ typedef struct {
 void sr_hausdorff_one_sided (const SrMesh * a, const SrBvh * b_tree,
     SrDistanceStats * out);
 
-/* Both directions. B needs triangles for a_to_b, A for b_to_a. */
-int sr_hausdorff (const SrMesh * a, const SrMesh * b,
-    SrDistanceStats * a_to_b, SrDistanceStats * b_to_a, char *err,
-    size_t errlen);
+/* Both directions. B needs triangles for a_to_b, A for b_to_a; SR_OK,
+ * SR_ERR_ARG (a mesh without triangles) or SR_ERR_NOMEM. */
+SrStatus sr_hausdorff (const SrMesh * a, const SrMesh * b,
+    SrDistanceStats * a_to_b, SrDistanceStats * b_to_a, SrError * err);
 
 #endif

@@ -64,7 +64,7 @@ START_TEST (test_one_sided_by_hand)
   double v[3 * N_TRI_CASES], bv[9];
   int32_t bt[3] = { 0, 1, 2 };
   double sum = 0, sum2 = 0, mx = 0;
-  char err[256];
+  SrError se;
 
   for (size_t i = 0; i < N_TRI_CASES; i++) {
     memcpy (v + 3 * i, tri_cases[i].p, sizeof (tri_cases[i].p));
@@ -84,7 +84,7 @@ START_TEST (test_one_sided_by_hand)
   b.v = bv;
   b.n_triangles = 1;
   b.tri = bt;
-  ck_assert_int_eq (sr_bvh_build (&tree, &b, err, 256), 0);
+  ck_assert_int_eq (sr_bvh_build (&tree, &b, &se), SR_OK);
   sr_hausdorff_one_sided (&a, &tree, &st);
   sr_bvh_clear (&tree);
   ck_assert_uint_eq (st.n, N_TRI_CASES);
@@ -94,7 +94,7 @@ START_TEST (test_one_sided_by_hand)
   ck_assert (fabs (st.rms - sqrt (sum2 / N_TRI_CASES)) < 1e-12);
   ck_assert (st.min == 0);
   /* a mesh without triangles is refused as a target */
-  ck_assert_int_eq (sr_bvh_build (&tree, &a, err, 256), SR_IO_ERR_ARG);
+  ck_assert_int_eq (sr_bvh_build (&tree, &a, &se), SR_ERR_ARG);
 }
 END_TEST
 
@@ -122,11 +122,11 @@ START_TEST (test_parallel_squares)
    * sqrt(1 + 0.09), the 4 corners sqrt(2 + 0.09). */
   SrMesh a, b;
   SrDistanceStats ab, ba;
-  char err[256];
+  SrError se;
   double e1 = sqrt (1.09), e2 = sqrt (2.09);
   grid_mesh (&a, 2, 2, 1, 0, 0, 0);
   grid_mesh (&b, 4, 4, 1, -1, -1, 0.3);
-  ck_assert_int_eq (sr_hausdorff (&a, &b, &ab, &ba, err, 256), 0);
+  ck_assert_int_eq (sr_hausdorff (&a, &b, &ab, &ba, &se), SR_OK);
   ck_assert (fabs (ab.max - 0.3) < 1e-12 && fabs (ab.mean - 0.3) < 1e-12);
   ck_assert (fabs (ab.rms - 0.3) < 1e-12 && fabs (ab.min - 0.3) < 1e-12);
   ck_assert_uint_eq (ba.n, 16);
@@ -195,7 +195,7 @@ START_TEST (test_bvh_against_brute_force)
   SrTestRng rng;
   SrMesh m;
   SrBvh tree;
-  char err[256];
+  SrError se;
   size_t nt = 3000;
 
   sr_test_rng_seed (&rng, 5);
@@ -214,7 +214,7 @@ START_TEST (test_bvh_against_brute_force)
       m.tri[3 * t + j] = (int32_t) (3 * t + j);
     }
   }
-  ck_assert_int_eq (sr_bvh_build (&tree, &m, err, 256), 0);
+  ck_assert_int_eq (sr_bvh_build (&tree, &m, &se), SR_OK);
   for (int i = 0; i < 400; i++) {
     double p[3], best = INFINITY, q[3], d;
     size_t tri;
@@ -288,7 +288,7 @@ check_icp_undoes (double deg, double scale, int estimate_scale)
   SrMesh a, b;
   SrIcpParams ip;
   SrIcpResult r;
-  char err[256];
+  SrError se;
   double axis[3] = { 1, 2, 3 }, l = sqrt (14.0), w[3], R0[9], diag;
   double t0[3] = { 0.7, -0.4, 0.25 }, maxerr = 0;
 
@@ -305,7 +305,7 @@ check_icp_undoes (double deg, double scale, int estimate_scale)
   diag = sr_mesh_bbox_diagonal (&b, NULL, NULL);
   sr_icp_params_init (&ip);
   ip.estimate_scale = estimate_scale;
-  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, err, 256), 0);
+  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
   sr_icp_apply (&r, &a);
   /* vertex i of the moved-back A must sit on vertex i of B */
   for (size_t i = 0; i < a.n_vertices; i++)
@@ -349,17 +349,201 @@ START_TEST (test_icp_identity)
   SrMesh a, b;
   SrIcpParams ip;
   SrIcpResult r;
-  char err[256];
+  SrError se;
   bumpy_mesh (&a);
   bumpy_mesh (&b);
   sr_icp_params_init (&ip);
-  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, err, 256), 0);
+  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
   ck_assert (r.converged && r.iterations <= 2);
-  ck_assert (r.rms_point < 1e-9);
+  ck_assert (r.rms < 1e-9 && r.rms_start < 1e-9 && r.hausdorff < 1e-9);
   for (int k = 0; k < 3; k++)
     ck_assert (fabs (r.t[k]) < 1e-9);
   sr_mesh_clear (&a);
   sr_mesh_clear (&b);
+}
+END_TEST
+
+/* Horn's rotation from exact pairs v = R0 u: the correlation of the centred
+ * pairs gives R0 back; also for points on a plane (rank-2 correlation) and
+ * for a half turn. */
+START_TEST (test_rotation_from_correlation)
+{
+  static const double axes[3][4] = {
+    {1, 2, 3, 40}, {0, 0, 1, 179}, {1, -1, 0.5, 90}
+  };
+  for (int c = 0; c < 3; c++)
+    for (int planar = 0; planar < 2; planar++) {
+      double l = sqrt (axes[c][0] * axes[c][0] + axes[c][1] * axes[c][1] +
+          axes[c][2] * axes[c][2]), w[3], R0[9], R[9], M[9] = { 0 };
+      for (int k = 0; k < 3; k++)
+        w[k] = axes[c][k] / l * axes[c][3] * M_PI / 180;
+      sr_rotation_from_vector (w, R0);
+      /* 5 points with zero centroid */
+      double u[5][3] = { {1, 0, 0.5}, {0, 2, -1}, {-1, -1, 0.3}, {0.5, 0.2, 1},
+        {-0.5, -1.2, -0.8}
+      };
+      for (int i = 0; i < 5; i++) {
+        double v[3];
+        if (planar)
+          u[i][2] = 0;
+        for (int k = 0; k < 3; k++)
+          v[k] = R0[3 * k] * u[i][0] + R0[3 * k + 1] * u[i][1] +
+              R0[3 * k + 2] * u[i][2];
+        for (int r = 0; r < 3; r++)
+          for (int k = 0; k < 3; k++)
+            M[3 * r + k] += u[i][r] * v[k];
+      }
+      sr_rotation_from_correlation (M, R);
+      for (int k = 0; k < 9; k++)
+        ck_assert_msg (fabs (R[k] - R0[k]) < 1e-9, "case %d planar %d: "
+            "R[%d] %g, want %g", c, planar, k, R[k], R0[k]);
+    }
+}
+END_TEST
+
+/* The symmetric RMS of a pose, from the distance module (independent of
+ * ICP's own bookkeeping): pooled a_to_b and b_to_a, and the Hausdorff. */
+static void
+pooled (const SrMesh * a, const SrMesh * b, double *rms, double *haus)
+{
+  SrDistanceStats ab, ba;
+  SrError se;
+  ck_assert_int_eq (sr_hausdorff (a, b, &ab, &ba, &se), SR_OK);
+  *rms = sqrt ((ab.rms * ab.rms * (double) ab.n + ba.rms * ba.rms *
+          (double) ba.n) / (double) (ab.n + ba.n));
+  *haus = fmax (ab.max, ba.max);
+}
+
+/* Meshes that no rigid motion or scale brings together (B has a bump A
+ * lacks, heights a thousandth of the extent, as skinrough's heights of a
+ * photo): the result is never worse than the meshes as given, by the
+ * pooled RMS and by the Hausdorff distance, measured independently; the
+ * scale stays inside its bounds. */
+START_TEST (test_icp_never_worse)
+{
+  enum { N = 41 };
+  float za[N * N], zb[N * N];
+  char err[256];
+  for (int y = 0; y < N; y++)
+    for (int x = 0; x < N; x++) {
+      double r2 = (x - 28.0) * (x - 28.0) + (y - 12.0) * (y - 12.0);
+      za[y * N + x] = (float) (0.03 * sin (0.5 * x) * cos (0.4 * y));
+      zb[y * N + x] = (float) (0.03 * sin (0.5 * x + 0.3) * cos (0.4 * y) +
+          0.04 * exp (-r2 / 20) + 1e-4 * x);
+    }
+  for (int sc = 0; sc < 2; sc++) {
+    SrMesh a, b;
+    SrIcpParams ip;
+    SrIcpResult r;
+    SrError se;
+    double rms0, h0, rms1, h1;
+    ck_assert_int_eq (sr_mesh_from_grid (&a, za, NULL, N, N, 1, err, 256), 0);
+    ck_assert_int_eq (sr_mesh_from_grid (&b, zb, NULL, N, N, 1, err, 256), 0);
+    pooled (&a, &b, &rms0, &h0);
+    sr_icp_params_init (&ip);
+    ip.estimate_scale = sc;
+    ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
+    ck_assert (fabs (r.rms_start - rms0) < 1e-12 * (1 + rms0));
+    ck_assert (fabs (r.hausdorff_start - h0) < 1e-12 * (1 + h0));
+    sr_icp_apply (&r, &a);
+    pooled (&a, &b, &rms1, &h1);
+    ck_assert_msg (rms1 <= rms0 * (1 + 1e-12), "scale %d: rms %g -> %g", sc,
+        rms0, rms1);
+    ck_assert_msg (h1 <= h0 * (1 + 1e-12), "scale %d: hausdorff %g -> %g",
+        sc, h0, h1);
+    ck_assert (fabs (rms1 - r.rms) < 1e-9 * (1 + rms1));
+    ck_assert (r.converged);
+    ck_assert (r.s >= 0.5 && r.s <= 2);
+    if (!sc)
+      ck_assert (r.s == 1);
+    sr_mesh_clear (&a);
+    sr_mesh_clear (&b);
+  }
+}
+END_TEST
+
+/* A nearly flat mesh (heights 1/100 of the bumpy one's, about 1/1000 of
+ * the extent) turned 2 degrees about z and moved in its plane: the motion
+ * is recovered (vertex i back on vertex i). */
+START_TEST (test_icp_flat_in_plane)
+{
+  SrMesh a, b;
+  SrIcpParams ip;
+  SrIcpResult r;
+  SrError se;
+  double w[3] = { 0, 0, 2 * M_PI / 180 }, R0[9], t0[3] = { 0.6, -0.35, 0.01 };
+  double maxerr = 0;
+  bumpy_mesh (&b);
+  for (size_t i = 0; i < b.n_vertices; i++)
+    b.v[3 * i + 2] *= 0.01;
+  sr_mesh_init (&a);
+  a.n_vertices = b.n_vertices;
+  a.n_triangles = b.n_triangles;
+  a.v = malloc (3 * a.n_vertices * sizeof (double));
+  a.tri = malloc (3 * a.n_triangles * sizeof (*a.tri));
+  memcpy (a.v, b.v, 3 * a.n_vertices * sizeof (double));
+  memcpy (a.tri, b.tri, 3 * a.n_triangles * sizeof (*a.tri));
+  sr_rotation_from_vector (w, R0);
+  move_mesh (&a, R0, t0, 1);
+  sr_icp_params_init (&ip);
+  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
+  sr_icp_apply (&r, &a);
+  for (size_t i = 0; i < a.n_vertices; i++)
+    for (int k = 0; k < 3; k++)
+      maxerr = fmax (maxerr, fabs (a.v[3 * i + k] - b.v[3 * i + k]));
+  ck_assert_msg (maxerr < 1e-5, "residual %g after %d iterations", maxerr,
+      r.iterations);
+  ck_assert (r.converged && r.rms <= r.rms_start);
+  sr_mesh_clear (&a);
+  sr_mesh_clear (&b);
+}
+END_TEST
+
+/* A is B three times larger: the scale that would undo it, 1/3, is below
+ * the bound 0.5, so the scale stops at 0.5 and says so; with the bound
+ * 0.25 it finds 1/3. */
+START_TEST (test_icp_scale_bound)
+{
+  double I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, t0[3] = { 0, 0, 0 };
+  for (int wide = 0; wide < 2; wide++) {
+    SrMesh a, b;
+    SrIcpParams ip;
+    SrIcpResult r;
+    SrError se;
+    bumpy_mesh (&a);
+    bumpy_mesh (&b);
+    move_mesh (&a, I, t0, 3);
+    sr_icp_params_init (&ip);
+    ip.estimate_scale = 1;
+    ip.max_iterations = 300;
+    if (wide)
+      ip.scale_min = 0.25;
+    ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
+    ck_assert (r.rms <= r.rms_start && r.hausdorff <= r.hausdorff_start);
+    if (wide) {
+      ck_assert_msg (fabs (r.s - 1.0 / 3) < 1e-6, "scale %g", r.s);
+      ck_assert (!r.scale_at_bound);
+    } else {
+      ck_assert_msg (r.s == 0.5 && r.scale_at_bound, "scale %g", r.s);
+    }
+    sr_mesh_clear (&a);
+    sr_mesh_clear (&b);
+  }
+  {
+    SrMesh a, b;
+    SrIcpParams ip;
+    SrIcpResult r;
+    SrError se;
+    bumpy_mesh (&a);
+    bumpy_mesh (&b);
+    sr_icp_params_init (&ip);
+    ip.estimate_scale = 1;
+    ip.scale_min = 1.5;
+    ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_ERR_ARG);
+    ck_assert (strstr (se.msg, "scale bounds") != NULL);
+    sr_mesh_clear (&a);
+    sr_mesh_clear (&b);
+  }
 }
 END_TEST
 
@@ -377,6 +561,10 @@ meshcmp_suite (void)
   tcase_add_test (tc, test_icp_rigid);
   tcase_add_test (tc, test_icp_scale);
   tcase_add_test (tc, test_icp_identity);
+  tcase_add_test (tc, test_rotation_from_correlation);
+  tcase_add_test (tc, test_icp_never_worse);
+  tcase_add_test (tc, test_icp_flat_in_plane);
+  tcase_add_test (tc, test_icp_scale_bound);
   suite_add_tcase (s, tc);
   return s;
 }

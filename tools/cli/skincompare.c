@@ -15,6 +15,7 @@
 #include "io/obj.h"
 #include "io/ply.h"
 #include "rough/roughness.h"
+#include "toolio.h"
 
 static const char help_text[] =
     "NAME\n"
@@ -22,7 +23,8 @@ static const char help_text[] =
     "    distances and roughness\n"
     "\n"
     "SYNOPSIS\n"
-    "    skincompare A B [--align none|icp] [--scale] [--help]\n"
+    "    skincompare A B [--align none|icp] [--scale]\n"
+    "                [--scale-range LO,HI] [--max-iterations N] [--help]\n"
     "\n"
     "DESCRIPTION\n"
     "    Reads the meshes A and B (PLY, ascii or binary, or Wavefront OBJ;\n"
@@ -48,15 +50,31 @@ static const char help_text[] =
     "    --align none\n"
     "        Compare the meshes as they are (the default).\n"
     "    --align icp\n"
-    "        First move A onto B: centroids matched, then point-to-plane ICP\n"
-    "        (A's vertices against the nearest points and normals of B's\n"
-    "        triangles). Stops when the point-to-plane RMS changes by less\n"
-    "        than 1e-6 of its value, when the step becomes negligible, or\n"
-    "        after 100 iterations. Distances are then measured from the\n"
-    "        moved A.\n"
+    "        First move A onto B by a rigid motion (with --scale, a\n"
+    "        similarity) that lowers the symmetric RMS distance: the\n"
+    "        a_to_b and b_to_a vertex-to-surface distances pooled,\n"
+    "        sqrt((sum of squares both ways) / (vertices of A + of B)).\n"
+    "        It starts from the meshes as given, or from A's centroid\n"
+    "        moved onto B's if that is closer; each iteration pairs every\n"
+    "        vertex with the nearest point of the other mesh and tries a\n"
+    "        point-to-plane step, then a point-to-point step, keeping a\n"
+    "        step only if it lowers that distance. The pose reported is\n"
+    "        the one with the lowest RMS distance among those whose\n"
+    "        Hausdorff distance is not above the meshes' as given, so\n"
+    "        neither figure gets worse than without ICP. It stops when no step\n"
+    "        lowers the distance by more than 1e-6 of it (converged) or\n"
+    "        after the iteration limit (not converged: a warning on\n"
+    "        standard error, and icp_converged false). Distances are then\n"
+    "        measured from the moved A.\n"
     "    --scale\n"
     "        With --align icp, also estimate a uniform scale (the study's\n"
-    "        rescaling step): A is moved by x -> s R x + t.\n"
+    "        rescaling step): A is moved by x -> s R x + t, with s kept in\n"
+    "        the --scale-range bounds; a scale stopped at a bound is\n"
+    "        reported (scale_at_bound) and warned about.\n"
+    "    --scale-range LO,HI\n"
+    "        Bounds of the scale, 0 < LO <= 1 <= HI (default 0.5,2).\n"
+    "    --max-iterations N\n"
+    "        ICP iteration limit, 1 to 10000 (default 100).\n"
     "    -h, --help\n"
     "        Print this text and exit.\n"
     "\n"
@@ -73,12 +91,25 @@ static const char help_text[] =
     "    With --align icp also:\n"
     "    transform       4x4 row-major matrix taking A onto B\n"
     "    scale           s (1 without --scale)\n"
+    "    scale_range     [LO, HI] with --scale, else null\n"
+    "    scale_at_bound  true if s stopped at LO or HI\n"
     "    iterations      ICP iterations run\n"
-    "    icp_converged   true if a tolerance stopped it (not the cap)\n"
-    "    icp_rms         point-to-plane RMS of the last pairing\n"
+    "    icp_converged   true if the tolerance stopped it, false at the\n"
+    "                    iteration limit\n"
+    "    icp_stop        \"tolerance\", \"exact\" (distance ~0) or\n"
+    "                    \"iteration limit\"\n"
+    "    icp_start       \"as given\" or \"centroids\"\n"
+    "    icp_rms_start   symmetric RMS distance of the meshes as given\n"
+    "    icp_rms         symmetric RMS distance after ICP (<= the start)\n"
+    "    icp_hausdorff_start  Hausdorff distance of the meshes as given\n"
+    "    icp_kept        iteration whose pose is reported (0: a start);\n"
+    "                    earlier than iterations when later poses raised\n"
+    "                    the Hausdorff distance above the start's\n"
+    "    icp_steps       {plane, point}: iterations that took each step\n"
     "\n"
     "EXIT STATUS\n"
-    "    0 on success; 1 if a file is missing, unreadable, malformed or has\n"
+    "    0 on success (also when ICP did not converge: see the warning);\n"
+    "    1 if a file is missing, unreadable, malformed or has\n"
     "    no triangles (the reason is printed on standard error); 2 for a\n"
     "    wrong command line.\n"
     "\n"
@@ -89,8 +120,29 @@ static void
 usage_error (const char *msg)
 {
   fprintf (stderr, "skincompare: %s\n"
-      "usage: skincompare A B [--align none|icp] [--scale] [--help]\n", msg);
+      "usage: skincompare A B [--align none|icp] [--scale] "
+      "[--scale-range LO,HI] [--max-iterations N] [--help]\n", msg);
   exit (2);
+}
+
+/* The value of an option given as "--name V" or "--name=V". */
+static const char *
+option_value (const char *name, int argc, char **argv, int *i)
+{
+  size_t n = strlen (name);
+  const char *s = argv[*i];
+  if (strncmp (s, name, n) != 0)
+    return NULL;
+  if (s[n] == '=')
+    return s + n + 1;
+  if (s[n] != 0)
+    return NULL;
+  if (*i + 1 >= argc) {
+    char msg[256];
+    snprintf (msg, sizeof (msg), "%s needs a value", name);
+    usage_error (msg);
+  }
+  return argv[++*i];
 }
 
 static int
@@ -250,7 +302,10 @@ int
 main (int argc, char **argv)
 {
   const char *paths[2] = { NULL, NULL };
-  int npaths = 0, icp = 0, scale = 0, i;
+  int npaths = 0, icp = 0, scale = 0, scale_range_given = 0, i;
+  long max_it = 100;
+  double scale_lo = 0.5, scale_hi = 2;
+  SrError se;
   SrMesh a, b;
   SrDistanceStats ab, ba;
   SrIcpParams ip;
@@ -260,12 +315,12 @@ main (int argc, char **argv)
   const char *src_a, *src_b;
 
   for (i = 1; i < argc; i++) {
-    const char *s = argv[i];
+    const char *s = argv[i], *v;
     if (strcmp (s, "-h") == 0 || strcmp (s, "--help") == 0) {
       fputs (help_text, stdout);
       return 0;
     } else if (strcmp (s, "--align") == 0 || strncmp (s, "--align=", 8) == 0) {
-      const char *v = s[7] == '=' ? s + 8 : (i + 1 < argc ? argv[++i] : NULL);
+      v = s[7] == '=' ? s + 8 : (i + 1 < argc ? argv[++i] : NULL);
       if (!v)
         usage_error ("--align needs a value: none or icp");
       if (strcmp (v, "none") == 0)
@@ -276,6 +331,24 @@ main (int argc, char **argv)
         usage_error ("--align must be none or icp");
     } else if (strcmp (s, "--scale") == 0) {
       scale = 1;
+    } else if ((v = option_value ("--scale-range", argc, argv, &i))) {
+      char lo[64], hi[64];
+      const char *comma = strchr (v, ',');
+      if (!comma || (size_t) (comma - v) >= sizeof (lo) ||
+          strlen (comma + 1) >= sizeof (hi))
+        usage_error ("--scale-range needs LO,HI, e.g. 0.5,2");
+      memcpy (lo, v, (size_t) (comma - v));
+      lo[comma - v] = 0;
+      strcpy (hi, comma + 1);
+      if (sr_parse_double (lo, &scale_lo) != 0 ||
+          sr_parse_double (hi, &scale_hi) != 0 || !(scale_lo > 0) ||
+          !(scale_lo <= 1) || !(scale_hi >= 1) || !isfinite (scale_hi))
+        usage_error ("--scale-range needs numbers 0 < LO <= 1 <= HI");
+      scale_range_given = 1;
+    } else if ((v = option_value ("--max-iterations", argc, argv, &i))) {
+      if (sr_parse_int (v, 1, 10000, &max_it) != 0)
+        usage_error ("--max-iterations must be a whole number from 1 to "
+            "10000");
     } else if (s[0] == '-' && s[1] != 0) {
       char msg[256];
       snprintf (msg, sizeof (msg), "unknown option '%s'", s);
@@ -290,6 +363,8 @@ main (int argc, char **argv)
     usage_error ("give exactly two mesh files");
   if (scale && !icp)
     usage_error ("--scale applies only with --align icp");
+  if (scale_range_given && !scale)
+    usage_error ("--scale-range applies only with --scale");
 
   if (load_mesh (paths[0], &a, err, sizeof (err)) != SR_IO_OK) {
     fprintf (stderr, "skincompare: %s\n", err);
@@ -305,16 +380,32 @@ main (int argc, char **argv)
   if (icp) {
     sr_icp_params_init (&ip);
     ip.estimate_scale = scale;
-    if (sr_icp_align (&a, &b, &ip, &ir, err, sizeof (err)) != SR_IO_OK) {
-      fprintf (stderr, "skincompare: ICP failed: %s\n", err);
+    ip.scale_min = scale_lo;
+    ip.scale_max = scale_hi;
+    ip.max_iterations = (int) max_it;
+    if (sr_icp_align (&a, &b, &ip, &ir, &se) != SR_OK) {
+      fprintf (stderr, "skincompare: ICP failed: %s\n", se.msg);
       sr_mesh_clear (&a);
       sr_mesh_clear (&b);
       return 1;
     }
     sr_icp_apply (&ir, &a);
+    if (!ir.converged)
+      fprintf (stderr, "skincompare: warning: ICP did not converge in %d "
+          "iterations (symmetric RMS distance %.6g, %.6g as given); the "
+          "result is the best pose found\n", ir.iterations, ir.rms,
+          ir.rms_start);
+    if (ir.kept_earlier)
+      fprintf (stderr, "skincompare: note: ICP's last pose (iteration %d) "
+          "raised the Hausdorff distance to %.6g above %.6g as given; the "
+          "pose of iteration %d is reported\n", ir.iterations,
+          ir.hausdorff_last, ir.hausdorff_start, ir.kept_iteration);
+    if (ir.scale_at_bound)
+      fprintf (stderr, "skincompare: warning: the scale stopped at the "
+          "bound %g of --scale-range [%g, %g]\n", ir.s, scale_lo, scale_hi);
   }
-  if (sr_hausdorff (&a, &b, &ab, &ba, err, sizeof (err)) != SR_IO_OK) {
-    fprintf (stderr, "skincompare: %s\n", err);
+  if (sr_hausdorff (&a, &b, &ab, &ba, &se) != SR_OK) {
+    fprintf (stderr, "skincompare: %s\n", se.msg);
     sr_mesh_clear (&a);
     sr_mesh_clear (&b);
     return 1;
@@ -354,9 +445,33 @@ main (int argc, char **argv)
     }
     printf ("[0, 0, 0, 1]],\n  \"scale\": ");
     print_num (ir.s);
+    printf (",\n  \"scale_range\": ");
+    if (scale) {
+      printf ("[");
+      print_num (scale_lo);
+      printf (", ");
+      print_num (scale_hi);
+      printf ("]");
+    } else {
+      printf ("null");
+    }
+    printf (",\n  \"scale_at_bound\": %s", ir.scale_at_bound ? "true" :
+        "false");
     printf (",\n  \"iterations\": %d,\n  \"icp_converged\": %s,\n"
-        "  \"icp_rms\": ", ir.iterations, ir.converged ? "true" : "false");
-    print_num (ir.rms_plane);
+        "  \"icp_stop\": \"%s\",\n  \"icp_start\": \"%s\",\n"
+        "  \"icp_rms_start\": ", ir.iterations,
+        ir.converged ? "true" : "false",
+        ir.stop == SR_ICP_STOP_CAP ? "iteration limit" :
+        ir.stop == SR_ICP_STOP_EXACT ? "exact" : "tolerance",
+        ir.centroid_start ? "centroids" : "as given");
+    print_num (ir.rms_start);
+    printf (",\n  \"icp_rms\": ");
+    print_num (ir.rms);
+    printf (",\n  \"icp_hausdorff_start\": ");
+    print_num (ir.hausdorff_start);
+    printf (",\n  \"icp_kept\": %d", ir.kept_iteration);
+    printf (",\n  \"icp_steps\": {\"plane\": %d, \"point\": %d}",
+        ir.plane_steps, ir.point_steps);
   }
   printf ("\n}\n");
   sr_mesh_clear (&a);
