@@ -533,7 +533,8 @@ triangle_normals (const SrMesh * m)
 typedef struct {
   Pose T;
   double E, max2, sum_a, sum_b;
-  int iteration;
+  int iteration;             /* 0: a start */
+  int as_given;              /* the identity start */
 } Kept;
 
 static void
@@ -547,6 +548,7 @@ keep (Kept * k, const Pose * T, const Pairing * pr, double start_max2,
     k->sum_a = pr->sum_a;
     k->sum_b = pr->sum_b;
     k->iteration = iteration;
+    k->as_given = 0;
   }
 }
 
@@ -614,6 +616,7 @@ sr_icp_align (const SrMesh * a, const SrMesh * b, const SrIcpParams * p,
   start_max2 = cur.max2;
   kept.E = INFINITY;
   keep (&kept, &T, &cur, start_max2, 0);
+  kept.as_given = 1;
   centroid (a, ca);
   if (p->centroid_init) {
     double cb[3];
@@ -715,6 +718,7 @@ sr_icp_align (const SrMesh * a, const SrMesh * b, const SrIcpParams * p,
   res->rms_last = cur.E;
   res->hausdorff_last = sqrt (cur.max2);
   res->kept_iteration = kept.iteration;
+  res->kept_as_given = kept.as_given;
   res->kept_earlier = kept.iteration != res->iterations &&
       !(kept.E == cur.E && kept.max2 == cur.max2);
   memcpy (res->R, kept.T.R, sizeof (res->R));

@@ -78,6 +78,7 @@ typedef struct {
   double rms_last;         /* E of the last iterate */
   double hausdorff_last;   /* Hausdorff distance of the last iterate */
   int kept_iteration;      /* iteration of the returned pose (0: a start) */
+  int kept_as_given;       /* the returned pose is the identity */
   int kept_earlier;        /* 1 if the last iterate raised the Hausdorff
                             * distance above the start's, so an earlier pose
                             * is returned */

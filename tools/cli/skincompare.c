@@ -105,6 +105,8 @@ static const char help_text[] =
     "    icp_kept        iteration whose pose is reported (0: a start);\n"
     "                    earlier than iterations when later poses raised\n"
     "                    the Hausdorff distance above the start's\n"
+    "    icp_kept_as_given  true if the reported pose is the identity (no\n"
+    "                    pose found was better by both figures)\n"
     "    icp_steps       {plane, point}: iterations that took each step\n"
     "\n"
     "EXIT STATUS\n"
@@ -395,7 +397,12 @@ main (int argc, char **argv)
           "iterations (symmetric RMS distance %.6g, %.6g as given); the "
           "result is the best pose found\n", ir.iterations, ir.rms,
           ir.rms_start);
-    if (ir.kept_earlier)
+    if (ir.kept_earlier && ir.kept_as_given)
+      fprintf (stderr, "skincompare: note: ICP's last pose (iteration %d) "
+          "raised the Hausdorff distance to %.6g above %.6g as given, and so "
+          "did every pose with a lower RMS distance; the meshes are compared "
+          "as given\n", ir.iterations, ir.hausdorff_last, ir.hausdorff_start);
+    else if (ir.kept_earlier)
       fprintf (stderr, "skincompare: note: ICP's last pose (iteration %d) "
           "raised the Hausdorff distance to %.6g above %.6g as given; the "
           "pose of iteration %d is reported\n", ir.iterations,
@@ -470,6 +477,8 @@ main (int argc, char **argv)
     printf (",\n  \"icp_hausdorff_start\": ");
     print_num (ir.hausdorff_start);
     printf (",\n  \"icp_kept\": %d", ir.kept_iteration);
+    printf (",\n  \"icp_kept_as_given\": %s", ir.kept_as_given ? "true" :
+        "false");
     printf (",\n  \"icp_steps\": {\"plane\": %d, \"point\": %d}",
         ir.plane_steps, ir.point_steps);
   }
