@@ -9,7 +9,8 @@ gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-libav
 libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
 libsuitesparse-dev libopenblas-dev libfftw3-dev
 libgpiod-dev libhidapi-dev check
-opencv-doc"
+opencv-doc
+python3-gi gir1.2-gst-plugins-base-1.0 python3-numpy"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

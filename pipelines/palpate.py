@@ -1,0 +1,342 @@
+#!/usr/bin/python3
+"""palpate.py: the skinrough chain driven from Python (PyGObject).
+
+Runs, live,
+
+    SOURCE ! decodebin ! videoconvert ! videoscale ! video/x-raw,WxH
+      [! imagefreeze for a still image]
+      ! skinstretch ! bilateral ! sobelgrad ! sfgblend ! roughness name=rough
+      ! application/x-skinfield,kind=surface ! tee name=t
+        t. ! queue ! appsink name=planes sync=true (z, K, R as numpy arrays)
+        t. ! queue leaky=downstream ! hapticsink device=sim  (with --haptic)
+
+SOURCE is a file (an image, repeated as a live stream, or a video;
+default: OpenCV's baboon.jpg photo) or, with --device, a V4L2 camera such
+as a UVC dermatoscope. For every frame it prints one JSON line with the
+statistics of the `roughness` bus message and those the program works out
+from the planes it pulled from the appsink; with --roi-at it sets a region
+of interest on `roughness` while the pipeline is PLAYING, and the messages
+from then on carry `roi-mean` and `roi-variance`. With --save DIR the planes
+of every frame are also written as DIR/frame-NNNNNN-{z,K,R}.npy.
+
+See docs/python.md.
+"""
+import argparse
+import json
+import os
+import sys
+import threading
+
+import numpy as np
+
+import gi
+gi.require_version("Gst", "1.0")
+from gi.repository import GLib, Gst  # noqa: E402
+
+DEFAULT_FILE = "/usr/share/doc/opencv-doc/examples/data/baboon.jpg"
+STILL_EXT = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp", ".pnm",
+             ".ppm", ".pgm", ".webp")
+# the `roughness` message fields (docs/contract.md)
+STAT_FIELDS = ("mean", "variance", "sa", "sq", "ssk", "sku", "sz")
+ROI_FIELDS = ("roi-x", "roi-y", "roi-width", "roi-height")
+ROI_STATS = ("roi-mean", "roi-variance")
+TIME_FIELDS = ("timestamp", "stream-time", "running-time", "duration")
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(
+        description="Palpate skin from Python: the skinrough chain with "
+        "statistics from the bus and the surface planes z, K, R from an "
+        "appsink as numpy arrays.",
+        epilog="Example: palpate.py --frames 10 --roi-at 5:40,30,64,48 "
+        "--haptic. Prints one JSON line a frame. See docs/python.md.")
+    src = p.add_mutually_exclusive_group()
+    src.add_argument("--file", default=None,
+                     help="image or video file (default: %s)" % DEFAULT_FILE)
+    src.add_argument("--device", default=None,
+                     help="V4L2 camera, e.g. /dev/video0, instead of a file")
+    p.add_argument("--size", default="256x192",
+                   help="frame size the chain works on, WxH (default 256x192)")
+    p.add_argument("--frames", type=int, default=10,
+                   help="frames to process, then stop (default 10)")
+    p.add_argument("--fps", default="10/1",
+                   help="frame rate of a still image's stream (default 10/1)")
+    p.add_argument("--method", default="dgp", choices=("dgp", "fc", "poisson"),
+                   help="sfgblend's integrator (default dgp)")
+    p.add_argument("--roi-at", default=None, metavar="N:X,Y,W,H",
+                   help="after N frames, while PLAYING, set roughness's "
+                   "region of interest to X,Y,W,H (pixels)")
+    p.add_argument("--haptic", action="store_true",
+                   help="also palpate with hapticsink device=sim on a tee")
+    p.add_argument("--haptic-log", default=None, metavar="CSV",
+                   help="with --haptic: the servo log (t,x,y,z,fx,fy,fz)")
+    p.add_argument("--save", default=None, metavar="DIR",
+                   help="write every frame's planes as .npy into DIR")
+    p.add_argument("--plugin-dir", default=None,
+                   help="folder of libgstskinrough.so (default: the build "
+                   "folder next to this script, if there is one)")
+    a = p.parse_args(argv)
+    try:
+        w, h = (int(v) for v in a.size.lower().split("x"))
+        if w < 2 or h < 2:
+            raise ValueError
+        a.width, a.height = w, h
+    except ValueError:
+        p.error("--size must be WxH with W, H >= 2, e.g. 256x192")
+    if a.frames < 1:
+        p.error("--frames must be at least 1")
+    a.roi = None
+    if a.roi_at:
+        try:
+            n, rect = a.roi_at.split(":")
+            x, y, w, h = (int(v) for v in rect.split(","))
+            if int(n) < 0 or x < 0 or y < 0 or w < 1 or h < 1:
+                raise ValueError
+            a.roi = (int(n), x, y, w, h)
+        except ValueError:
+            p.error("--roi-at must be N:X,Y,W,H, e.g. 5:40,30,64,48")
+    if a.haptic_log and not a.haptic:
+        p.error("--haptic-log needs --haptic")
+    if a.device is None and a.file is None:
+        a.file = DEFAULT_FILE
+    if a.file is not None and not os.path.isfile(a.file):
+        p.error("no such file: %s" % a.file)
+    return a
+
+
+def use_build_plugin(plugin_dir):
+    """Puts the build tree's plugin first on the plugin path."""
+    if plugin_dir is None:
+        here = os.path.dirname(os.path.abspath(__file__))
+        cand = os.path.join(here, "..", "build", "gst-plugins")
+        if os.path.isdir(cand):
+            plugin_dir = os.path.normpath(cand)
+    if plugin_dir:
+        old = os.environ.get("GST_PLUGIN_PATH_1_0", "")
+        os.environ["GST_PLUGIN_PATH_1_0"] = plugin_dir + (":" + old if old else "")
+
+
+def describe(a):
+    """The pipeline in gst-launch syntax."""
+    caps = "video/x-raw,width=%d,height=%d" % (a.width, a.height)
+    if a.device is not None:
+        src = "v4l2src device=\"%s\" ! decodebin ! videoconvert ! " \
+            "videoscale ! %s" % (a.device, caps)
+    elif a.file.lower().endswith(STILL_EXT):
+        # a photo as a live-style stream: the frame repeated at --fps
+        src = ("filesrc location=\"%s\" ! decodebin ! videoconvert ! "
+               "videoscale ! %s ! imagefreeze num-buffers=%d ! "
+               "video/x-raw,framerate=%s" % (a.file, caps, a.frames, a.fps))
+    else:
+        src = ("filesrc location=\"%s\" ! decodebin ! videoconvert ! "
+               "videoscale ! %s" % (a.file, caps))
+    chain = (" ! videoconvert ! skinstretch ! bilateral ! sobelgrad ! "
+             "sfgblend method=%s ! roughness name=rough ! "
+             "application/x-skinfield,kind=surface ! tee name=t "
+             # appsink syncs to the clock like a display would, and the short
+             # queue keeps roughness at most a few frames ahead of it, so a
+             # property set now shows within a few frames
+             "t. ! queue max-size-buffers=2 ! appsink name=planes "
+             "emit-signals=true sync=true max-buffers=4"
+             % a.method)
+    if a.haptic:
+        chain += (" t. ! queue leaky=downstream max-size-buffers=2 ! "
+                  "hapticsink name=haptic device=sim")
+        if a.haptic_log:
+            chain += " log-file=\"%s\"" % a.haptic_log
+    return src + chain
+
+
+def planes_from_sample(sample):
+    """The surface field of an appsink sample as three numpy arrays.
+
+    Caps application/x-skinfield,kind=surface,width=W+1,height=H+1 (the
+    shape of each plane, the vertex grid of a W x H frame); the buffer is
+    three float32 planes z, K, R, row-major, one after another."""
+    s = sample.get_caps().get_structure(0)
+    assert s.get_name() == "application/x-skinfield"
+    assert s.get_string("kind") == "surface"
+    gw = s.get_value("width")
+    gh = s.get_value("height")
+    buf = sample.get_buffer()
+    ok, info = buf.map(Gst.MapFlags.READ)
+    if not ok:
+        raise RuntimeError("cannot map the surface buffer")
+    try:
+        # copy: the buffer's memory goes back to GStreamer on unmap
+        arr = np.frombuffer(info.data, dtype=np.float32, count=3 * gw * gh)
+        arr = arr.reshape(3, gh, gw).copy()
+    finally:
+        buf.unmap(info)
+    return buf.pts, arr[0], arr[1], arr[2]
+
+
+def plane_stats(z, R, roi):
+    """What the program reads off the planes: the mean and population
+    variance of R over its finite values (and inside roi, the vertices
+    X <= i <= X+W, Y <= j <= Y+H), and the height range."""
+    out = {}
+    r = R[np.isfinite(R)]
+    out["mean_R"] = float(r.mean()) if r.size else None
+    out["variance_R"] = float(r.var()) if r.size else None
+    zf = z[np.isfinite(z)]
+    out["z_range"] = float(zf.max() - zf.min()) if zf.size else None
+    if roi is not None:
+        x, y, w, h = roi
+        sub = R[y:y + h + 1, x:x + w + 1]
+        sub = sub[np.isfinite(sub)]
+        out["roi_mean_R"] = float(sub.mean()) if sub.size else None
+    return out
+
+
+class Palpation:
+    def __init__(self, a):
+        self.a = a
+        self.loop = GLib.MainLoop()
+        self.pipeline = Gst.parse_launch(describe(a))
+        self.rough = self.pipeline.get_by_name("rough")
+        self.lock = threading.Lock()
+        self.planes = {}    # pts -> (z, K, R), from the streaming thread
+        self.msgs = {}      # pts -> message fields, from the bus
+        self.frames = 0
+        self.roi_set = False
+        self.rc = 0
+        self.haptic = []
+        appsink = self.pipeline.get_by_name("planes")
+        appsink.connect("new-sample", self.on_sample)
+        bus = self.pipeline.get_bus()
+        bus.add_signal_watch()
+        bus.connect("message", self.on_message)
+
+    # streaming thread: copy the planes, hand them to the main loop
+    def on_sample(self, sink):
+        sample = sink.emit("pull-sample")
+        if sample is None:
+            return Gst.FlowReturn.EOS
+        pts, z, K, R = planes_from_sample(sample)
+        with self.lock:
+            self.planes[pts] = (z, K, R)
+        GLib.idle_add(self.flush)
+        return Gst.FlowReturn.OK
+
+    def on_message(self, bus, msg):
+        t = msg.type
+        if t == Gst.MessageType.ELEMENT:
+            s = msg.get_structure()
+            if s is None:
+                return
+            if s.get_name() == "roughness":
+                fields = {k: s.get_value(k) for k in
+                          STAT_FIELDS + TIME_FIELDS + ROI_FIELDS + ROI_STATS
+                          if s.has_field(k)}
+                with self.lock:
+                    self.msgs[fields["timestamp"]] = fields
+                self.flush()
+            elif s.get_name() == "haptic-stats":
+                self.on_haptic(s)
+        elif t == Gst.MessageType.EOS:
+            self.flush()
+            self.loop.quit()
+        elif t == Gst.MessageType.ERROR:
+            err, dbg = msg.parse_error()
+            print("palpate: error from %s: %s (%s)" % (
+                msg.src.get_name(), err.message, dbg), file=sys.stderr)
+            self.rc = 1
+            self.loop.quit()
+
+    def on_haptic(self, s):
+        self.haptic.append({k: s.get_value(k) for k in
+                            ("rate", "ticks", "missed-deadlines", "peak-force",
+                             "contact", "final") if s.has_field(k)})
+
+    def flush(self):
+        """Prints every frame whose planes and message have both arrived."""
+        with self.lock:
+            ready = sorted(set(self.planes) & set(self.msgs))
+            items = [(pts, self.planes.pop(pts), self.msgs.pop(pts))
+                     for pts in ready]
+        for pts, (z, K, R), m in items:
+            self.report(pts, z, K, R, m)
+        return False
+
+    def report(self, pts, z, K, R, m):
+        a = self.a
+        roi = tuple(m[k] for k in ROI_FIELDS) if "roi-x" in m else None
+        line = {
+            "frame": self.frames,
+            "pts": pts,
+            "shape": list(R.shape),
+            "bus": {k: m[k] for k in STAT_FIELDS + ROI_FIELDS + ROI_STATS
+                    if k in m},
+            "planes": plane_stats(z, R, roi),
+        }
+        if a.save:
+            for name, arr in (("z", z), ("K", K), ("R", R)):
+                np.save(os.path.join(a.save, "frame-%06d-%s.npy"
+                                     % (self.frames, name)), arr)
+        print(json.dumps(line), flush=True)
+        self.frames += 1
+        if a.roi and not self.roi_set and self.frames >= a.roi[0]:
+            # a property change while PLAYING: the element takes it on the
+            # next frame it processes
+            _, cur, _ = self.pipeline.get_state(0)
+            _, x, y, w, h = a.roi
+            for k, v in (("roi-x", x), ("roi-y", y), ("roi-width", w),
+                         ("roi-height", h)):
+                self.rough.set_property(k, v)
+            self.roi_set = True
+            print(json.dumps({"event": "roi set", "after_frame": self.frames - 1,
+                              "state": cur.value_nick, "roi": [x, y, w, h]}),
+                  flush=True)
+        # a still stops by itself (imagefreeze num-buffers); a camera or a
+        # video is stopped after --frames
+        still = a.file is not None and a.file.lower().endswith(STILL_EXT)
+        if self.frames == a.frames and not still:
+            self.pipeline.send_event(Gst.Event.new_eos())
+
+    def run(self):
+        if self.a.save:
+            os.makedirs(self.a.save, exist_ok=True)
+        if self.pipeline.set_state(Gst.State.PLAYING) == \
+                Gst.StateChangeReturn.FAILURE:
+            print("palpate: the pipeline would not start", file=sys.stderr)
+            return 1
+        try:
+            self.loop.run()
+        except KeyboardInterrupt:
+            self.pipeline.send_event(Gst.Event.new_eos())
+        # hapticsink posts its last, partial window when it stops; the bus
+        # drops its messages in NULL, so read them in READY
+        self.pipeline.set_state(Gst.State.READY)
+        bus = self.pipeline.get_bus()
+        while True:
+            msg = bus.pop_filtered(Gst.MessageType.ELEMENT)
+            if msg is None:
+                break
+            s = msg.get_structure()
+            if s is not None and s.get_name() == "haptic-stats":
+                self.on_haptic(s)
+        self.pipeline.set_state(Gst.State.NULL)
+        for h in self.haptic:
+            print(json.dumps({"haptic": h}), flush=True)
+        if self.rc == 0 and self.frames == 0:
+            print("palpate: no frame came through", file=sys.stderr)
+            return 1
+        print("palpate: %d frames" % self.frames, file=sys.stderr)
+        return self.rc
+
+
+def main(argv=None):
+    a = parse_args(sys.argv[1:] if argv is None else argv)
+    use_build_plugin(a.plugin_dir)
+    Gst.init(None)
+    for el in ("skinstretch", "roughness", "appsink"):
+        if Gst.ElementFactory.find(el) is None:
+            print("palpate: element '%s' not found; build skinrough and set "
+                  "--plugin-dir or GST_PLUGIN_PATH" % el, file=sys.stderr)
+            return 1
+    return Palpation(a).run()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
