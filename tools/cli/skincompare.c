@@ -107,7 +107,11 @@ static const char help_text[] =
     "                    the Hausdorff distance above the start's\n"
     "    icp_kept_as_given  true if the reported pose is the identity (no\n"
     "                    pose found was better by both figures)\n"
-    "    icp_steps       {plane, point}: iterations that took each step\n"
+    "    icp_steps       {plane, point}: iterations that took each step;\n"
+    "                    lengthened: steps doubled because it helped;\n"
+    "                    poses_evaluated: poses whose distances were\n"
+    "                    computed (each costs a nearest-point search for\n"
+    "                    every vertex of both meshes)\n"
     "\n"
     "EXIT STATUS\n"
     "    0 on success (also when ICP did not converge: see the warning);\n"
@@ -479,8 +483,9 @@ main (int argc, char **argv)
     printf (",\n  \"icp_kept\": %d", ir.kept_iteration);
     printf (",\n  \"icp_kept_as_given\": %s", ir.kept_as_given ? "true" :
         "false");
-    printf (",\n  \"icp_steps\": {\"plane\": %d, \"point\": %d}",
-        ir.plane_steps, ir.point_steps);
+    printf (",\n  \"icp_steps\": {\"plane\": %d, \"point\": %d, "
+        "\"lengthened\": %d, \"poses_evaluated\": %d}", ir.plane_steps,
+        ir.point_steps, ir.extrapolations, ir.evaluations);
   }
   printf ("\n}\n");
   sr_mesh_clear (&a);
