@@ -22,6 +22,7 @@ of every frame are also written as DIR/frame-NNNNNN-{z,K,R}.npy.
 See docs/python.md.
 """
 import argparse
+import collections
 import json
 import os
 import sys
@@ -196,8 +197,12 @@ class Palpation:
         self.pipeline = Gst.parse_launch(describe(a))
         self.rough = self.pipeline.get_by_name("rough")
         self.lock = threading.Lock()
-        self.planes = {}    # pts -> (z, K, R), from the streaming thread
-        self.msgs = {}      # pts -> message fields, from the bus
+        # roughness posts a frame's message before it pushes the frame, and
+        # nothing between it and the appsink drops buffers, so the n-th
+        # message and the n-th planes are the same frame (the timestamps
+        # also match, but a decoder may repeat one)
+        self.planes = collections.deque()   # (pts, z, K, R), streaming thread
+        self.msgs = collections.deque()     # message fields, from the bus
         self.frames = 0
         self.roi_set = False
         self.rc = 0
@@ -215,7 +220,7 @@ class Palpation:
             return Gst.FlowReturn.EOS
         pts, z, K, R = planes_from_sample(sample)
         with self.lock:
-            self.planes[pts] = (z, K, R)
+            self.planes.append((pts, z, K, R))
         GLib.idle_add(self.flush)
         return Gst.FlowReturn.OK
 
@@ -230,7 +235,7 @@ class Palpation:
                           STAT_FIELDS + TIME_FIELDS + ROI_FIELDS + ROI_STATS
                           if s.has_field(k)}
                 with self.lock:
-                    self.msgs[fields["timestamp"]] = fields
+                    self.msgs.append(fields)
                 self.flush()
             elif s.get_name() == "haptic-stats":
                 self.on_haptic(s)
@@ -251,17 +256,21 @@ class Palpation:
 
     def flush(self):
         """Prints every frame whose planes and message have both arrived."""
+        items = []
         with self.lock:
-            ready = sorted(set(self.planes) & set(self.msgs))
-            items = [(pts, self.planes.pop(pts), self.msgs.pop(pts))
-                     for pts in ready]
-        for pts, (z, K, R), m in items:
-            self.report(pts, z, K, R, m)
+            while self.planes and self.msgs:
+                items.append((self.planes.popleft(), self.msgs.popleft()))
+        for (pts, z, K, R), m in items:
+            if self.frames < self.a.frames:   # frames already under way
+                self.report(pts, z, K, R, m)  # when the EOS went are not shown
         return False
 
     def report(self, pts, z, K, R, m):
         a = self.a
         roi = tuple(m[k] for k in ROI_FIELDS) if "roi-x" in m else None
+        if m.get("timestamp") != pts:
+            print("palpate: frame %d: message timestamp %s, buffer %s"
+                  % (self.frames, m.get("timestamp"), pts), file=sys.stderr)
         line = {
             "frame": self.frames,
             "pts": pts,
