@@ -105,6 +105,55 @@ sr_cv_imread (const char *path, int channels, uint8_t **pixels, int *width,
 }
 
 extern "C" int
+sr_cv_imread_raw (const char *path, void **pixels, int *width, int *height,
+    int *channels, int *bits, char *err, size_t errlen)
+{
+  if (!path || !pixels || !width || !height || !channels || !bits) {
+    set_err (err, errlen, "invalid arguments");
+    return -1;
+  }
+  *pixels = nullptr;
+  try {
+    cv::Mat m = cv::imread (path, cv::IMREAD_UNCHANGED);
+    if (m.empty ()) {
+      char msg[512];
+      std::snprintf (msg, sizeof msg, "cannot read image '%s' (missing, "
+          "unreadable or not an image)", path);
+      set_err (err, errlen, msg);
+      return -2;
+    }
+    int depth = m.depth (), ch = m.channels ();
+    if ((depth != CV_8U && depth != CV_16U) || ch < 1 || ch > 4 || ch == 2) {
+      char msg[512];
+      std::snprintf (msg, sizeof msg, "'%s' has %d channel(s) of %s samples; "
+          "8- and 16-bit grey, RGB and RGBA images are read", path, ch,
+          depth == CV_32F ? "32-bit float" : depth == CV_64F ?
+          "64-bit float" : depth == CV_8S || depth == CV_16S ? "signed" :
+          "32-bit integer");
+      set_err (err, errlen, msg);
+      return -4;
+    }
+    size_t row = (size_t) m.cols * m.elemSize ();
+    uint8_t *out = static_cast<uint8_t *> (std::malloc (row * m.rows));
+    if (!out) {
+      set_err (err, errlen, "out of memory");
+      return -3;
+    }
+    for (int y = 0; y < m.rows; y++)
+      std::memcpy (out + row * y, m.ptr (y), row);
+    *pixels = out;
+    *width = m.cols;
+    *height = m.rows;
+    *channels = ch;
+    *bits = depth == CV_8U ? 8 : 16;
+  } catch (const cv::Exception &e) {
+    set_err (err, errlen, e.what ());
+    return -2;
+  }
+  return 0;
+}
+
+extern "C" int
 sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
     int width, int height, int channels, char *err, size_t errlen)
 {

@@ -29,6 +29,14 @@ int sr_cv_sobel_f32 (const float *src, size_t src_stride, float *gx,
 int sr_cv_imread (const char *path, int channels, uint8_t **pixels,
     int *width, int *height, char *err, size_t errlen);
 
+/* Reads an image file as stored (cv::IMREAD_UNCHANGED): 8- or 16-bit
+ * samples (*bits 8 or 16), 1, 3 or 4 channels in OpenCV's order (grey,
+ * BGR, BGRA), 16-bit samples in host byte order. *pixels is malloc()ed,
+ * tightly packed; free() it. Returns -2 when the file is not an image
+ * OpenCV reads, -4 for a depth other than 8 or 16 bits (message in err). */
+int sr_cv_imread_raw (const char *path, void **pixels, int *width,
+    int *height, int *channels, int *bits, char *err, size_t errlen);
+
 /* Writes 8-bit RGB (channels = 3) or grey (1) pixels; the format follows
  * the file name's extension (.png, .jpg, ...). */
 int sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,

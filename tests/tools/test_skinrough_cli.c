@@ -454,6 +454,18 @@ START_TEST (test_folder)
 }
 END_TEST
 
+static int
+count_files (const char *dir)
+{
+  GDir *d = g_dir_open (dir, 0, NULL);
+  int n = 0;
+  ck_assert_msg (d != NULL, "no folder %s", dir);
+  while (g_dir_read_name (d))
+    n++;
+  g_dir_close (d);
+  return n;
+}
+
 /* A three-frame raw-RGB Matroska file from skintestsrc. */
 START_TEST (test_video)
 {
@@ -478,7 +490,7 @@ START_TEST (test_video)
 
   out = g_build_filename (dir, "out", NULL);
   rc = clitest_run (NULL, &errs, "skinrough", mkv, "-o", out, "--progress",
-      NULL);
+      "--outputs", "stats,png,npy,mesh", NULL);
   ck_assert_msg (rc == 0, "skinrough failed: %s", errs);
   ck_assert_msg (strstr (errs, "100%") != NULL, "no progress bar: %s", errs);
   for (i = 0; i < 3; i++) {
@@ -494,17 +506,32 @@ START_TEST (test_video)
   p = g_build_filename (out, "stats.csv", NULL);
   ck_assert_int_eq (count_lines (p), 4);
   csv = clitest_slurp (p);
-  ck_assert (g_str_has_prefix (csv, "frame,source,timestamp,width,height,"
-          "method,mean,variance,sa,sq,ssk,sku,sz,"));
+  ck_assert (g_str_has_prefix (csv, "frame,source,timestamp,duration,width,"
+          "height,method,mean,variance,sa,sq,ssk,sku,sz,roi_x,roi_y,"
+          "roi_width,roi_height,roi_mean,roi_variance\n"));
   g_free (csv);
   g_free (p);
-  /* Without a terminal and without --progress: no bar. */
+  /* Without a terminal and without --progress: no bar. The default for a
+   * video: statistics and the PNG only. */
   g_free (errs);
   clitest_rmtree (out);
   rc = clitest_run (NULL, &errs, "skinrough", mkv, "-o", out, NULL);
   ck_assert_int_eq (rc, 0);
   ck_assert_msg (strstr (errs, "%") == NULL, "unexpected output: %s", errs);
   g_free (errs);
+  for (i = 0; i < 3; i++) {
+    gchar name[32], *d;
+    g_snprintf (name, sizeof name, "frame-%06d", i);
+    d = g_build_filename (out, name, NULL);
+    ck_assert_int_eq (count_files (d), 2);
+    p = g_build_filename (d, "roughness.png", NULL);
+    ck_assert (clitest_file_size (p) > 100);
+    g_free (p);
+    p = g_build_filename (d, "stats.json", NULL);
+    ck_assert (clitest_file_size (p) > 100);
+    g_free (p);
+    g_free (d);
+  }
   clitest_rmtree (dir);
   g_free (out);
   g_free (desc);
@@ -620,7 +647,7 @@ START_TEST (test_bad_input)
   }
   {
     const char *a[] = { mixed, "-o", out, NULL };
-    expect_failure (1, "a-bad.png", a);
+    expect_failure (3, "a-bad.png", a);
   }
   p = g_build_filename (out, "frame-000001", "stats.json", NULL);
   ck_assert (g_file_test (p, G_FILE_TEST_EXISTS));

@@ -13,8 +13,9 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "toolio.h"
 #include <string.h>
+
+#include "toolio.h"
 
 static const char usage[] =
     "NAME\n"
@@ -23,33 +24,61 @@ static const char usage[] =
     "SYNOPSIS\n"
     "    skinlaunch [--stats FILE.csv] [--haptic-stats FILE.csv] [--quiet]\n"
     "               PIPELINE-DESCRIPTION\n"
+    "    skinlaunch --help\n"
     "\n"
     "DESCRIPTION\n"
     "    Runs PIPELINE-DESCRIPTION exactly as gst-launch-1.0 would (same\n"
     "    syntax, e.g. 'skintestsrc num-buffers=90 ! skinstretch ! ...') until\n"
     "    end of stream, and writes the per-frame statistics that the\n"
-    "    roughness element posts as CSV. Run from the build folder, it\n"
+    "    roughness element posts on the bus as CSV, in the same columns and\n"
+    "    units as skinrough's stats.csv. Run from the build folder, it\n"
     "    loads the plugin built beside it.\n"
     "\n"
     "OPTIONS\n"
     "    --stats FILE\n"
-    "        One row per frame and roughness element: element, frame,\n"
-    "        timestamp (ns), running_time (ns), duration (ns), mean,\n"
-    "        variance, sa, sq, ssk, sku, sz, roi_x, roi_y, roi_width,\n"
-    "        roi_height, roi_mean, roi_variance (ROI fields empty when no\n"
-    "        region is set). Written to FILE.tmp and renamed at the end, so\n"
-    "        FILE is complete whenever it exists.\n"
+    "        One row per frame and roughness element, header\n"
+    "          frame,source,timestamp,duration,width,height,method,mean,\n"
+    "          variance,sa,sq,ssk,sku,sz,roi_x,roi_y,roi_width,roi_height,\n"
+    "          roi_mean,roi_variance\n"
+    "        frame: 0, 1, ... per roughness element; source: the element's\n"
+    "        name (roughness0, ...); timestamp, duration: seconds (empty\n"
+    "        when the buffer has none, as for a still image); width,\n"
+    "        height: the image in pixels; method: the pipeline's sfgblend\n"
+    "        method (empty if there is none or several); mean, variance: R\n"
+    "        (rad, rad^2); sa, sq, sz: units of the height; ssk, sku: no\n"
+    "        unit; roi_*: empty without a region. Written to FILE.tmp and\n"
+    "        renamed at the end, so FILE is complete whenever it exists; it\n"
+    "        is kept after Ctrl-C too.\n"
     "    --haptic-stats FILE\n"
     "        One row per 'haptic-stats' message of hapticsink (about once a\n"
-    "        second): element, rate, ticks, missed_deadlines,\n"
-    "        late_fraction, peak_force.\n"
+    "        second): element, rate (Hz), ticks, missed_deadlines,\n"
+    "        late_fraction, peak_force (N).\n"
     "    --quiet\n"
-    "        Print only errors.\n"
+    "        Print only errors: no haptic figures, no summary line.\n"
+    "    --help\n"
+    "        Print this text and exit.\n"
     "\n"
-    "    Ctrl-C ends the stream cleanly (EOS); a second Ctrl-C aborts.\n"
+    "    At the end one summary line goes to standard error: the number of\n"
+    "    frames and where the statistics went.\n"
+    "\n"
+    "SIGNALS\n"
+    "    Ctrl-C (SIGINT) ends the stream cleanly: end-of-stream is sent, so\n"
+    "    an MP4 being recorded is finalised and the CSV is complete. A\n"
+    "    second Ctrl-C stops at once (exit status 1, no CSV).\n"
     "\n"
     "EXIT STATUS\n"
-    "    0 at end of stream, 1 on a pipeline error, 2 on bad usage.\n";
+    "    0 at end of stream, 1 on a pipeline error, 2 on bad usage (an\n"
+    "    unknown option, no description, a description that does not\n"
+    "    parse).\n"
+    "\n"
+    "EXAMPLES\n"
+    "    skinlaunch --stats stats.csv skintestsrc num-buffers=60 ! \\\n"
+    "      skinstretch ! bilateral ! sobelgrad ! sfgblend ! roughness ! \\\n"
+    "      fakesink\n"
+    "    skinlaunch --stats s.csv filesrc location=scan.mp4 ! decodebin ! \\\n"
+    "      videoconvert ! skinstretch ! bilateral ! sobelgrad ! sfgblend ! \\\n"
+    "      roughness ! videoconvert ! x264enc ! mp4mux ! \\\n"
+    "      filesink location=scan-rough.mp4\n";
 
 typedef struct {
   GMainLoop *loop;
@@ -70,6 +99,15 @@ get_d (const GstStructure * s, const char *f)
 }
 
 static guint64
+get_time (const GstStructure * s, const char *f)
+{
+  guint64 v = SR_TIME_NONE;
+  if (!gst_structure_get_uint64 (s, f, &v) || !GST_CLOCK_TIME_IS_VALID (v))
+    return SR_TIME_NONE;
+  return v;
+}
+
+static guint64
 get_u64 (const GstStructure * s, const char *f)
 {
   guint64 v = 0;
@@ -77,26 +115,99 @@ get_u64 (const GstStructure * s, const char *f)
   return v;
 }
 
-static void
-write_roughness_row (App * app, const char *name, const GstStructure * s)
+/* The method of the one sfgblend in the pipeline, or NULL (g_free). */
+static gchar *
+sfg_method (GstElement * pipeline)
 {
-  gint rx, ry, rw, rh;
+  GstIterator *it = gst_bin_iterate_recurse (GST_BIN (pipeline));
+  GValue v = G_VALUE_INIT;
+  gchar *method = NULL;
+  int n = 0;
+  while (gst_iterator_next (it, &v) == GST_ITERATOR_OK) {
+    GstElement *e = g_value_get_object (&v);
+    GstElementFactory *f = gst_element_get_factory (e);
+    GParamSpec *ps = g_object_class_find_property (G_OBJECT_GET_CLASS (e),
+        "method");
+    if (f && !strcmp (GST_OBJECT_NAME (f), "sfgblend") && ps) {
+      GValue m = G_VALUE_INIT;
+      g_value_init (&m, G_PARAM_SPEC_VALUE_TYPE (ps));
+      g_object_get_property (G_OBJECT (e), "method", &m);
+      g_free (method);
+      method = G_VALUE_HOLDS_ENUM (&m) ? g_strdup (g_enum_get_value
+          (g_type_class_peek (G_VALUE_TYPE (&m)),
+              g_value_get_enum (&m))->value_nick) : NULL;
+      g_value_unset (&m);
+      n++;
+    }
+    g_value_reset (&v);
+  }
+  g_value_unset (&v);
+  gst_iterator_free (it);
+  if (n != 1)
+    g_clear_pointer (&method, g_free);
+  return method;
+}
+
+static void
+write_roughness_row (App * app, GstObject * src, const GstStructure * s)
+{
+  SrStatsRow row;
+  GString *line;
+  GstPad *pad;
+  gchar *method;
+  gint64 *count;
   if (!app->stats)
     return;
-  fprintf (app->stats, "%s,%" G_GUINT64_FORMAT ",%" G_GUINT64_FORMAT ",%"
-      G_GUINT64_FORMAT ",%" G_GUINT64_FORMAT ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
-      name, app->frames, get_u64 (s, "timestamp"), get_u64 (s, "running-time"),
-      get_u64 (s, "duration"), get_d (s, "mean"), get_d (s, "variance"),
-      get_d (s, "sa"), get_d (s, "sq"), get_d (s, "ssk"), get_d (s, "sku"),
-      get_d (s, "sz"));
-  if (gst_structure_get_int (s, "roi-x", &rx) &&
-      gst_structure_get_int (s, "roi-y", &ry) &&
-      gst_structure_get_int (s, "roi-width", &rw) &&
-      gst_structure_get_int (s, "roi-height", &rh))
-    fprintf (app->stats, ",%d,%d,%d,%d,%.9g,%.9g\n", rx, ry, rw, rh,
-        get_d (s, "roi-mean"), get_d (s, "roi-variance"));
-  else
-    fputs (",,,,,,\n", app->stats);
+  sr_stats_row_init (&row);
+  count = g_object_get_data (G_OBJECT (src), "skinlaunch-frames");
+  if (!count) {
+    count = g_new0 (gint64, 1);
+    g_object_set_data_full (G_OBJECT (src), "skinlaunch-frames", count,
+        g_free);
+  }
+  row.frame = (*count)++;
+  row.source = GST_OBJECT_NAME (src);
+  row.timestamp_ns = get_time (s, "timestamp");
+  row.duration_ns = get_time (s, "duration");
+  /* The element's input is the height field, one vertex more each way. */
+  pad = GST_IS_ELEMENT (src) ? gst_element_get_static_pad (GST_ELEMENT (src),
+      "sink") : NULL;
+  if (pad) {
+    GstCaps *caps = gst_pad_get_current_caps (pad);
+    gint w = 0, h = 0;
+    if (caps) {
+      GstStructure *cs = gst_caps_get_structure (caps, 0);
+      if (gst_structure_get_int (cs, "width", &w)
+          && gst_structure_get_int (cs, "height", &h) && w > 1 && h > 1) {
+        row.width = w - 1;
+        row.height = h - 1;
+      }
+      gst_caps_unref (caps);
+    }
+    gst_object_unref (pad);
+  }
+  method = sfg_method (app->pipeline);
+  row.method = method;
+  gst_structure_get_double (s, "mean", &row.mean);
+  gst_structure_get_double (s, "variance", &row.variance);
+  gst_structure_get_double (s, "sa", &row.sa);
+  gst_structure_get_double (s, "sq", &row.sq);
+  gst_structure_get_double (s, "ssk", &row.ssk);
+  gst_structure_get_double (s, "sku", &row.sku);
+  gst_structure_get_double (s, "sz", &row.sz);
+  row.has_roi = gst_structure_get_int (s, "roi-x", &row.roi[0]) &&
+      gst_structure_get_int (s, "roi-y", &row.roi[1]) &&
+      gst_structure_get_int (s, "roi-width", &row.roi[2]) &&
+      gst_structure_get_int (s, "roi-height", &row.roi[3]);
+  if (row.has_roi) {
+    gst_structure_get_double (s, "roi-mean", &row.roi_mean);
+    gst_structure_get_double (s, "roi-variance", &row.roi_variance);
+  }
+  line = g_string_new (NULL);
+  sr_stats_csv_row (line, &row);
+  fputs (line->str, app->stats);
+  g_string_free (line, TRUE);
+  g_free (method);
 }
 
 static gboolean
@@ -108,7 +219,7 @@ on_bus (GstBus * bus, GstMessage * msg, gpointer data)
       const GstStructure *s = gst_message_get_structure (msg);
       const char *name = GST_OBJECT_NAME (GST_MESSAGE_SRC (msg));
       if (gst_structure_has_name (s, "roughness")) {
-        write_roughness_row (app, name, s);
+        write_roughness_row (app, GST_MESSAGE_SRC (msg), s);
         app->frames++;
       } else if (gst_structure_has_name (s, "haptic-stats")) {
         if (app->haptic)
@@ -211,26 +322,27 @@ main (int argc, char **argv)
   GError *err = NULL;
   int i;
 
+  sr_cli_init ("skinlaunch");
   for (i = 1; i < argc && argv[i][0] == '-' && argv[i][1] == '-'; i++) {
     if (!strcmp (argv[i], "--help")) {
-      fputs (usage, stdout);
-      return 0;
+      sr_cli_help (usage);
     } else if (!strcmp (argv[i], "--quiet")) {
       app.quiet = TRUE;
     } else if (!strcmp (argv[i], "--stats") && i + 1 < argc) {
       stats_path = argv[++i];
     } else if (!strcmp (argv[i], "--haptic-stats") && i + 1 < argc) {
       haptic_path = argv[++i];
+    } else if (!strcmp (argv[i], "--stats")
+        || !strcmp (argv[i], "--haptic-stats")) {
+      sr_usage_error ("missing file name after", argv[i]);
     } else {
-      fprintf (stderr, "skinlaunch: unknown or incomplete option '%s'\n%s",
-          argv[i], usage);
-      return 2;
+      sr_usage_error ("unknown option", argv[i]);
     }
   }
-  if (i >= argc) {
-    fprintf (stderr, "skinlaunch: no pipeline description given\n%s", usage);
-    return 2;
-  }
+  if (i >= argc)
+    sr_usage_error ("no pipeline description given, e.g. skinlaunch --stats "
+        "s.csv skintestsrc num-buffers=30 ! skinstretch ! bilateral ! "
+        "sobelgrad ! sfgblend ! roughness ! fakesink", NULL);
   sr_use_build_plugin (SR_BUILD_TOOLS_DIR, SR_BUILD_PLUGIN_DIR);
   gst_init (NULL, NULL);
 
@@ -244,9 +356,7 @@ main (int argc, char **argv)
     return 2;
   }
   if (stats_path && !(app.stats = open_tmp (stats_path, &stats_tmp,
-              "element,frame,timestamp,running_time,duration,mean,variance,"
-              "sa,sq,ssk,sku,sz,roi_x,roi_y,roi_width,roi_height,roi_mean,"
-              "roi_variance\n")))
+              SR_STATS_CSV_HEADER)))
     return 1;
   if (haptic_path && !(app.haptic = open_tmp (haptic_path, &haptic_tmp,
               "element,rate,ticks,missed_deadlines,late_fraction,peak_force\n")))
@@ -282,9 +392,9 @@ main (int argc, char **argv)
           app.status == 0) != 0)
     app.status = 1;
   if (!app.quiet && app.status == 0)
-    fprintf (stderr, "skinlaunch: %" G_GUINT64_FORMAT " frames%s%s\n",
-        app.frames, stats_path ? ", statistics in " : "",
-        stats_path ? stats_path : "");
+    fprintf (stderr, "skinlaunch: %" G_GUINT64_FORMAT " frame%s%s%s\n",
+        app.frames, app.frames == 1 ? "" : "s",
+        stats_path ? ", statistics in " : "", stats_path ? stats_path : "");
   g_free (stats_tmp);
   g_free (haptic_tmp);
   return app.status;

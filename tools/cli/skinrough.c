@@ -2,9 +2,10 @@
  * images) to the dumps of every stage, a mesh, the roughness map and the
  * statistics. It runs the real element chain in a GStreamer pipeline:
  *
- *   filesrc ! decodebin ! videoconvert ! video/x-raw,format=RGB !
- *   skinstretch ! bilateral ! sobelgrad ! sfgblend ! roughness !
- *   videoconvert ! video/x-raw,format=RGB ! appsink
+ *   still image:  appsrc (decoded by OpenCV, 8 or 16 bits) ! skinstretch
+ *   video:        filesrc ! decodebin ! videoconvert ! RGB ! skinstretch
+ *   then          ! bilateral ! sobelgrad ! sfgblend ! roughness !
+ *                 videoconvert ! video/x-raw,format=RGB ! appsink
  *
  * with a buffer probe on each stage's source pad (the dumps), the
  * roughness element's bus message (the statistics) and the annotated
@@ -14,14 +15,17 @@
 #include <getopt.h>
 #include <glib/gstdio.h>
 #include <gst/app/gstappsink.h>
+#include <gst/app/gstappsrc.h>
 #include <gst/gst.h>
 #include <gst/video/video.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "common/cvglue.h"
 #include "io/mesh.h"
 #include "io/npy.h"
 #include "io/ply.h"
@@ -33,43 +37,56 @@ static const char help_text[] =
     "    skinrough - skin surface and roughness from a dermoscopy image\n"
     "\n"
     "SYNOPSIS\n"
-    "    skinrough INPUT -o DIR [--roi X,Y,W,H] [--method dgp|fc|poisson]\n"
-    "              [--pixel-size P] [--form-degree D] [--progress]\n"
-    "              [--no-progress] [--help]\n"
+    "    skinrough INPUT -o DIR [--outputs LIST] [--every N]\n"
+    "              [--roi X,Y,W,H] [--method dgp|fc|poisson]\n"
+    "              [--pixel-size P] [--unit NAME] [--height-scale S]\n"
+    "              [--form-degree D] [--saturation T]\n"
+    "              [--bilateral R,SIGMA_SPACE,SIGMA_RANGE]\n"
+    "              [--progress | --no-progress] [--quiet] [--help]\n"
     "\n"
     "DESCRIPTION\n"
     "    Runs the skinrough element chain (skinstretch, bilateral,\n"
     "    sobelgrad, sfgblend, roughness) on INPUT in a GStreamer pipeline\n"
     "    and writes what every stage produced.\n"
     "\n"
-    "    INPUT is an image file (anything GStreamer decodes: PNG, JPEG,\n"
-    "    TIFF, ...), a video file, or a folder of images (files ending in\n"
-    "    .png .jpg .jpeg .tif .tiff .bmp .pnm .ppm .pgm .webp, taken in\n"
-    "    name order; only the first frame of each is used).\n"
+    "    INPUT is an image file, a video file, or a folder of images.\n"
+    "    Images: PNG, JPEG, TIFF, BMP, WebP and PNM (.pgm .ppm .pnm), 8 or\n"
+    "    16 bits a sample, grey, RGB or RGBA (alpha is ignored). They are\n"
+    "    decoded by OpenCV with their full depth: a 16-bit grey image\n"
+    "    reaches skinstretch as GRAY16_LE; a 16-bit colour image is turned\n"
+    "    into BT.601 grey in double precision first (exact up to 1/65535\n"
+    "    of the range after the contrast stretch). Anything else GStreamer\n"
+    "    decodes (MP4, MKV, WebM, AVI, ...) is read as a video. A folder:\n"
+    "    its files ending in .png .jpg .jpeg .tif .tiff .bmp .pnm .ppm\n"
+    "    .pgm .webp, in name order, one frame each.\n"
     "\n"
     "OUTPUT\n"
-    "    For one image (an input that yields a single frame) the files go\n"
-    "    straight into DIR. For a video or a folder, frame N (counting\n"
-    "    from 0) goes into DIR/frame-NNNNNN/, and DIR/stats.csv and\n"
-    "    DIR/stats.jsonl hold one line of statistics per frame. Each frame\n"
-    "    folder holds, for a W x H input:\n"
+    "    For one image the files go straight into DIR. For a video or a\n"
+    "    folder, frame N goes into DIR/frame-NNNNNN/ (N: the frame's\n"
+    "    number in the video, counting from 0, or the image's position in\n"
+    "    the folder), and DIR/stats.csv and DIR/stats.jsonl hold one line\n"
+    "    of statistics per frame written. Per frame, for a W x H input:\n"
     "\n"
-    "      intensity.npy   (H, W)      grey level after the contrast stretch\n"
-    "      smoothed.npy    (H, W)      after the bilateral filter\n"
-    "      gx.npy, gy.npy  (H, W)      Sobel gradients\n"
-    "      height.npy      (H+1, W+1)  surface from gradients (vertices)\n"
-    "      curvature.npy   (H+1, W+1)  Gaussian curvature K (angle deficit)\n"
-    "      roughness.npy   (H+1, W+1)  roughness R\n"
-    "      mesh.ply        binary little-endian PLY: vertex x y z and float\n"
-    "                      quality = R, triangle faces; (W+1)(H+1) vertices\n"
-    "                      and 2WH triangles when nothing is missing\n"
-    "      roughness.png   the annotated roughness map from roughness\n"
-    "      stats.json      width, height, method, mean, variance, sa, sq,\n"
-    "                      ssk, sku, sz; roi, roi_mean, roi_variance when a\n"
-    "                      region was given; also source, frame, timestamp,\n"
-    "                      pixel_size, form_degree\n"
+    "      stats     stats.json: width, height, method, mean, variance (of\n"
+    "                R), sa, sq, ssk, sku, sz; roi, roi_mean, roi_variance\n"
+    "                with a region; source, frame, timestamp, the settings\n"
+    "                (pixel_size, height_scale, form_degree, saturation,\n"
+    "                bilateral) and units (the unit of each number)\n"
+    "      png       roughness.png, the annotated roughness map (W x H)\n"
+    "      npy       intensity.npy, smoothed.npy, gx.npy, gy.npy (H, W) and\n"
+    "                height.npy, curvature.npy, roughness.npy (H+1, W+1):\n"
+    "                little-endian float32, numpy.load reads them\n"
+    "      mesh      mesh.ply: binary little-endian PLY, vertex x y z and\n"
+    "                float quality = R, 2WH triangles\n"
+    "      relief    relief.png, the shaded relief of the surface\n"
     "\n"
-    "    The .npy files are little-endian float32 (numpy.load reads them).\n"
+    "    What a frame costs on disk (P = W x H pixels):\n"
+    "      stats  about 1 kB;  png  1 to 3 bytes a pixel (PNG compressed);\n"
+    "      npy    28 P bytes;  mesh  42 P bytes;  relief  like png.\n"
+    "      At 640x480: npy 8.6 MB, mesh 12.9 MB, png about 0.5 MB; all of\n"
+    "      them 22 MB a frame, 40 GB for a minute of 30 fps video. At\n"
+    "      1920x1080: npy 58 MB, mesh 87 MB.\n"
+    "\n"
     "    Every file is written atomically: a temporary file in the same\n"
     "    folder, renamed into place when complete.\n"
     "\n"
@@ -77,6 +94,14 @@ static const char help_text[] =
     "    -o, --output DIR\n"
     "        Folder for the results (created if missing; files in it are\n"
     "        replaced).\n"
+    "    --outputs LIST\n"
+    "        Comma-separated: stats, png, npy, mesh, relief. Default for an\n"
+    "        image or a folder: all of them; for a video: stats,png.\n"
+    "        stats.csv and stats.jsonl are written for a video or a folder\n"
+    "        whatever the list.\n"
+    "    --every N\n"
+    "        Video: process frames 0, N, 2N, ... only (default 1, every\n"
+    "        frame); the others are dropped before skinstretch.\n"
     "    --roi X,Y,W,H\n"
     "        Region of interest in pixels of the input: the statistics are\n"
     "        also given over the vertices (i, j) with X <= i <= X+W and\n"
@@ -84,124 +109,257 @@ static const char help_text[] =
     "    --method dgp|fc|poisson\n"
     "        Surface-from-gradients method of sfgblend (default dgp).\n"
     "    --pixel-size P\n"
-    "        Mesh spacing used for curvature, roughness and mesh.ply\n"
-    "        (default 1, i.e. pixel units).\n"
+    "        Length of a pixel on the skin, e.g. mm per pixel: the mesh\n"
+    "        spacing for curvature, roughness and mesh.ply (default 1, i.e.\n"
+    "        pixel units). See docs/roughness.md, calibration.\n"
+    "    --unit NAME\n"
+    "        Name of the length unit of --pixel-size for stats.json\n"
+    "        (default mm when --pixel-size is given, px otherwise).\n"
+    "    --height-scale S\n"
+    "        sfgblend's factor on the heights: length unit per DGP height\n"
+    "        unit, from a calibration target (default 1, uncalibrated).\n"
     "    --form-degree D\n"
-    "        Degree of the polynomial form removed before Sa..Sz (default 2).\n"
+    "        Degree of the polynomial form removed before Sa..Sz, 0..4\n"
+    "        (default 2).\n"
+    "    --saturation T\n"
+    "        sobelgrad: pixels with intensity >= T (0..1, after the\n"
+    "        contrast stretch) are specular highlights and are left out of\n"
+    "        the surface (default 0, off).\n"
+    "    --bilateral R,SIGMA_SPACE,SIGMA_RANGE\n"
+    "        The bilateral filter's radius (0..50 pixels, 0 turns it off),\n"
+    "        spatial sigma (pixels) and range sigma (intensity); default\n"
+    "        5,2,0.15 (the paper's).\n"
     "    --progress, --no-progress\n"
-    "        Force the progress bar on standard error on or off. By default\n"
-    "        it is shown when standard error is a terminal.\n"
+    "        Force the progress line on standard error on or off (default:\n"
+    "        on when standard error is a terminal). It names the stage the\n"
+    "        frame is in.\n"
+    "    -q, --quiet\n"
+    "        No summary line at the end.\n"
     "    -h, --help\n"
     "        Print this text and exit.\n"
+    "\n"
+    "    On success one summary line goes to standard output: the frames\n"
+    "    written, the size, the method, the mean roughness and where.\n"
+    "\n"
+    "SIGNALS\n"
+    "    SIGINT (Ctrl-C) or SIGTERM: the frame in progress is finished if\n"
+    "    it is being written, dropped otherwise; no new frame starts; the\n"
+    "    statistics of every frame written go to stats.csv and\n"
+    "    stats.jsonl; no temporary file is left; a line on standard error\n"
+    "    says what was kept; the exit status is 130 (SIGINT) or 143\n"
+    "    (SIGTERM). A second signal stops at once.\n"
     "\n"
     "ENVIRONMENT\n"
     "    Run from the build folder, skinrough loads the plugin built next\n"
     "    to it (its gst-plugins/ folder is put first on GST_PLUGIN_PATH_1_0);\n"
     "    an installed skinrough uses the installed plugin.\n"
+    "    SKINROUGH_DEBUG=1 adds GStreamer's debug text to error messages.\n"
     "\n"
     "EXIT STATUS\n"
-    "    0 on success; 1 if the input is missing, unreadable or cannot be\n"
-    "    decoded, if the pipeline fails, or if a file cannot be written (for\n"
-    "    a folder: if any image failed; the others are still processed);\n"
-    "    2 for a wrong command line. Messages go to standard error.\n"
+    "    0   success;\n"
+    "    1   the input is missing, unreadable or cannot be decoded, the\n"
+    "        pipeline failed, or a file could not be written (for a\n"
+    "        folder: every image failed);\n"
+    "    2   a wrong command line;\n"
+    "    3   a folder where some images failed: the others are written,\n"
+    "        the failed ones are listed at the end on standard error;\n"
+    "    130, 143  stopped by SIGINT, SIGTERM (see SIGNALS).\n"
     "\n"
     "EXAMPLES\n"
     "    skinrough lesion.png -o out --roi 120,80,64,64\n"
-    "    skinrough scan.mp4 -o scan-out --method poisson --progress\n";
+    "    skinrough lesion.tif -o out --pixel-size 0.0156 --height-scale 0.02\n"
+    "    skinrough scan.mp4 -o scan-out --every 5 --outputs stats\n"
+    "    skinrough photos/ -o all --outputs stats,png,mesh --method poisson\n";
 
 /* ---- options ----------------------------------------------------------- */
 
-typedef struct {
-  const char *input, *out, *method;
-  int roi[4], has_roi;
-  double pixel_size;
-  long form_degree;
-  int progress;                 /* -1 auto, 0 off, 1 on */
-} Options;
+enum {
+  OUT_STATS = 1 << 0, OUT_PNG = 1 << 1, OUT_NPY = 1 << 2, OUT_MESH = 1 << 3,
+  OUT_RELIEF = 1 << 4,
+  OUT_ALL = OUT_STATS | OUT_PNG | OUT_NPY | OUT_MESH | OUT_RELIEF,
+  OUT_VIDEO_DEFAULT = OUT_STATS | OUT_PNG
+};
+static const char *const output_names[] = { "stats", "png", "npy", "mesh",
+  "relief", NULL
+};
 
-static void
-usage_error (const char *msg, const char *arg)
-{
-  fprintf (stderr, "skinrough: %s%s%s%s\n", msg, arg ? " '" : "",
-      arg ? arg : "", arg ? "'" : "");
-  fprintf (stderr, "Try 'skinrough --help'.\n");
-  exit (2);
-}
+typedef struct {
+  const char *input, *out, *method, *unit;
+  int roi[4], has_roi;
+  double pixel_size, height_scale, saturation;
+  int height_scale_given;
+  long form_degree, every, bil_radius;
+  double bil_space, bil_range;
+  unsigned outputs;             /* OUT_* bits; 0 = the default */
+  int progress;                 /* -1 auto, 0 off, 1 on */
+  int quiet;
+} Options;
 
 static void
 parse_args (int argc, char **argv, Options * o)
 {
-  enum { O_ROI = 256, O_METHOD, O_PIX, O_FDEG, O_PROG, O_NOPROG };
+  enum { O_ROI = 256, O_METHOD, O_PIX, O_FDEG, O_PROG, O_NOPROG, O_OUTS,
+    O_EVERY, O_HSCALE, O_SAT, O_BIL, O_UNIT
+  };
   static const struct option longopts[] = {
     {"output", required_argument, NULL, 'o'},
+    {"outputs", required_argument, NULL, O_OUTS},
+    {"every", required_argument, NULL, O_EVERY},
     {"roi", required_argument, NULL, O_ROI},
     {"method", required_argument, NULL, O_METHOD},
     {"pixel-size", required_argument, NULL, O_PIX},
+    {"unit", required_argument, NULL, O_UNIT},
+    {"height-scale", required_argument, NULL, O_HSCALE},
     {"form-degree", required_argument, NULL, O_FDEG},
+    {"saturation", required_argument, NULL, O_SAT},
+    {"bilateral", required_argument, NULL, O_BIL},
     {"progress", no_argument, NULL, O_PROG},
     {"no-progress", no_argument, NULL, O_NOPROG},
+    {"quiet", no_argument, NULL, 'q'},
     {"help", no_argument, NULL, 'h'},
     {NULL, 0, NULL, 0}
   };
-  int c;
+  int c, pixel_given = 0;
 
   memset (o, 0, sizeof (*o));
   o->method = "dgp";
   o->pixel_size = 1;
+  o->height_scale = 1;
   o->form_degree = 2;
+  o->every = 1;
+  o->bil_radius = 5;
+  o->bil_space = 2;
+  o->bil_range = 0.15;
   o->progress = -1;
   opterr = 0;
-  while ((c = getopt_long (argc, argv, ":o:h", longopts, NULL)) != -1) {
+  while ((c = getopt_long (argc, argv, ":o:qh", longopts, NULL)) != -1) {
     switch (c) {
       case 'o':
         o->out = optarg;
         break;
+      case O_OUTS:{
+        gchar *bad = NULL;
+        if (sr_parse_names (optarg, output_names, &o->outputs, &bad)) {
+          gchar *m = g_strdup_printf ("--outputs takes a comma-separated "
+              "list of stats, png, npy, mesh, relief; '%s' is none of them",
+              bad ? bad : "");
+          sr_usage_error (m, NULL);
+        }
+        break;
+      }
+      case O_EVERY:
+        if (sr_parse_int (optarg, 1, 1000000, &o->every))
+          sr_usage_error ("--every wants a whole number >= 1, not", optarg);
+        break;
       case O_ROI:
         if (sr_parse_roi (optarg, o->roi))
-          usage_error ("--roi wants X,Y,W,H (X, Y >= 0, W, H >= 1), not",
+          sr_usage_error ("--roi wants X,Y,W,H (X, Y >= 0, W, H >= 1), not",
               optarg);
         o->has_roi = 1;
         break;
       case O_METHOD:
         if (strcmp (optarg, "dgp") && strcmp (optarg, "fc")
             && strcmp (optarg, "poisson"))
-          usage_error ("--method is dgp, fc or poisson, not", optarg);
+          sr_usage_error ("--method is dgp, fc or poisson, not", optarg);
         o->method = optarg;
         break;
       case O_PIX:
         if (sr_parse_double (optarg, &o->pixel_size) || !(o->pixel_size > 0))
-          usage_error ("--pixel-size wants a number > 0, not", optarg);
+          sr_usage_error ("--pixel-size wants a number > 0, not", optarg);
+        pixel_given = 1;
+        break;
+      case O_UNIT:
+        if (!*optarg || strpbrk (optarg, "\"\\,\n"))
+          sr_usage_error ("--unit wants a plain name such as mm or um, not",
+              optarg);
+        o->unit = optarg;
+        break;
+      case O_HSCALE:
+        if (sr_parse_double (optarg, &o->height_scale)
+            || o->height_scale == 0 || fabs (o->height_scale) > 1e9)
+          sr_usage_error ("--height-scale wants a number, not 0, at most "
+              "1e9 in size, not", optarg);
+        o->height_scale_given = 1;
         break;
       case O_FDEG:
         if (sr_parse_int (optarg, 0, 4, &o->form_degree))
-          usage_error ("--form-degree wants 0..4, not", optarg);
+          sr_usage_error ("--form-degree wants 0..4, not", optarg);
         break;
+      case O_SAT:
+        if (sr_parse_double (optarg, &o->saturation) || o->saturation < 0
+            || o->saturation > 1)
+          sr_usage_error ("--saturation wants a number from 0 to 1, not",
+              optarg);
+        break;
+      case O_BIL:{
+        double v[3];
+        if (sr_parse_doubles (optarg, 3, v) || v[0] != floor (v[0])
+            || v[0] < 0 || v[0] > 50 || v[1] < 0.01 || v[1] > 1000
+            || v[2] < 0.0001 || v[2] > 1000)
+          sr_usage_error ("--bilateral wants R,SIGMA_SPACE,SIGMA_RANGE "
+              "(R 0..50 whole, SIGMA_SPACE 0.01..1000, SIGMA_RANGE "
+              "0.0001..1000), not", optarg);
+        o->bil_radius = (long) v[0];
+        o->bil_space = v[1];
+        o->bil_range = v[2];
+        break;
+      }
       case O_PROG:
         o->progress = 1;
         break;
       case O_NOPROG:
         o->progress = 0;
         break;
+      case 'q':
+        o->quiet = 1;
+        break;
       case 'h':
-        fputs (help_text, stdout);
-        exit (0);
+        sr_cli_help (help_text);
       case ':':
-        usage_error ("missing value after", argv[optind - 1]);
+        sr_usage_error ("missing value after", argv[optind - 1]);
         break;
       default:
-        usage_error ("unknown option", argv[optind - 1]);
+        sr_usage_error ("unknown option", argv[optind - 1]);
     }
   }
   if (optind < argc)
     o->input = argv[optind++];
   if (optind < argc)
-    usage_error ("more than one input:", argv[optind]);
+    sr_usage_error ("more than one input:", argv[optind]);
   if (!o->input)
-    usage_error ("no input: give an image, a video or a folder", NULL);
+    sr_usage_error ("no input: give an image, a video or a folder", NULL);
   if (!o->out)
-    usage_error ("no output folder: give -o DIR", NULL);
+    sr_usage_error ("no output folder: give -o DIR", NULL);
+  if (!o->unit)
+    o->unit = pixel_given ? "mm" : "px";
   if (o->progress < 0)
     o->progress = isatty (STDERR_FILENO);
+}
+
+/* ---- signals ----------------------------------------------------------- */
+
+/* The handler only records the signal; the main loop stops the pipeline,
+ * so a frame being written is completed and nothing is left half done.
+ * SA_RESETHAND: a second signal takes the default action, at once. */
+static volatile sig_atomic_t got_signal;
+
+static void
+on_signal (int sig)
+{
+  if (!got_signal)
+    got_signal = sig;
+}
+
+static void
+install_signals (void)
+{
+  struct sigaction sa;
+  memset (&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESTART | SA_RESETHAND;
+  sigemptyset (&sa.sa_mask);
+  sigaction (SIGINT, &sa, NULL);
+  sigaction (SIGTERM, &sa, NULL);
 }
 
 /* ---- per-frame capture ------------------------------------------------- */
@@ -211,8 +369,27 @@ static const char *stage_elements[N_STAGES] = { "skinstretch", "bilateral",
   "sobelgrad", "sfgblend"
 };
 
+/* Where a frame is, for the progress line: set by a probe on the sink pad
+ * of each element as the frame enters it. */
+enum { AT_DECODE, AT_SETUP, AT_STRETCH, AT_BILATERAL, AT_SOBEL, AT_SFG, AT_ROUGH,
+  AT_WRITE, N_AT
+};
+static const char *at_names[N_AT] = { "decoding",
+  "sfgblend: preparing the solver", "skinstretch: contrast stretch", "bilateral: smoothing", "sobelgrad: gradients",
+  "sfgblend: surface from gradients", "roughness: curvature and roughness",
+  "writing files"
+};
+
+typedef struct {
+  GstClockTime ts, duration;
+  double mean, variance, sa, sq, ssk, sku, sz;
+  int has_roi, roi[4];
+  double roi_mean, roi_variance;
+} Stats;
+
 typedef struct {
   GstClockTime pts;
+  gint64 index;                 /* the frame's number (folder or video) */
   int w[N_STAGES], h[N_STAGES];
   float *plane[N_STAGES];       /* gradient: gx then gy */
   int sw, sh;                   /* surface vertex grid */
@@ -220,14 +397,17 @@ typedef struct {
   int vw, vh;                   /* annotated video */
   uint8_t *rgb;
   char *source;
+  Stats st;
+  int has_stats;
 } Frame;
 
+/* What was written for one frame: the row of stats.csv. */
 typedef struct {
-  GstClockTime ts;
-  double mean, variance, sa, sq, ssk, sku, sz;
-  int has_roi, roi[4];
-  double roi_mean, roi_variance;
-} Stats;
+  gint64 index;
+  char *dir, *source;
+  int w, h;
+  Stats st;
+} Written;
 
 typedef struct {
   const Options *o;
@@ -236,14 +416,19 @@ typedef struct {
   Frame *held;                  /* frame 0, until we know the frame count */
   int folder_mode;              /* frames always go to subfolders */
   int first_only;               /* keep only the first frame (folders) */
-  int frame_base;               /* folder index of this input */
+  int still;                    /* this input is a decoded still image */
+  int is_video;                 /* a second frame arrived */
+  int capture_planes;           /* copy the stage fields (npy wanted) */
+  gint64 frame_base;            /* folder index of this input */
+  gint64 in_count;              /* buffers that reached skinstretch */
+  gint64 cur_index;             /* number of the frame in the chain */
+  int in_flight;                /* a frame is between skinstretch and disk */
+  int stopping;                 /* a signal came: start no new frame */
   int n_frames;                 /* frames completed by this run */
-  int run_msgs;                 /* roughness messages in this run */
-  GArray *stats;                /* Stats, in bus order */
-  GPtrArray *frame_dirs;        /* folder of each completed frame */
-  GPtrArray *frame_src;
-  GArray *frame_pts;
-  GArray *frame_w, *frame_h;    /* image size of each completed frame */
+  volatile int at;              /* AT_*, for the progress line */
+  Stats cur_stats;              /* the last roughness message */
+  int cur_stats_valid;
+  GArray *written;              /* Written */
   char *error;                  /* first error of the streaming side */
   GType surface_api;
   const char *source;
@@ -278,6 +463,15 @@ run_fail (Run * r, const char *fmt, ...)
   g_mutex_unlock (&r->lock);
 }
 
+/* The outputs wanted for a frame of this run. */
+static unsigned
+wanted (const Run * r)
+{
+  if (r->o->outputs)
+    return r->o->outputs;
+  return r->is_video ? OUT_VIDEO_DEFAULT : OUT_ALL;
+}
+
 /* A stage buffer: copy its planes (the field caps give the shape). */
 static GstPadProbeReturn
 stage_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
@@ -303,21 +497,60 @@ stage_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
         "field", stage_elements[stage], gst_buffer_get_size (buf), w, h);
     return GST_PAD_PROBE_OK;
   }
-  if (!gst_buffer_map (buf, &map, GST_MAP_READ))
-    return GST_PAD_PROBE_OK;
   g_mutex_lock (&r->lock);
-  g_free (r->stage.plane[stage]);
-  r->stage.plane[stage] = g_memdup2 (map.data, need);
   r->stage.w[stage] = w;
   r->stage.h[stage] = h;
   if (stage == ST_INTENSITY)
     r->stage.pts = GST_BUFFER_PTS (buf);
+  if (r->capture_planes && gst_buffer_map (buf, &map, GST_MAP_READ)) {
+    g_free (r->stage.plane[stage]);
+    r->stage.plane[stage] = g_memdup2 (map.data, need);
+    gst_buffer_unmap (buf, &map);
+  }
   g_mutex_unlock (&r->lock);
-  gst_buffer_unmap (buf, &map);
   return GST_PAD_PROBE_OK;
 }
 
-/* The roughness element's per-frame message, kept in bus order. */
+/* New caps reaching sfgblend: it prepares its solver for the size. */
+static GstPadProbeReturn
+setup_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
+{
+  Run *r = user_data;
+  (void) pad;
+  if (GST_EVENT_TYPE (GST_PAD_PROBE_INFO_EVENT (info)) == GST_EVENT_CAPS)
+    r->at = AT_SETUP;
+  return GST_PAD_PROBE_OK;
+}
+
+/* A frame entering an element: the progress line names the stage. The
+ * probe on skinstretch's sink also numbers the frames and drops those
+ * --every skips, and every frame once a signal came. */
+static GstPadProbeReturn
+enter_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
+{
+  Run *r = g_object_get_data (G_OBJECT (pad), "sr-run");
+  int at = GPOINTER_TO_INT (user_data);
+  (void) info;
+  if (at == AT_STRETCH) {
+    gint64 k;
+    g_mutex_lock (&r->lock);
+    k = r->in_count++;
+    if (r->stopping || got_signal || (!r->folder_mode && !r->still
+            && r->o->every > 1 && k % r->o->every != 0)) {
+      g_mutex_unlock (&r->lock);
+      return GST_PAD_PROBE_DROP;
+    }
+    r->cur_index = k;
+    r->in_flight = 1;
+    g_mutex_unlock (&r->lock);
+  }
+  r->at = at;
+  return GST_PAD_PROBE_OK;
+}
+
+/* The roughness element's per-frame message. It is posted from the
+ * streaming thread while roughness handles the frame, before the frame
+ * reaches the appsink, so it belongs to the next frame the appsink gets. */
 static GstBusSyncReply
 bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
 {
@@ -325,14 +558,16 @@ bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
   const GstStructure *s;
   Stats st;
 
+  (void) bus;
   if (GST_MESSAGE_TYPE (msg) != GST_MESSAGE_ELEMENT)
     return GST_BUS_PASS;
   s = gst_message_get_structure (msg);
   if (!s || !gst_structure_has_name (s, "roughness"))
     return GST_BUS_PASS;
   memset (&st, 0, sizeof st);
-  st.ts = GST_CLOCK_TIME_NONE;
+  st.ts = st.duration = GST_CLOCK_TIME_NONE;
   gst_structure_get_uint64 (s, "timestamp", &st.ts);
+  gst_structure_get_uint64 (s, "duration", &st.duration);
   st.mean = st.variance = st.sa = st.sq = st.ssk = st.sku = st.sz = NAN;
   gst_structure_get_double (s, "mean", &st.mean);
   gst_structure_get_double (s, "variance", &st.variance);
@@ -352,9 +587,8 @@ bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
     gst_structure_get_double (s, "roi-variance", &st.roi_variance);
   }
   g_mutex_lock (&r->lock);
-  if (!r->first_only || r->run_msgs == 0)
-    g_array_append_val (r->stats, st);
-  r->run_msgs++;
+  r->cur_stats = st;
+  r->cur_stats_valid = 1;
   g_mutex_unlock (&r->lock);
   return GST_BUS_DROP;
 }
@@ -372,67 +606,168 @@ write_npy (const char *dir, const char *name, const float *data, int w,
   return rc;
 }
 
-/* Every per-frame file except stats.json (the statistics may arrive on the
- * bus after the buffer). */
-static int
-write_frame_files (const Frame * f, const char *dir, double pixel_size,
-    char *err, size_t errlen)
+static const char *
+height_unit (const Options * o)
 {
+  /* Uncalibrated heights are DGP units: intensity x pixels. */
+  return o->height_scale_given ? o->unit : "dgp";
+}
+
+static void
+stats_json (GString * j, const Options * o, const Stats * st, int W, int H,
+    const char *source, gint64 frame)
+{
+  int f = 1;
+  const char *len = o->unit, *z = height_unit (o);
+  g_string_append (j, "{");
+  sr_json_key (j, &f, "width");
+  g_string_append_printf (j, "%d", W);
+  sr_json_key (j, &f, "height");
+  g_string_append_printf (j, "%d", H);
+  sr_json_key (j, &f, "method");
+  sr_json_string (j, o->method);
+#define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
+  NUM ("mean", st->mean);
+  NUM ("variance", st->variance);
+  NUM ("sa", st->sa);
+  NUM ("sq", st->sq);
+  NUM ("ssk", st->ssk);
+  NUM ("sku", st->sku);
+  NUM ("sz", st->sz);
+  if (st->has_roi) {
+    sr_json_key (j, &f, "roi");
+    g_string_append_printf (j, "[%d, %d, %d, %d]", st->roi[0], st->roi[1],
+        st->roi[2], st->roi[3]);
+    NUM ("roi_mean", st->roi_mean);
+    NUM ("roi_variance", st->roi_variance);
+  }
+  sr_json_key (j, &f, "source");
+  sr_json_string (j, source);
+  sr_json_key (j, &f, "frame");
+  g_string_append_printf (j, "%" G_GINT64_FORMAT, frame);
+  NUM ("timestamp", GST_CLOCK_TIME_IS_VALID (st->ts) ?
+      (double) st->ts / GST_SECOND : NAN);
+  NUM ("pixel_size", o->pixel_size);
+  NUM ("height_scale", o->height_scale);
+  sr_json_key (j, &f, "form_degree");
+  g_string_append_printf (j, "%ld", o->form_degree);
+  NUM ("saturation", o->saturation);
+  sr_json_key (j, &f, "bilateral");
+  g_string_append_printf (j, "{\"radius\": %ld, \"sigma_space\": ",
+      o->bil_radius);
+  sr_json_double (j, o->bil_space);
+  g_string_append (j, ", \"sigma_range\": ");
+  sr_json_double (j, o->bil_range);
+  g_string_append (j, "}");
+  /* The unit of every number above that has one. */
+  sr_json_key (j, &f, "units");
+  g_string_append (j, "{");
+  {
+    int u = 1;
+    gchar *px = g_strdup_printf ("%s/pixel", len);
+    gchar *hs = g_strdup_printf ("%s/dgp", len);
+    const char *pairs[][2] = {
+      {"mean", "rad"}, {"variance", "rad^2"}, {"sa", z}, {"sq", z}, {"sz", z},
+      {"ssk", "1"}, {"sku", "1"}, {"timestamp", "s"}, {"pixel_size", px},
+      {"height_scale", o->height_scale_given ? hs : "1"}, {"x", len},
+      {"y", len}, {"z", z}, {"saturation", "intensity"},
+      {"bilateral.radius", "pixel"}, {"bilateral.sigma_space", "pixel"},
+      {"bilateral.sigma_range", "intensity"},
+      /* last: only with a region */
+      {"roi", "pixel"}, {"roi_mean", "rad"}, {"roi_variance", "rad^2"}
+    };
+    size_t i;
+    for (i = 0; i < G_N_ELEMENTS (pairs) - (st->has_roi ? 0 : 3); i++) {
+      sr_json_key (j, &u, pairs[i][0]);
+      sr_json_string (j, pairs[i][1]);
+    }
+    g_free (px);
+    g_free (hs);
+  }
+  g_string_append (j, "}");
+#undef NUM
+  g_string_append (j, "}");
+}
+
+/* Every file of a frame that is wanted. */
+static int
+write_frame_files (const Run * r, const Frame * f, const char *dir,
+    unsigned want, char *err, size_t errlen)
+{
+  const Options *o = r->o;
   int W = f->w[ST_INTENSITY], H = f->h[ST_INTENSITY];
   size_t np = (size_t) f->sw * f->sh;
-  SrMesh mesh;
   gchar *path;
   int rc;
 
   if (sr_make_dirs (dir, err, errlen))
     return -1;
-  if ((rc = write_npy (dir, "intensity.npy", f->plane[ST_INTENSITY], W, H,
-              err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "smoothed.npy", f->plane[ST_SMOOTHED],
-              f->w[ST_SMOOTHED], f->h[ST_SMOOTHED], err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "gx.npy", f->plane[ST_GRADIENT],
-              f->w[ST_GRADIENT], f->h[ST_GRADIENT], err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "gy.npy", f->plane[ST_GRADIENT]
-              + (size_t) f->w[ST_GRADIENT] * f->h[ST_GRADIENT],
-              f->w[ST_GRADIENT], f->h[ST_GRADIENT], err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "height.npy", f->plane[ST_HEIGHT],
-              f->w[ST_HEIGHT], f->h[ST_HEIGHT], err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "curvature.npy", f->surface + np, f->sw, f->sh,
-              err, errlen)))
-    return rc;
-  if ((rc = write_npy (dir, "roughness.npy", f->surface + 2 * np, f->sw,
-              f->sh, err, errlen)))
-    return rc;
-
-  sr_mesh_init (&mesh);
-  rc = sr_mesh_from_grid (&mesh, f->surface, f->surface + 2 * np, f->sw,
-      f->sh, pixel_size, err, errlen);
-  if (!rc) {
-    path = g_build_filename (dir, "mesh.ply", NULL);
-    rc = sr_ply_write (path, &mesh, err, errlen);
-    g_free (path);
+  if (want & OUT_NPY) {
+    if ((rc = write_npy (dir, "intensity.npy", f->plane[ST_INTENSITY], W, H,
+                err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "smoothed.npy", f->plane[ST_SMOOTHED],
+                f->w[ST_SMOOTHED], f->h[ST_SMOOTHED], err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "gx.npy", f->plane[ST_GRADIENT],
+                f->w[ST_GRADIENT], f->h[ST_GRADIENT], err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "gy.npy", f->plane[ST_GRADIENT]
+                + (size_t) f->w[ST_GRADIENT] * f->h[ST_GRADIENT],
+                f->w[ST_GRADIENT], f->h[ST_GRADIENT], err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "height.npy", f->plane[ST_HEIGHT],
+                f->w[ST_HEIGHT], f->h[ST_HEIGHT], err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "curvature.npy", f->surface + np, f->sw,
+                f->sh, err, errlen)))
+      return rc;
+    if ((rc = write_npy (dir, "roughness.npy", f->surface + 2 * np, f->sw,
+                f->sh, err, errlen)))
+      return rc;
   }
-  sr_mesh_clear (&mesh);
-  if (rc)
-    return rc;
-
-  path = g_build_filename (dir, "roughness.png", NULL);
-  rc = sr_png_write_atomic (path, f->rgb, (size_t) f->vw * 3, f->vw, f->vh,
-      3, err, errlen);
-  g_free (path);
-  return rc;
+  if (want & OUT_MESH) {
+    SrMesh mesh;
+    sr_mesh_init (&mesh);
+    rc = sr_mesh_from_grid (&mesh, f->surface, f->surface + 2 * np, f->sw,
+        f->sh, o->pixel_size, err, errlen);
+    if (!rc) {
+      path = g_build_filename (dir, "mesh.ply", NULL);
+      rc = sr_ply_write (path, &mesh, err, errlen);
+      g_free (path);
+    }
+    sr_mesh_clear (&mesh);
+    if (rc)
+      return rc;
+  }
+  if (want & OUT_PNG) {
+    path = g_build_filename (dir, "roughness.png", NULL);
+    rc = sr_png_write_atomic (path, f->rgb, (size_t) f->vw * 3, f->vw, f->vh,
+        3, err, errlen);
+    g_free (path);
+    if (rc)
+      return rc;
+  }
+  /* OUT_RELIEF: relief.png is written by the relief writer when present. */
+  if (want & OUT_STATS) {
+    GString *j = g_string_new (NULL);
+    stats_json (j, o, &f->st, W, H, f->source, f->index);
+    g_string_append_c (j, '\n');
+    path = g_build_filename (dir, "stats.json", NULL);
+    rc = sr_io_write_file (path, j->str, j->len, err, errlen);
+    g_free (path);
+    g_string_free (j, TRUE);
+    if (rc)
+      return rc;
+  }
+  return 0;
 }
 
 static gchar *
-frame_dir (Run * r, int index)
+frame_dir (Run * r, gint64 index)
 {
   gchar name[32];
-  g_snprintf (name, sizeof name, "frame-%06d", index);
+  g_snprintf (name, sizeof name, "frame-%06" G_GINT64_FORMAT, index);
   return g_build_filename (r->o->out, name, NULL);
 }
 
@@ -440,18 +775,35 @@ static int
 commit_frame (Run * r, Frame * f, const char *dir)
 {
   char err[512];
-  if (write_frame_files (f, dir, r->o->pixel_size, err, sizeof err)) {
+  Written w;
+  if (!f->has_stats) {
+    run_fail (r, "roughness posted no statistics for frame %" G_GINT64_FORMAT,
+        f->index);
+    return -1;
+  }
+  r->at = AT_WRITE;
+  if (write_frame_files (r, f, dir, wanted (r), err, sizeof err)) {
     run_fail (r, "%s", err);
     return -1;
   }
+  memset (&w, 0, sizeof w);
+  w.index = f->index;
+  w.dir = g_strdup (dir);
+  w.source = g_strdup (f->source);
+  w.w = f->w[ST_INTENSITY];
+  w.h = f->h[ST_INTENSITY];
+  w.st = f->st;
   g_mutex_lock (&r->lock);
-  g_ptr_array_add (r->frame_dirs, g_strdup (dir));
-  g_ptr_array_add (r->frame_src, g_strdup (f->source));
-  g_array_append_val (r->frame_pts, f->pts);
-  g_array_append_val (r->frame_w, f->w[ST_INTENSITY]);
-  g_array_append_val (r->frame_h, f->h[ST_INTENSITY]);
+  g_array_append_val (r->written, w);
   g_mutex_unlock (&r->lock);
   return 0;
+}
+
+static void
+free_frame (Frame * f)
+{
+  frame_clear (f);
+  g_free (f);
 }
 
 /* The annotated video frame: with the stage captures it completes a frame. */
@@ -467,7 +819,7 @@ on_new_sample (GstAppSink * sink, gpointer user_data)
   SrSurfaceMeta *sm;
   Frame *f;
   GstMapInfo map;
-  int i, ok = 1;
+  int i, ok = 1, rc;
 
   if (!sample)
     return GST_FLOW_EOS;
@@ -483,16 +835,25 @@ on_new_sample (GstAppSink * sink, gpointer user_data)
   *f = r->stage;                /* take over the captured planes */
   memset (&r->stage, 0, sizeof r->stage);
   r->stage.pts = GST_CLOCK_TIME_NONE;
+  f->index = r->folder_mode ? r->frame_base : r->cur_index;
+  f->st = r->cur_stats;
+  f->has_stats = r->cur_stats_valid && (f->st.ts == f->pts
+      || !GST_CLOCK_TIME_IS_VALID (f->pts));
+  r->cur_stats_valid = 0;
   g_mutex_unlock (&r->lock);
   f->source = g_strdup (r->source);
 
-  for (i = 0; i < N_STAGES; i++)
+  for (i = 0; r->capture_planes && i < N_STAGES; i++)
     if (!f->plane[i]) {
       run_fail (r, "no output of %s reached the end of the pipeline",
           stage_elements[i]);
       ok = 0;
       break;
     }
+  if (ok && f->w[ST_INTENSITY] <= 0) {
+    run_fail (r, "no output of skinstretch reached the end of the pipeline");
+    ok = 0;
+  }
   /* The plugin registers the meta API when it first attaches one; look it
    * up by name so this program does not register a second copy. */
   if (!r->surface_api)
@@ -539,90 +900,157 @@ on_new_sample (GstAppSink * sink, gpointer user_data)
   }
   gst_sample_unref (sample);
   if (!ok) {
-    frame_clear (f);
-    g_free (f);
+    free_frame (f);
+    r->in_flight = 0;
     return GST_FLOW_ERROR;
   }
 
-  /* Frame 0 waits until a second frame shows this is a video. */
-  if (!r->folder_mode && r->n_frames == 0) {
+  /* Frame 0 of a decoded stream waits until a second frame shows this is
+   * a video (an input that yields one frame is an image). */
+  if (!r->folder_mode && !r->still && !r->is_video && !r->held) {
     r->held = f;
     r->n_frames = 1;
+    r->in_flight = 0;
     return GST_FLOW_OK;
   }
   if (r->held) {
-    gchar *d = frame_dir (r, 0);
-    int rc = commit_frame (r, r->held, d);
+    gchar *d = frame_dir (r, r->held->index);
+    r->is_video = 1;
+    /* From now on the frames of this video need no stage planes unless
+     * npy files are wanted. */
+    r->capture_planes = (wanted (r) & OUT_NPY) != 0;
+    rc = commit_frame (r, r->held, d);
     g_free (d);
-    frame_clear (r->held);
-    g_clear_pointer (&r->held, g_free);
+    free_frame (r->held);
+    r->held = NULL;
     if (rc) {
-      frame_clear (f);
-      g_free (f);
+      free_frame (f);
+      r->in_flight = 0;
       return GST_FLOW_ERROR;
     }
   }
   {
-    gchar *d = frame_dir (r, r->frame_base + (r->folder_mode ? 0 :
-            r->n_frames));
-    int rc = commit_frame (r, f, d);
+    gchar *d = r->folder_mode ? frame_dir (r, f->index) : r->still ?
+        g_strdup (r->o->out) : frame_dir (r, f->index);
+    rc = commit_frame (r, f, d);
     g_free (d);
-    frame_clear (f);
-    g_free (f);
+    free_frame (f);
     r->n_frames++;
+    r->in_flight = 0;
     return rc ? GST_FLOW_ERROR : GST_FLOW_OK;
   }
 }
 
-/* ---- statistics files -------------------------------------------------- */
+/* ---- still images ------------------------------------------------------ */
+
+/* A still decoded by OpenCV at its own depth, as one raw video buffer:
+ * 8-bit grey, BGR, BGRA as they are; 16-bit grey as GRAY16_LE; 16-bit
+ * colour as BT.601 grey computed in double precision, stretched to the
+ * full 16-bit range (the contrast stretch of skinstretch is affine, so
+ * this changes nothing but the rounding, at most 1/131070 of the range),
+ * as GRAY16_LE. */
+typedef struct {
+  GstCaps *caps;
+  GstBuffer *buf;
+  int w, h, channels, bits;
+} Still;
 
 static void
-stats_json (GString * j, const Options * o, const Stats * st, int W, int H,
-    const char *source, int frame, GstClockTime pts)
+still_clear (Still * s)
 {
-  int f = 1;
-  g_string_append (j, "{");
-  sr_json_key (j, &f, "width");
-  g_string_append_printf (j, "%d", W);
-  sr_json_key (j, &f, "height");
-  g_string_append_printf (j, "%d", H);
-  sr_json_key (j, &f, "method");
-  sr_json_string (j, o->method);
-#define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
-  NUM ("mean", st->mean);
-  NUM ("variance", st->variance);
-  NUM ("sa", st->sa);
-  NUM ("sq", st->sq);
-  NUM ("ssk", st->ssk);
-  NUM ("sku", st->sku);
-  NUM ("sz", st->sz);
-  if (st->has_roi) {
-    sr_json_key (j, &f, "roi");
-    g_string_append_printf (j, "[%d, %d, %d, %d]", st->roi[0], st->roi[1],
-        st->roi[2], st->roi[3]);
-    NUM ("roi_mean", st->roi_mean);
-    NUM ("roi_variance", st->roi_variance);
-  }
-  sr_json_key (j, &f, "source");
-  sr_json_string (j, source);
-  sr_json_key (j, &f, "frame");
-  g_string_append_printf (j, "%d", frame);
-  NUM ("timestamp", GST_CLOCK_TIME_IS_VALID (pts) ?
-      (double) pts / GST_SECOND : NAN);
-  NUM ("pixel_size", o->pixel_size);
-  sr_json_key (j, &f, "form_degree");
-  g_string_append_printf (j, "%ld", o->form_degree);
-#undef NUM
-  g_string_append (j, "}");
+  if (s->caps)
+    gst_caps_unref (s->caps);
+  if (s->buf)
+    gst_buffer_unref (s->buf);
+  memset (s, 0, sizeof *s);
 }
 
-static void
-csv_double (GString * c, double v)
+/* 0: *s holds the image; 1: not an image OpenCV reads (try GStreamer);
+ * -1: an image that cannot be used, *msg says why. */
+static int
+still_load (const char *path, Still * s, gchar ** msg)
 {
-  if (isfinite (v))
-    g_string_append_printf (c, ",%.10g", v);
+  void *px = NULL;
+  int w, h, ch, bits, y, x, rc;
+  char err[512] = "";
+  GstVideoFormat fmt;
+  GstVideoInfo info;
+  GstVideoFrame vf;
+
+  memset (s, 0, sizeof *s);
+  rc = sr_cv_imread_raw (path, &px, &w, &h, &ch, &bits, err, sizeof err);
+  if (rc == -2)
+    return 1;
+  if (rc != 0) {
+    *msg = g_strdup (err);
+    return -1;
+  }
+  if (bits == 8)
+    fmt = ch == 1 ? GST_VIDEO_FORMAT_GRAY8 : ch == 3 ? GST_VIDEO_FORMAT_BGR
+        : GST_VIDEO_FORMAT_BGRA;
   else
-    g_string_append (c, ",");
+    fmt = GST_VIDEO_FORMAT_GRAY16_LE;
+  gst_video_info_set_format (&info, fmt, w, h);
+  GST_VIDEO_INFO_FPS_N (&info) = 0;
+  GST_VIDEO_INFO_FPS_D (&info) = 1;
+  s->buf = gst_buffer_new_allocate (NULL, GST_VIDEO_INFO_SIZE (&info), NULL);
+  if (!s->buf || !gst_video_frame_map (&vf, &info, s->buf, GST_MAP_WRITE)) {
+    free (px);
+    *msg = g_strdup_printf ("out of memory for a %dx%d image", w, h);
+    return -1;
+  }
+  if (bits == 8 || ch == 1) {
+    size_t row = (size_t) w * ch * (bits / 8);
+    for (y = 0; y < h; y++)
+      memcpy ((guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&vf, 0) +
+          (size_t) y * GST_VIDEO_FRAME_PLANE_STRIDE (&vf, 0),
+          (const guint8 *) px + row * y, row);
+  } else {
+    const guint16 *p = px;
+    size_t n = (size_t) w * h, i;
+    double *g = g_try_new (double, n), lo = INFINITY, hi = -INFINITY;
+    if (!g) {
+      gst_video_frame_unmap (&vf);
+      free (px);
+      *msg = g_strdup_printf ("out of memory for a %dx%d image", w, h);
+      return -1;
+    }
+    for (i = 0; i < n; i++) {
+      /* OpenCV order: B, G, R[, A]. */
+      const guint16 *q = p + i * ch;
+      g[i] = 0.299 * q[2] + 0.587 * q[1] + 0.114 * q[0];
+      lo = fmin (lo, g[i]);
+      hi = fmax (hi, g[i]);
+    }
+    for (y = 0; y < h; y++) {
+      guint16 *d = (guint16 *) ((guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&vf,
+              0) + (size_t) y * GST_VIDEO_FRAME_PLANE_STRIDE (&vf, 0));
+      for (x = 0; x < w; x++) {
+        double v = hi > lo ? (g[(size_t) y * w + x] - lo) / (hi - lo) : 0;
+        d[x] = GUINT16_TO_LE ((guint16) lrint (v * 65535.0));
+      }
+    }
+    g_free (g);
+  }
+#if G_BYTE_ORDER == G_BIG_ENDIAN
+  if (bits == 16 && ch == 1)
+    for (y = 0; y < h; y++) {
+      guint16 *d = (guint16 *) ((guint8 *) GST_VIDEO_FRAME_PLANE_DATA (&vf,
+              0) + (size_t) y * GST_VIDEO_FRAME_PLANE_STRIDE (&vf, 0));
+      for (x = 0; x < w; x++)
+        d[x] = GUINT16_TO_LE (d[x]);
+    }
+#endif
+  gst_video_frame_unmap (&vf);
+  free (px);
+  GST_BUFFER_PTS (s->buf) = 0;
+  GST_BUFFER_DURATION (s->buf) = GST_CLOCK_TIME_NONE;
+  s->caps = gst_video_info_to_caps (&info);
+  s->w = w;
+  s->h = h;
+  s->channels = ch;
+  s->bits = bits;
+  return 0;
 }
 
 /* ---- the pipeline ------------------------------------------------------ */
@@ -698,10 +1126,12 @@ make (const char *factory, char *err, size_t errlen)
   return e;
 }
 
+static int progress_drawn;
+
 static void
 draw_progress (const Options * o, double frac, int frames, const char *what)
 {
-  int i, n = 30, fill;
+  int i, n = 24, fill;
   if (!o->progress)
     return;
   frac = frac < 0 ? 0 : frac > 1 ? 1 : frac;
@@ -709,35 +1139,83 @@ draw_progress (const Options * o, double frac, int frames, const char *what)
   fputs ("\r[", stderr);
   for (i = 0; i < n; i++)
     fputc (i < fill ? '#' : '-', stderr);
-  fprintf (stderr, "] %3d%%  %d frame%s  %s", (int) (100 * frac + 0.5),
+  fprintf (stderr, "] %3d%%  %d frame%s  %-36s", (int) (100 * frac + 0.5),
       frames, frames == 1 ? "" : "s", what);
   fflush (stderr);
+  progress_drawn = 1;
 }
 
-/* Runs one input file through the chain. Returns 0, or -1 with *msg. */
+static void
+end_progress_line (void)
+{
+  if (progress_drawn)
+    fputc ('\n', stderr);
+  progress_drawn = 0;
+}
+
+static void
+set_arg (GstElement * e, const char *prop, const char *fmt, ...)
+    G_GNUC_PRINTF (3, 4);
+
+/* Through strings, so the properties' exact numeric types do not matter. */
+static void
+set_arg (GstElement * e, const char *prop, const char *fmt, ...)
+{
+  va_list ap;
+  gchar *v;
+  va_start (ap, fmt);
+  v = g_strdup_vprintf (fmt, ap);
+  va_end (ap);
+  gst_util_set_object_arg (G_OBJECT (e), prop, v);
+  g_free (v);
+}
+
+static void
+add_enter_probe (Run * r, GstElement * e, const char *pad, int at)
+{
+  GstPad *p = gst_element_get_static_pad (e, pad);
+  g_object_set_data (G_OBJECT (p), "sr-run", r);
+  gst_pad_add_probe (p, GST_PAD_PROBE_TYPE_BUFFER, enter_probe,
+      GINT_TO_POINTER (at), NULL);
+  gst_object_unref (p);
+}
+
+/* Runs one input file through the chain. Returns 0; -1 with *msg; or -2
+ * when a signal stopped it. */
 static int
 run_file (Run * r, const char *path, double prog_lo, double prog_hi,
     gchar ** msg)
 {
   const Options *o = r->o;
-  GstElement *pipe = NULL, *src, *dec, *conv, *cf, *el[N_STAGES], *rough,
-      *conv2, *cf2, *sink;
+  GstElement *pipe = NULL, *src = NULL, *dec = NULL, *conv = NULL,
+      *cf = NULL, *el[N_STAGES], *rough, *conv2, *cf2, *sink;
   GstBus *bus = NULL;
   GstCaps *caps;
   PadCtx pc = { NULL, FALSE };
   GstAppSinkCallbacks cb = { NULL, NULL, on_new_sample };
-  char err[512] = "";
-  int i, rc = -1, done = 0;
+  Still still;
+  char err[512] = "", num[G_ASCII_DTOSTR_BUF_SIZE];
+  int i, rc = -1, done = 0, sr;
   gint64 dur = -1;
 
   r->n_frames = 0;
-  r->run_msgs = 0;
   r->source = path;
+  r->in_count = 0;
+  r->is_video = 0;
+  r->cur_stats_valid = 0;
+  r->at = AT_DECODE;
+  r->capture_planes = !o->outputs || (o->outputs & OUT_NPY);
+  sr = still_load (path, &still, msg);
+  if (sr < 0)
+    return -1;
+  r->still = sr == 0;
+
   pipe = gst_pipeline_new ("skinrough");
-  if (!(src = make ("filesrc", err, sizeof err))
-      || !(dec = make ("decodebin", err, sizeof err))
-      || !(conv = make ("videoconvert", err, sizeof err))
-      || !(cf = make ("capsfilter", err, sizeof err))
+  if ((r->still ? !(src = make ("appsrc", err, sizeof err))
+          : (!(src = make ("filesrc", err, sizeof err))
+              || !(dec = make ("decodebin", err, sizeof err))
+              || !(conv = make ("videoconvert", err, sizeof err))
+              || !(cf = make ("capsfilter", err, sizeof err))))
       || !(el[0] = make ("skinstretch", err, sizeof err))
       || !(el[1] = make ("bilateral", err, sizeof err))
       || !(el[2] = make ("sobelgrad", err, sizeof err))
@@ -748,51 +1226,80 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
       || !(sink = make ("appsink", err, sizeof err))) {
     *msg = g_strdup (err);
     gst_object_unref (pipe);
+    still_clear (&still);
     return -1;
   }
-  gst_bin_add_many (GST_BIN (pipe), src, dec, conv, cf, el[0], el[1], el[2],
-      el[3], rough, conv2, cf2, sink, NULL);
-  g_object_set (src, "location", path, NULL);
+  gst_bin_add_many (GST_BIN (pipe), src, el[0], el[1], el[2], el[3], rough,
+      conv2, cf2, sink, NULL);
+  if (!r->still)
+    gst_bin_add_many (GST_BIN (pipe), dec, conv, cf, NULL);
   caps = gst_caps_from_string ("video/x-raw, format=RGB");
-  g_object_set (cf, "caps", caps, NULL);
+  if (!r->still) {
+    g_object_set (src, "location", path, NULL);
+    g_object_set (cf, "caps", caps, NULL);
+  } else {
+    g_object_set (src, "caps", still.caps, "format", GST_FORMAT_TIME,
+        "block", FALSE, NULL);
+    gst_app_src_push_buffer (GST_APP_SRC (src), still.buf);
+    still.buf = NULL;           /* taken by appsrc */
+    gst_app_src_end_of_stream (GST_APP_SRC (src));
+  }
   g_object_set (cf2, "caps", caps, NULL);
   gst_caps_unref (caps);
-  /* Through strings, so the properties' exact numeric types do not
-   * matter. */
-  gst_util_set_object_arg (G_OBJECT (el[3]), "method", o->method);
-  {
-    gchar num[G_ASCII_DTOSTR_BUF_SIZE];
-    gst_util_set_object_arg (G_OBJECT (rough), "pixel-size",
-        g_ascii_dtostr (num, sizeof num, o->pixel_size));
-    g_snprintf (num, sizeof num, "%ld", o->form_degree);
-    gst_util_set_object_arg (G_OBJECT (rough), "form-degree", num);
-    if (o->has_roi) {
-      static const char *names[4] = { "roi-x", "roi-y", "roi-width",
-        "roi-height"
-      };
-      for (i = 0; i < 4; i++) {
-        g_snprintf (num, sizeof num, "%d", o->roi[i]);
-        gst_util_set_object_arg (G_OBJECT (rough), names[i], num);
-      }
-    }
+
+  set_arg (el[1], "radius", "%ld", o->bil_radius);
+  set_arg (el[1], "sigma-space", "%s", g_ascii_dtostr (num, sizeof num,
+          o->bil_space));
+  set_arg (el[1], "sigma-range", "%s", g_ascii_dtostr (num, sizeof num,
+          o->bil_range));
+  set_arg (el[2], "saturation", "%s", g_ascii_dtostr (num, sizeof num,
+          o->saturation));
+  set_arg (el[3], "method", "%s", o->method);
+  set_arg (el[3], "height-scale", "%s", g_ascii_dtostr (num, sizeof num,
+          o->height_scale));
+  set_arg (rough, "pixel-size", "%s", g_ascii_dtostr (num, sizeof num,
+          o->pixel_size));
+  set_arg (rough, "form-degree", "%ld", o->form_degree);
+  if (o->has_roi) {
+    static const char *names[4] = { "roi-x", "roi-y", "roi-width",
+      "roi-height"
+    };
+    for (i = 0; i < 4; i++)
+      set_arg (rough, names[i], "%d", o->roi[i]);
   }
   g_object_set (sink, "sync", FALSE, "emit-signals", FALSE, NULL);
   gst_app_sink_set_callbacks (GST_APP_SINK (sink), &cb, r, NULL);
-  if (!gst_element_link (src, dec)
-      || !gst_element_link_many (conv, cf, el[0], el[1], el[2], el[3], rough,
+  if ((r->still ? !gst_element_link (src, el[0])
+          : !gst_element_link (src, dec)
+          || !gst_element_link_many (conv, cf, el[0], NULL))
+      || !gst_element_link_many (el[0], el[1], el[2], el[3], rough,
           conv2, cf2, sink, NULL)) {
-    *msg = g_strdup ("cannot link the skinrough element chain (do the "
-        "elements' caps match the contract?)");
+    *msg = r->still ? g_strdup_printf ("skinstretch does not take this "
+        "image (%dx%d, %d channel(s), %d bits)", still.w, still.h,
+        still.channels, still.bits) : g_strdup ("cannot link the skinrough "
+        "element chain (do the elements' caps match the contract?)");
     goto out;
   }
-  pc.convert = conv;
-  g_signal_connect (dec, "pad-added", G_CALLBACK (on_pad_added), &pc);
-  g_signal_connect (dec, "no-more-pads", G_CALLBACK (on_no_more_pads), &pc);
+  if (!r->still) {
+    pc.convert = conv;
+    g_signal_connect (dec, "pad-added", G_CALLBACK (on_pad_added), &pc);
+    g_signal_connect (dec, "no-more-pads", G_CALLBACK (on_no_more_pads),
+        &pc);
+  } else
+    pc.linked = TRUE;
   for (i = 0; i < N_STAGES; i++) {
     GstPad *p = gst_element_get_static_pad (el[i], "src");
     g_object_set_data (G_OBJECT (p), "sr-run", r);
     gst_pad_add_probe (p, GST_PAD_PROBE_TYPE_BUFFER, stage_probe,
         GINT_TO_POINTER (i), NULL);
+    gst_object_unref (p);
+    add_enter_probe (r, el[i], "sink", AT_STRETCH + i);
+  }
+  add_enter_probe (r, rough, "sink", AT_ROUGH);
+  {
+    GstPad *p = gst_element_get_static_pad (el[3], "sink");
+    gst_pad_add_probe (p, GST_PAD_PROBE_TYPE_EVENT_DOWNSTREAM, setup_probe, r,
+        NULL);
     gst_object_unref (p);
   }
   bus = gst_element_get_bus (pipe);
@@ -812,20 +1319,32 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
     goto out;
   }
   while (!done) {
-    GstMessage *m = gst_bus_timed_pop_filtered (bus, 200 * GST_MSECOND,
+    GstMessage *m = gst_bus_timed_pop_filtered (bus, 100 * GST_MSECOND,
         GST_MESSAGE_ERROR | GST_MESSAGE_EOS | GST_MESSAGE_APPLICATION);
+    if (got_signal) {
+      g_mutex_lock (&r->lock);
+      r->stopping = 1;
+      g_mutex_unlock (&r->lock);
+      if (m)
+        gst_message_unref (m);
+      rc = -2;
+      break;
+    }
     if (o->progress) {
       gint64 pos = -1;
-      if (dur <= 0)
+      double frac;
+      int written;
+      if (!r->still && dur <= 0)
         gst_element_query_duration (pipe, GST_FORMAT_TIME, &dur);
+      if (!r->still && dur > 0)
+        gst_element_query_position (pipe, GST_FORMAT_TIME, &pos);
+      frac = r->still || r->folder_mode || dur <= 0 || pos < 0 ?
+          (double) r->at / N_AT : (double) pos / dur;
       g_mutex_lock (&r->lock);
-      if (r->frame_pts->len > 0)
-        pos = (gint64) g_array_index (r->frame_pts, GstClockTime,
-            r->frame_pts->len - 1);
+      written = (int) r->written->len + (r->held ? 1 : 0);
       g_mutex_unlock (&r->lock);
-      draw_progress (o, prog_lo + (prog_hi - prog_lo) *
-          (dur > 0 && pos >= 0 ? (double) pos / dur : 0),
-          (int) r->frame_dirs->len + (r->held ? 1 : 0), "");
+      draw_progress (o, prog_lo + (prog_hi - prog_lo) * frac, written,
+          at_names[r->at]);
     }
     if (!m)
       continue;
@@ -868,10 +1387,13 @@ run_file (Run * r, const char *path, double prog_lo, double prog_hi,
     rc = -1;
   }
 out:
+  /* Stopping joins the streaming thread: a frame being written is
+   * finished, one still in the chain is dropped (its pushes fail). */
   gst_element_set_state (pipe, GST_STATE_NULL);
   if (bus)
     gst_object_unref (bus);
   gst_object_unref (pipe);
+  still_clear (&still);
   return rc;
 }
 
@@ -897,17 +1419,90 @@ cmp_str (gconstpointer a, gconstpointer b)
   return strcmp (*(char *const *) a, *(char *const *) b);
 }
 
+static void
+stats_row (SrStatsRow * row, const Options * o, const Written * w)
+{
+  sr_stats_row_init (row);
+  row->frame = w->index;
+  row->source = w->source;
+  row->timestamp_ns = w->st.ts;
+  row->duration_ns = w->st.duration;
+  row->width = w->w;
+  row->height = w->h;
+  row->method = o->method;
+  row->mean = w->st.mean;
+  row->variance = w->st.variance;
+  row->sa = w->st.sa;
+  row->sq = w->st.sq;
+  row->ssk = w->st.ssk;
+  row->sku = w->st.sku;
+  row->sz = w->st.sz;
+  row->has_roi = w->st.has_roi;
+  memcpy (row->roi, w->st.roi, sizeof row->roi);
+  row->roi_mean = w->st.roi_mean;
+  row->roi_variance = w->st.roi_variance;
+}
+
+/* stats.csv and stats.jsonl for a video or a folder. 0 or -1. */
+static int
+write_stats_files (const Options * o, GArray * written)
+{
+  GString *csv = g_string_new (SR_STATS_CSV_HEADER);
+  GString *jsonl = g_string_new (NULL);
+  char err[512];
+  gchar *p;
+  guint i;
+  int rc = 0;
+  for (i = 0; i < written->len; i++) {
+    const Written *w = &g_array_index (written, Written, i);
+    SrStatsRow row;
+    stats_row (&row, o, w);
+    sr_stats_csv_row (csv, &row);
+    stats_json (jsonl, o, &w->st, w->w, w->h, w->source, w->index);
+    g_string_append_c (jsonl, '\n');
+  }
+  p = g_build_filename (o->out, "stats.csv", NULL);
+  if (sr_io_write_file (p, csv->str, csv->len, err, sizeof err)) {
+    fprintf (stderr, "skinrough: %s\n", err);
+    rc = -1;
+  }
+  g_free (p);
+  p = g_build_filename (o->out, "stats.jsonl", NULL);
+  if (sr_io_write_file (p, jsonl->str, jsonl->len, err, sizeof err)) {
+    fprintf (stderr, "skinrough: %s\n", err);
+    rc = -1;
+  }
+  g_free (p);
+  g_string_free (csv, TRUE);
+  g_string_free (jsonl, TRUE);
+  return rc;
+}
+
+static void
+outputs_text (GString * s, unsigned want)
+{
+  int i, first = 1;
+  for (i = 0; output_names[i]; i++)
+    if (want & (1u << i)) {
+      g_string_append_printf (s, "%s%s", first ? "" : ",", output_names[i]);
+      first = 0;
+    }
+}
+
 int
 main (int argc, char **argv)
 {
   Options o;
   Run r;
   GPtrArray *inputs = g_ptr_array_new_with_free_func (g_free);
-  int folder = 0, failures = 0, status = 0;
+  GPtrArray *failed = g_ptr_array_new_with_free_func (g_free);
+  int folder = 0, write_failures = 0, status = 0, multi, sig;
   guint i;
   char err[512];
   GstElementFactory *probe;
+  gint64 t0 = g_get_monotonic_time ();
 
+  sr_cli_init ("skinrough");
   parse_args (argc, argv, &o);
 
   if (g_file_test (o.input, G_FILE_TEST_IS_DIR)) {
@@ -954,142 +1549,152 @@ main (int argc, char **argv)
     return 1;
   }
   gst_object_unref (probe);
+  install_signals ();
 
   memset (&r, 0, sizeof r);
   r.o = &o;
   g_mutex_init (&r.lock);
   r.stage.pts = GST_CLOCK_TIME_NONE;
-  r.stats = g_array_new (FALSE, TRUE, sizeof (Stats));
-  r.frame_dirs = g_ptr_array_new_with_free_func (g_free);
-  r.frame_src = g_ptr_array_new_with_free_func (g_free);
-  r.frame_pts = g_array_new (FALSE, TRUE, sizeof (GstClockTime));
-  r.frame_w = g_array_new (FALSE, TRUE, sizeof (int));
-  r.frame_h = g_array_new (FALSE, TRUE, sizeof (int));
+  r.written = g_array_new (FALSE, TRUE, sizeof (Written));
   r.folder_mode = folder;
   r.first_only = folder;
 
-  for (i = 0; i < inputs->len; i++) {
+  for (i = 0; i < inputs->len && !got_signal; i++) {
     const char *path = g_ptr_array_index (inputs, i);
     gchar *msg = NULL;
-    guint stats_before = r.stats->len, dirs_before = r.frame_dirs->len;
-    r.frame_base = (int) i;
-    if (run_file (&r, path, (double) i / inputs->len,
-            (double) (i + 1) / inputs->len, &msg) != 0) {
-      if (o.progress)
-        fputc ('\n', stderr);
+    int rc;
+    r.frame_base = (gint64) i;
+    rc = run_file (&r, path, (double) i / inputs->len,
+        (double) (i + 1) / inputs->len, &msg);
+    if (rc == -2)
+      break;
+    if (rc != 0) {
+      end_progress_line ();
       fprintf (stderr, "skinrough: %s: %s\n", path, msg ? msg : "failed");
+      g_ptr_array_add (failed, g_strdup (path));
       g_free (msg);
-      failures++;
       g_clear_pointer (&r.error, g_free);
       if (r.held) {
-        frame_clear (r.held);
-        g_clear_pointer (&r.held, g_free);
+        free_frame (r.held);
+        r.held = NULL;
       }
-      /* Keep the statistics in step with the frames that were written. */
-      if (r.stats->len > stats_before + (r.frame_dirs->len - dirs_before))
-        g_array_set_size (r.stats, stats_before + (r.frame_dirs->len -
-                dirs_before));
       if (!folder)
         break;
       continue;
     }
-    /* A single frame: an image, written into DIR itself. */
+    /* A single frame from a decoded stream: an image, written into DIR. */
     if (r.held) {
       if (commit_frame (&r, r.held, o.out)) {
+        end_progress_line ();
         fprintf (stderr, "skinrough: %s: %s\n", path, r.error);
-        failures++;
+        g_ptr_array_add (failed, g_strdup (path));
+        g_clear_pointer (&r.error, g_free);
       }
-      frame_clear (r.held);
-      g_clear_pointer (&r.held, g_free);
+      free_frame (r.held);
+      r.held = NULL;
     }
   }
-  if (o.progress) {
-    draw_progress (&o, 1, (int) r.frame_dirs->len, "done");
-    fputc ('\n', stderr);
+  sig = got_signal;
+  /* Stopped by a signal with frame 0 of a stream held: the input is a
+   * video being cut short, so the frame goes where a video's frame 0 goes. */
+  if (sig && r.held) {
+    gchar *d = frame_dir (&r, r.held->index);
+    r.is_video = 1;
+    if (commit_frame (&r, r.held, d)) {
+      fprintf (stderr, "skinrough: %s\n", r.error);
+      write_failures++;
+    }
+    g_free (d);
+    free_frame (r.held);
+    r.held = NULL;
+  }
+  if (o.progress && !sig)
+    draw_progress (&o, 1, (int) r.written->len, "done");
+  end_progress_line ();
+
+  if (o.has_roi && r.written->len > 0) {
+    const Written *w = &g_array_index (r.written, Written, 0);
+    if (o.roi[0] > w->w || o.roi[1] > w->h)
+      fprintf (stderr, "skinrough: warning: the region %d,%d,%d,%d lies "
+          "outside the %dx%d image; roi_mean and roi_variance are null\n",
+          o.roi[0], o.roi[1], o.roi[2], o.roi[3], w->w, w->h);
+  }
+  multi = folder || r.is_video || r.written->len > 1 || (sig && !r.still);
+  if (multi && r.written->len > 0 && write_stats_files (&o, r.written))
+    write_failures++;
+
+  if (sig) {
+    GString *s = g_string_new (NULL);
+    g_string_printf (s, "skinrough: stopped by %s: kept %u frame%s",
+        sig == SIGINT ? "SIGINT" : "SIGTERM", r.written->len,
+        r.written->len == 1 ? "" : "s");
+    if (r.written->len > 0) {
+      const Written *a = &g_array_index (r.written, Written, 0);
+      const Written *b = &g_array_index (r.written, Written,
+          r.written->len - 1);
+      gchar *ba = g_path_get_basename (a->dir), *bb =
+          g_path_get_basename (b->dir);
+      if (multi)
+        g_string_append_printf (s, " (%s to %s) with their statistics in "
+            "%s/stats.csv", ba, bb, o.out);
+      else
+        g_string_append_printf (s, " in %s", o.out);
+      g_free (ba);
+      g_free (bb);
+    }
+    g_string_append (s, r.in_flight ? "; the frame in progress was dropped"
+        : "");
+    g_string_append (s, "; no temporary files left\n");
+    fputs (s->str, stderr);
+    g_string_free (s, TRUE);
+    status = 128 + sig;
+  } else if (failed->len > 0 && folder) {
+    fprintf (stderr, "skinrough: %u of %u images failed:\n", failed->len,
+        inputs->len);
+    for (i = 0; i < failed->len; i++)
+      fprintf (stderr, "  %s\n", (const char *) g_ptr_array_index (failed,
+              i));
+    status = failed->len == inputs->len ? 1 : 3;
+  } else if (failed->len > 0 || write_failures)
+    status = 1;
+
+  if (status == 0 && !o.quiet && r.written->len > 0) {
+    const Written *w = &g_array_index (r.written, Written, 0);
+    double sum = 0;
+    GString *outs = g_string_new (NULL);
+    for (i = 0; i < r.written->len; i++)
+      sum += g_array_index (r.written, Written, i).st.mean;
+    {
+      /* relief.png only where a relief writer made it. */
+      unsigned want = wanted (&r);
+      gchar *rp = g_build_filename (w->dir, "relief.png", NULL);
+      if (!g_file_test (rp, G_FILE_TEST_EXISTS))
+        want &= ~OUT_RELIEF;
+      g_free (rp);
+      outputs_text (outs, want);
+    }
+    if (!multi)
+      printf ("skinrough: %s: %dx%d, %s, mean R %.6g rad, Sq %.6g %s; %s in "
+          "%s (%.1f s)\n", w->source, w->w, w->h, o.method, w->st.mean,
+          w->st.sq, height_unit (&o), outs->str, o.out,
+          (g_get_monotonic_time () - t0) / 1e6);
+    else
+      printf ("skinrough: %u frame%s of %s: %dx%d, %s, mean R %.6g rad on "
+          "average; %s in %s/frame-NNNNNN, stats.csv (%.1f s)\n",
+          r.written->len, r.written->len == 1 ? "" : "s", o.input, w->w, w->h,
+          o.method, sum / r.written->len, outs->str, o.out,
+          (g_get_monotonic_time () - t0) / 1e6);
+    g_string_free (outs, TRUE);
   }
 
-  /* Statistics: frame k pairs with the k-th roughness message. */
-  if (r.stats->len < r.frame_dirs->len && r.frame_dirs->len > 0) {
-    fprintf (stderr, "skinrough: roughness posted %u statistics messages "
-        "for %u frames\n", r.stats->len, r.frame_dirs->len);
-    failures++;
-  } else if (r.frame_dirs->len > 0) {
-    GString *csv = g_string_new ("frame,source,timestamp,width,height,method,"
-        "mean,variance,sa,sq,ssk,sku,sz,roi_x,roi_y,roi_width,roi_height,"
-        "roi_mean,roi_variance\n");
-    GString *jsonl = g_string_new (NULL);
-    int multi = folder || r.frame_dirs->len > 1;
-    for (i = 0; i < r.frame_dirs->len; i++) {
-      const Stats *st = &g_array_index (r.stats, Stats, i);
-      GstClockTime pts = g_array_index (r.frame_pts, GstClockTime, i);
-      const char *src = g_ptr_array_index (r.frame_src, i);
-      gchar *p = g_build_filename (g_ptr_array_index (r.frame_dirs, i),
-          "stats.json", NULL), *sp = NULL;
-      GString *j = g_string_new (NULL);
-      int W = g_array_index (r.frame_w, int, i);
-      int H = g_array_index (r.frame_h, int, i);
-      if (i == 0 && o.has_roi && (o.roi[0] > W || o.roi[1] > H))
-        fprintf (stderr, "skinrough: warning: the region %d,%d,%d,%d lies "
-            "outside the %dx%d image; roi_mean and roi_variance are null\n",
-            o.roi[0], o.roi[1], o.roi[2], o.roi[3], W, H);
-      stats_json (j, &o, st, W, H, src, (int) i, pts);
-      g_string_append_c (j, '\n');
-      if (sr_io_write_file (p, j->str, j->len, err, sizeof err)) {
-        fprintf (stderr, "skinrough: %s\n", err);
-        failures++;
-      }
-      g_string_append (jsonl, j->str);
-      g_string_append_printf (csv, "%u,", i);
-      sp = g_strescape (src, NULL);
-      g_string_append_printf (csv, "\"%s\"", sp);
-      csv_double (csv, GST_CLOCK_TIME_IS_VALID (pts) ?
-          (double) pts / GST_SECOND : NAN);
-      g_string_append_printf (csv, ",%d,%d,%s", W, H, o.method);
-      csv_double (csv, st->mean);
-      csv_double (csv, st->variance);
-      csv_double (csv, st->sa);
-      csv_double (csv, st->sq);
-      csv_double (csv, st->ssk);
-      csv_double (csv, st->sku);
-      csv_double (csv, st->sz);
-      if (st->has_roi) {
-        g_string_append_printf (csv, ",%d,%d,%d,%d", st->roi[0], st->roi[1],
-            st->roi[2], st->roi[3]);
-        csv_double (csv, st->roi_mean);
-        csv_double (csv, st->roi_variance);
-      } else
-        g_string_append (csv, ",,,,,,");
-      g_string_append_c (csv, '\n');
-      g_free (sp);
-      g_free (p);
-      g_string_free (j, TRUE);
-    }
-    if (multi) {
-      gchar *p = g_build_filename (o.out, "stats.csv", NULL);
-      if (sr_io_write_file (p, csv->str, csv->len, err, sizeof err)) {
-        fprintf (stderr, "skinrough: %s\n", err);
-        failures++;
-      }
-      g_free (p);
-      p = g_build_filename (o.out, "stats.jsonl", NULL);
-      if (sr_io_write_file (p, jsonl->str, jsonl->len, err, sizeof err)) {
-        fprintf (stderr, "skinrough: %s\n", err);
-        failures++;
-      }
-      g_free (p);
-    }
-    g_string_free (csv, TRUE);
-    g_string_free (jsonl, TRUE);
+  for (i = 0; i < r.written->len; i++) {
+    Written *w = &g_array_index (r.written, Written, i);
+    g_free (w->dir);
+    g_free (w->source);
   }
-  status = failures ? 1 : 0;
-
-  g_array_free (r.stats, TRUE);
-  g_array_free (r.frame_pts, TRUE);
-  g_array_free (r.frame_w, TRUE);
-  g_array_free (r.frame_h, TRUE);
-  g_ptr_array_free (r.frame_dirs, TRUE);
-  g_ptr_array_free (r.frame_src, TRUE);
+  g_array_free (r.written, TRUE);
   g_ptr_array_free (inputs, TRUE);
+  g_ptr_array_free (failed, TRUE);
   frame_clear (&r.stage);
   g_free (r.error);
   g_mutex_clear (&r.lock);

@@ -11,6 +11,147 @@
 
 #include "common/cvglue.h"
 
+static const char *cli_name = "skinrough";
+
+void
+sr_cli_init (const char *name)
+{
+  if (name && *name)
+    cli_name = name;
+}
+
+const char *
+sr_cli_name (void)
+{
+  return cli_name;
+}
+
+int
+sr_usage_message (const char *msg, const char *arg)
+{
+  fprintf (stderr, "%s: %s%s%s%s\n", cli_name, msg, arg ? " '" : "",
+      arg ? arg : "", arg ? "'" : "");
+  fprintf (stderr, "Try '%s --help'.\n", cli_name);
+  return 2;
+}
+
+void
+sr_usage_error (const char *msg, const char *arg)
+{
+  exit (sr_usage_message (msg, arg));
+}
+
+void
+sr_cli_help (const char *text)
+{
+  fputs (text, stdout);
+  exit (fflush (stdout) == 0 ? 0 : 1);
+}
+
+int
+sr_parse_doubles (const char *s, int n, double *out)
+{
+  gchar **parts = g_strsplit (s ? s : "", ",", -1);
+  int i, ok = (int) g_strv_length (parts) == n;
+  for (i = 0; ok && i < n; i++)
+    ok = sr_parse_double (g_strstrip (parts[i]), &out[i]) == 0;
+  g_strfreev (parts);
+  return ok ? 0 : -1;
+}
+
+int
+sr_parse_names (const char *s, const char *const *names, unsigned *mask,
+    gchar ** bad)
+{
+  gchar **parts = g_strsplit (s ? s : "", ",", -1);
+  int i, j, rc = 0;
+  *mask = 0;
+  *bad = NULL;
+  for (i = 0; parts[i] && rc == 0; i++) {
+    const char *item = g_strstrip (parts[i]);
+    for (j = 0; names[j] && strcmp (names[j], item); j++);
+    if (!names[j]) {
+      *bad = *item ? g_strdup (item) : NULL;
+      rc = -1;
+    } else
+      *mask |= 1u << j;
+  }
+  if (rc == 0 && *mask == 0)
+    rc = -1;
+  g_strfreev (parts);
+  return rc;
+}
+
+void
+sr_stats_row_init (SrStatsRow * r)
+{
+  memset (r, 0, sizeof *r);
+  r->frame = -1;
+  r->timestamp_ns = r->duration_ns = SR_TIME_NONE;
+  r->mean = r->variance = r->sa = r->sq = r->ssk = r->sku = r->sz = NAN;
+  r->roi_mean = r->roi_variance = NAN;
+}
+
+static void
+csv_num (GString * c, double v)
+{
+  if (isfinite (v))
+    g_string_append_printf (c, ",%.10g", v);
+  else
+    g_string_append_c (c, ',');
+}
+
+static void
+csv_time (GString * c, guint64 ns)
+{
+  if (ns == SR_TIME_NONE)
+    g_string_append_c (c, ',');
+  else
+    g_string_append_printf (c, ",%.9f", (double) ns / 1e9);
+}
+
+void
+sr_stats_csv_row (GString * c, const SrStatsRow * r)
+{
+  const char *p;
+  if (r->frame >= 0)
+    g_string_append_printf (c, "%" G_GINT64_FORMAT, r->frame);
+  g_string_append_c (c, ',');
+  if (r->source) {
+    /* RFC 4180: quoted, a quote doubled. */
+    g_string_append_c (c, '"');
+    for (p = r->source; *p; p++) {
+      if (*p == '"')
+        g_string_append_c (c, '"');
+      g_string_append_c (c, *p);
+    }
+    g_string_append_c (c, '"');
+  }
+  csv_time (c, r->timestamp_ns);
+  csv_time (c, r->duration_ns);
+  if (r->width > 0 && r->height > 0)
+    g_string_append_printf (c, ",%d,%d,", r->width, r->height);
+  else
+    g_string_append (c, ",,,");
+  if (r->method)
+    g_string_append (c, r->method);
+  csv_num (c, r->mean);
+  csv_num (c, r->variance);
+  csv_num (c, r->sa);
+  csv_num (c, r->sq);
+  csv_num (c, r->ssk);
+  csv_num (c, r->sku);
+  csv_num (c, r->sz);
+  if (r->has_roi) {
+    g_string_append_printf (c, ",%d,%d,%d,%d", r->roi[0], r->roi[1],
+        r->roi[2], r->roi[3]);
+    csv_num (c, r->roi_mean);
+    csv_num (c, r->roi_variance);
+  } else
+    g_string_append (c, ",,,,,,");
+  g_string_append_c (c, '\n');
+}
+
 void
 sr_json_double (GString * s, double v)
 {

@@ -8,6 +8,51 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* ---- command line ------------------------------------------------------
+ * The program name is set once (sr_cli_init, from main); every message
+ * then starts with "NAME: ". A wrong command line is exit status 2. */
+void sr_cli_init (const char *name);
+const char *sr_cli_name (void);
+/* "NAME: MSG 'ARG'" (ARG may be NULL) and "Try 'NAME --help'." on standard
+ * error; returns 2, the exit status of a wrong command line (for tools
+ * whose sub-commands return rather than exit). */
+int sr_usage_message (const char *msg, const char *arg);
+/* The same, then exit (2). */
+G_GNUC_NORETURN void sr_usage_error (const char *msg, const char *arg);
+/* Prints the manual on standard output and exits 0. */
+G_GNUC_NORETURN void sr_cli_help (const char *text);
+
+/* Exactly n comma-separated numbers: "5,2,0.15". 0 or -1. */
+int sr_parse_doubles (const char *s, int n, double *out);
+/* A comma-separated list of names, each one of names[] (NULL-terminated):
+ * bit i of *mask is set for names[i]. 0, or -1 with *bad the first item
+ * that is not a name (g_free), or NULL for an empty list. */
+int sr_parse_names (const char *s, const char *const *names,
+    unsigned *mask, gchar ** bad);
+
+/* ---- per-frame statistics as CSV ----------------------------------------
+ * The one schema of skinrough's stats.csv and skinlaunch --stats: one row a
+ * frame, times in seconds, empty where a value is unknown (no timestamp, no
+ * region, a size or method the tool cannot know). */
+#define SR_STATS_CSV_HEADER "frame,source,timestamp,duration,width,height," \
+    "method,mean,variance,sa,sq,ssk,sku,sz,roi_x,roi_y,roi_width," \
+    "roi_height,roi_mean,roi_variance\n"
+#define SR_TIME_NONE ((guint64) - 1)
+typedef struct {
+  gint64 frame;                 /* < 0: unknown */
+  const char *source;           /* file or element name; NULL: empty */
+  guint64 timestamp_ns, duration_ns;    /* SR_TIME_NONE: empty */
+  int width, height;            /* image pixels; 0: unknown */
+  const char *method;           /* NULL: unknown */
+  double mean, variance, sa, sq, ssk, sku, sz;  /* NaN: empty */
+  int has_roi, roi[4];
+  double roi_mean, roi_variance;
+} SrStatsRow;
+/* Sets every field to unknown. */
+void sr_stats_row_init (SrStatsRow * r);
+/* Appends one row (with its newline); the source is quoted. */
+void sr_stats_csv_row (GString * csv, const SrStatsRow * r);
+
 /* JSON values appended to a GString. Non-finite numbers become null. */
 void sr_json_double (GString * s, double v);
 void sr_json_string (GString * s, const char *v);
