@@ -6,6 +6,9 @@ clitest_dep = declare_dependency(link_with : clitest_lib,
 core_tests += [['test_skinsynth_cli', files('test_skinsynth_cli.c'), [clitest_dep]]]
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
   [clitest_dep, sr_common_dep]]]
+# Every image format of skinrough's manual against known samples.
+element_tests += [['test_skinrough_formats', files('test_skinrough_formats.c'),
+  [clitest_dep, gstapp_dep, gstvideo_dep]]]
 # skineval --quick: the report, the CSVs and the numbers in them. Owner: eval.
 script_tests += [['skineval_quick', files('skineval_quick.sh'),
   [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]
