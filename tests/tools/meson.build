@@ -6,6 +6,9 @@ clitest_dep = declare_dependency(link_with : clitest_lib,
 core_tests += [['test_skinsynth_cli', files('test_skinsynth_cli.c'), [clitest_dep]]]
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
   [clitest_dep, sr_common_dep]]]
+# Signals, --outputs/--every, calibration options, folders, the manual.
+element_tests += [['test_skinrough_run', files('test_skinrough_run.c'),
+  [clitest_dep]]]
 # Every image format of skinrough's manual against known samples.
 element_tests += [['test_skinrough_formats', files('test_skinrough_formats.c'),
   [clitest_dep, gstapp_dep, gstvideo_dep]]]
