@@ -383,8 +383,9 @@ jpeg_sample (int x, int y, int c, int bits)
 static void
 gst_decode_jpeg (const char *path, const char *format)
 {
-  gchar *desc = g_strdup_printf ("filesrc location=%s ! jpegdec idct-method=islow ! "
-      "videoconvert ! video/x-raw,format=%s ! appsink name=k", path, format);
+  gchar *desc = g_strdup_printf ("filesrc location=%s ! "
+      "jpegdec idct-method=islow ! videoconvert ! video/x-raw,format=%s ! "
+      "appsink name=k", path, format);
   int grey = !strcmp (format, "GRAY8"), x;
   GstElement *pipe = gst_parse_launch (desc, NULL);
   GstElement *sink = gst_bin_get_by_name (GST_BIN (pipe), "k");

@@ -141,10 +141,36 @@ def fmt(v, nd=2):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(
+        prog="skinbench",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        description=__doc__.split("\n", 1)[1].lstrip("\n"),
+        epilog="""output:
+  One table on standard output and the same rows in the CSV, columns
+    stage, size, median, p95, unit, baseline, baseline_median, ratio,
+    peak_mib
+  ratio = median / baseline_median: below 1 the stage beats the
+  baseline it was measured against; peak_mib is the benchmark process's
+  peak resident memory.
+
+Measure on a quiet machine: the figures are medians of one run, and the
+ratios (stage and baseline in the same process on the same data) are
+what to compare between machines. The full run takes several minutes;
+--quick under one. --priority 0 leaves the servo thread's scheduling
+as it is.
+
+exit status:
+  0  at least one row measured; 1  no benchmark ran; 2  bad usage
+
+examples:
+  skinbench
+  skinbench --sizes 640x480 --csv /tmp/b.csv --quick
+  skinbench --sfg-sizes 320x240,640x480,1280x720   (slow: CHOLMOD baseline)""")
     ap.add_argument("--csv", default="skinbench.csv",
                     help="CSV output path (default skinbench.csv)")
-    ap.add_argument("--sizes", default="320x240,640x480,1280x720")
+    ap.add_argument("--sizes", default="320x240,640x480,1280x720",
+                    help="frame sizes WxH for bench-rough and bench-chain "
+                    "(default 320x240,640x480,1280x720)")
     ap.add_argument("--sfg-sizes", default="320x240,640x480",
                     help="sizes for bench-sfg (default 320x240,640x480)")
     ap.add_argument("--priority", default="50",

@@ -19,14 +19,71 @@
 
 #include "haptics/devices/hid_protocol.h"
 
+static const char manual[] =
+    "NAME\n"
+    "    skinhidtest - check a haptic device against skinrough's HID protocol\n"
+    "\n"
+    "SYNOPSIS\n"
+    "    skinhidtest --list [--vid V --pid P]\n"
+    "    skinhidtest [--vid V --pid P | --path P] [--serial S] [--reports N]\n"
+    "                [--force FX,FY,FZ] [--ms D]\n"
+    "    skinhidtest --encode FX,FY,FZ\n"
+    "    skinhidtest --help\n"
+    "\n"
+    "DESCRIPTION\n"
+    "    For developers of haptic device firmware: talks the raw-HID report\n"
+    "    protocol version 1 that hapticsink device=hid uses (64-byte\n"
+    "    numbered reports, input ID 0x01, output ID 0x02, little-endian;\n"
+    "    docs/haptics.md, \"HID report protocol\").\n"
+    "\n"
+    "    --list prints every HID device hidapi sees (or those with the\n"
+    "    given IDs): IDs, path, serial, maker and product.\n"
+    "\n"
+    "    Otherwise it opens the device, prints N decoded input reports\n"
+    "    (sequence, probe position in mm, buttons, status, the last output\n"
+    "    sequence the device saw), and with --force sends that force for D\n"
+    "    ms at about 1 kHz with the heartbeat bit toggling, then one report\n"
+    "    with zero force and ENABLE clear. A report that is not version 1\n"
+    "    is printed as hex.\n"
+    "\n"
+    "    --encode prints the bytes of the output report for that force\n"
+    "    (ENABLE and HEARTBEAT set, sequence 0, max force 3.3 N) without a\n"
+    "    device, to compare with what the firmware decodes.\n"
+    "\n"
+    "OPTIONS\n"
+    "    --vid V, --pid P   vendor and product ID, decimal or 0x hex\n"
+    "                       (default 0x1209:0x0001)\n"
+    "    --path P           the hidapi path from --list (e.g. /dev/hidraw3)\n"
+    "    --serial S         the device with this serial number\n"
+    "    --reports N        input reports to print (default 10; each waited\n"
+    "                       for up to 200 ms)\n"
+    "    --force FX,FY,FZ   force to send, newtons, device frame\n"
+    "    --ms D             how long to send it (default 500)\n"
+    "    -h, --help         print this text\n"
+    "\n"
+    "    The device must drop its force to zero when no output report came\n"
+    "    for 50 ms or the heartbeat stopped toggling; --force with a large\n"
+    "    --ms and then Ctrl-C shows whether it does. Keep forces small on a\n"
+    "    device being brought up; the firmware should also clamp to the max\n"
+    "    force field.\n"
+    "\n"
+    "PERMISSIONS\n"
+    "    Opening /dev/hidraw* needs the udev rule in docs/haptics.md (or\n"
+    "    root); --list finding nothing usually means that.\n"
+    "\n"
+    "EXIT STATUS\n"
+    "    0 ok; 1 no device, no permission or an I/O error; 2 bad usage.\n"
+    "\n"
+    "EXAMPLES\n"
+    "    skinhidtest --list\n"
+    "    skinhidtest --vid 0x1209 --pid 0x0001 --reports 5\n"
+    "    skinhidtest --path /dev/hidraw3 --force 0,0,0.5 --ms 200\n"
+    "    skinhidtest --encode 0.1,0,-0.25\n";
+
 static void
-usage (void)
+usage (FILE * to)
 {
-  fprintf (stderr, "usage: skinhidtest --list [--vid V --pid P]\n"
-      "       skinhidtest [--vid V --pid P | --path P] [--serial S] "
-      "[--reports N] [--force FX,FY,FZ] [--ms D]\n"
-      "       skinhidtest --encode FX,FY,FZ\n"
-      "IDs default to 0x1209:0x0001; force in newtons.\n");
+  fputs (manual, to);
 }
 
 static void
@@ -128,11 +185,11 @@ main (int argc, char **argv)
       hexdump (buf, sizeof buf);
       return 0;
     } else if (!strcmp (a, "--help") || !strcmp (a, "-h")) {
-      usage ();
+      usage (stdout);
       return 0;
     } else {
-      fprintf (stderr, "skinhidtest: unknown or incomplete option '%s'\n", a);
-      usage ();
+      fprintf (stderr, "skinhidtest: unknown or incomplete option '%s'\n"
+          "Try 'skinhidtest --help'.\n", a);
       return 2;
     }
   }

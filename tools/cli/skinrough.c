@@ -372,11 +372,12 @@ static const char *stage_elements[N_STAGES] = { "skinstretch", "bilateral",
 
 /* Where a frame is, for the progress line: set by a probe on the sink pad
  * of each element as the frame enters it. */
-enum { AT_DECODE, AT_SETUP, AT_STRETCH, AT_BILATERAL, AT_SOBEL, AT_SFG, AT_ROUGH,
-  AT_WRITE, N_AT
+enum { AT_DECODE, AT_SETUP, AT_STRETCH, AT_BILATERAL, AT_SOBEL, AT_SFG,
+  AT_ROUGH, AT_WRITE, N_AT
 };
 static const char *at_names[N_AT] = { "decoding",
-  "sfgblend: preparing the solver", "skinstretch: contrast stretch", "bilateral: smoothing", "sobelgrad: gradients",
+  "sfgblend: preparing the solver", "skinstretch: contrast stretch",
+  "bilateral: smoothing", "sobelgrad: gradients",
   "sfgblend: surface from gradients", "roughness: curvature and roughness",
   "writing files"
 };
@@ -627,7 +628,8 @@ stats_json (GString * j, const Options * o, const Stats * st, int W, int H,
   g_string_append_printf (j, "%d", H);
   sr_json_key (j, &f, "method");
   sr_json_string (j, o->method);
-#define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
+#define NUM(k, v) \
+  do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
   NUM ("mean", st->mean);
   NUM ("variance", st->variance);
   NUM ("sa", st->sa);

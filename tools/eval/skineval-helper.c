@@ -24,19 +24,13 @@
 #include "io/ply.h"
 #include "sfg/baselines.h"
 #include "rough/surface.h"
+#include "toolio.h"
 
 static const char *usage_text =
     "Usage: skineval-helper gtsfg --method dgp|fc|poisson --height GT.npy -o DIR\n"
     "       skineval-helper heights --est E.npy --truth T.npy [--fit-scale]"
     " [--ply OUT.ply]\n"
     "       skineval-helper batch FILE|-   (one command a line, tab-separated)\n";
-
-static int
-usage_error (const char *msg)
-{
-  fprintf (stderr, "skineval-helper: %s\n%s", msg, usage_text);
-  return 2;
-}
 
 static int
 read_grid (const char *path, SrNpyArray * a)
@@ -119,13 +113,15 @@ cmd_gtsfg (int argc, char **argv)
     else if (!strcmp (argv[i], "-o") && i + 1 < argc)
       dir = argv[++i];
     else
-      return usage_error ("gtsfg: unknown or incomplete option");
+      return sr_usage_message ("gtsfg: unknown or incomplete option",
+          NULL);
   }
   if (!method || !hpath || !dir)
-    return usage_error ("gtsfg needs --method, --height and -o");
+    return sr_usage_message ("gtsfg needs --method, --height and -o", NULL);
   if (strcmp (method, "dgp") && strcmp (method, "fc")
       && strcmp (method, "poisson"))
-    return usage_error ("gtsfg: --method must be dgp, fc or poisson");
+    return sr_usage_message ("gtsfg: --method must be dgp, fc or poisson",
+        NULL);
   if (read_grid (hpath, &gt) != 0)
     return 1;
   if (g_mkdir_with_parents (dir, 0777) != 0) {
@@ -259,10 +255,11 @@ cmd_heights (int argc, char **argv)
     else if (!strcmp (argv[i], "--fit-scale"))
       fit_scale = 1;
     else
-      return usage_error ("heights: unknown or incomplete option");
+      return sr_usage_message ("heights: unknown or incomplete option",
+          NULL);
   }
   if (!epath || !tpath)
-    return usage_error ("heights needs --est and --truth");
+    return sr_usage_message ("heights needs --est and --truth", NULL);
   if (read_grid (epath, &e) != 0)
     return 1;
   if (read_grid (tpath, &t) != 0)
@@ -345,7 +342,8 @@ cmd_batch (int argc, char **argv)
   int i, rc = 0;
 
   if (argc != 1)
-    return usage_error ("batch needs one file (or - for standard input)");
+    return sr_usage_message ("batch needs one file (or - for standard "
+        "input)", NULL);
   if (!strcmp (argv[0], "-")) {
     GString *s = g_string_new (NULL);
     char buf[4096];
@@ -365,7 +363,7 @@ cmd_batch (int argc, char **argv)
       continue;
     args = g_strsplit (lines[i], "\t", -1);
     if (!strcmp (args[0], "batch"))
-      rc = usage_error ("batch: a batch line cannot be a batch");
+      rc = sr_usage_message ("batch: a batch line cannot be a batch", NULL);
     else {
       /* argv[0] is the program name, as dispatch expects */
       int n = (int) g_strv_length (args), k;
@@ -395,14 +393,15 @@ dispatch (int argc, char **argv)
     return cmd_heights (argc - 2, argv + 2);
   if (!strcmp (argv[1], "batch"))
     return cmd_batch (argc - 2, argv + 2);
-  return usage_error ("unknown command");
+  return sr_usage_message ("unknown command", NULL);
 }
 
 int
 main (int argc, char **argv)
 {
+  sr_cli_init ("skineval-helper");
   if (argc < 2)
-    return usage_error ("a command is needed");
+    return sr_usage_message ("a command is needed", NULL);
   if (!strcmp (argv[1], "--help") || !strcmp (argv[1], "-h")) {
     fputs (usage_text, stdout);
     return 0;

@@ -23,13 +23,6 @@ static const char *usage_text =
     " --series X,Y,.. --values v,v,...\n";
 
 static int
-usage_error (const char *msg)
-{
-  fprintf (stderr, "skineval-plot: %s\n%s", msg, usage_text);
-  return 2;
-}
-
-static int
 read_grid (const char *path, SrNpyArray * a)
 {
   char err[256];
@@ -114,15 +107,17 @@ cmd_montage (int argc, char **argv)
     else if (!strcmp (argv[i], "--rect") && i + 1 < argc) {
       /* a region (grid vertices) outlined on every panel */
       if (nrect == MAX_ROWS || sr_parse_roi (argv[++i], rects[nrect]) != 0)
-        return usage_error ("montage: --rect needs X,Y,W,H (at most 8)");
+        return sr_usage_message ("montage: --rect needs X,Y,W,H (at most "
+            "8)", NULL);
       nrect++;
     } else if (!strcmp (argv[i], "--row") && i + 2 < argc) {
       if (nr == MAX_ROWS)
-        return usage_error ("montage: too many rows");
+        return sr_usage_message ("montage: too many rows", NULL);
       if (sr_parse_double (argv[i + 1], &rows[nr].lo)
           || sr_parse_double (argv[i + 2], &rows[nr].hi)
           || !(rows[nr].hi > rows[nr].lo))
-        return usage_error ("montage: --row needs numbers LO < HI");
+        return sr_usage_message ("montage: --row needs numbers LO < HI",
+            NULL);
       rows[nr].first = np;
       rows[nr].count = 0;
       nr++;
@@ -130,7 +125,7 @@ cmd_montage (int argc, char **argv)
     } else if (strchr (argv[i], '=') && nr > 0) {
       char *eq;
       if (np == MAX_PANELS)
-        return usage_error ("montage: too many panels");
+        return sr_usage_message ("montage: too many panels", NULL);
       labels[np] = g_strdup (argv[i]);
       eq = strchr (labels[np], '=');
       *eq = '\0';
@@ -145,11 +140,12 @@ cmd_montage (int argc, char **argv)
       rows[nr - 1].count++;
       np++;
     } else
-      return usage_error ("montage: unknown option (panels follow --row)");
+      return sr_usage_message ("montage: unknown option (panels follow "
+          "--row)", NULL);
   }
   if (!out || np == 0)
-    return usage_error ("montage needs -o and at least one --row with a "
-        "panel");
+    return sr_usage_message ("montage needs -o and at least one --row with a "
+        "panel", NULL);
   for (r = 0; r < nr; r++)
     if (rows[r].count > cols)
       cols = rows[r].count;
@@ -256,20 +252,21 @@ cmd_bars (int argc, char **argv)
     else if (!strcmp (argv[i], "--values") && i + 1 < argc && !vals)
       vals = g_strsplit (argv[++i], ",", -1);
     else {
-      usage_error ("bars: unknown or incomplete option");
+      sr_usage_message ("bars: unknown or incomplete option", NULL);
       goto done;
     }
   }
   if (!out || !groups || !series || !vals) {
-    usage_error ("bars needs -o, --groups, --series and --values");
+    sr_usage_message ("bars needs -o, --groups, --series and --values",
+        NULL);
     goto done;
   }
   ng = (int) g_strv_length (groups);
   ns = (int) g_strv_length (series);
   nv = (int) g_strv_length (vals);
   if (ng < 1 || ns < 1 || ns > 6 || nv != ng * ns) {
-    usage_error ("bars: --values must hold groups x series numbers (at "
-        "most 6 series)");
+    sr_usage_message ("bars: --values must hold groups x series numbers (at "
+        "most 6 series)", NULL);
     goto done;
   }
   v = g_new (double, nv);
@@ -277,7 +274,7 @@ cmd_bars (int argc, char **argv)
     if (!strcmp (vals[i], "nan"))
       v[i] = NAN;
     else if (sr_parse_double (vals[i], &v[i])) {
-      usage_error ("bars: a value is not a number");
+      sr_usage_message ("bars: a value is not a number", NULL);
       goto done;
     }
     if (isfinite (v[i]) && v[i] > vmax)
@@ -341,8 +338,9 @@ done:
 int
 main (int argc, char **argv)
 {
+  sr_cli_init ("skineval-plot");
   if (argc < 2)
-    return usage_error ("a command is needed");
+    return sr_usage_message ("a command is needed", NULL);
   if (!strcmp (argv[1], "--help") || !strcmp (argv[1], "-h")) {
     fputs (usage_text, stdout);
     return 0;
@@ -351,5 +349,5 @@ main (int argc, char **argv)
     return cmd_montage (argc - 2, argv + 2);
   if (!strcmp (argv[1], "bars"))
     return cmd_bars (argc - 2, argv + 2);
-  return usage_error ("unknown command");
+  return sr_usage_message ("unknown command", NULL);
 }

@@ -555,10 +555,34 @@ def report(out, size1, size2, rows1, figs1, rows2, figs2, plots, cmdline,
 def main():
     ap = argparse.ArgumentParser(
         prog="skineval",
-        description="Runs the structure of the study's Experiments I and II "
-        "on synthetic skin and writes report.md, experiment1.csv, "
-        "experiment2.csv and PNG figures into DIR.")
-    ap.add_argument("-o", "--output", required=True, metavar="DIR")
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        usage="skineval -o DIR [--quick] [-h]",
+        description=__doc__.split("\n", 1)[1].lstrip("\n"),
+        epilog="""output:
+  DIR/report.md        the tables of both experiments, the figures, how
+                       long it took and the command that made it
+  DIR/experiment1.csv  one row per surface, input (gradient or image) and
+                       method: the surface's parameters, r_true, r_est,
+                       rerr (rad), rerr_rel, height_scale, rms, rms_rel,
+                       hausdorff and mean_dist (after ICP), icp_iterations
+  DIR/experiment2.csv  one row per lesion image: whole-image and region
+                       mean and variance of R, truth and estimate
+  DIR/*.png            roughness-map montages and bar charts
+  DIR/exp1/, exp2/     every intermediate file (images, .npy, meshes)
+
+It needs skinsynth, skinrough, skincompare and skineval-helper beside it
+(the build's tools/ folder). The full run takes minutes (320x240 images);
+--quick takes seconds.
+
+exit status:
+  0  report written; 1  a step failed (the message names it); 2  bad usage
+
+examples:
+  skineval -o eval-out
+  skineval -o /tmp/e --quick""")
+    ap.add_argument("-o", "--output", required=True, metavar="DIR",
+                    help="folder for the report, CSVs and figures "
+                    "(created if missing)")
     ap.add_argument("--quick", action="store_true",
                     help="small images (48x36 and 80x60), for tests")
     args = ap.parse_args()
