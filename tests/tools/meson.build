@@ -24,3 +24,7 @@ script_tests += [['skinlaunch', files('skinlaunch.sh'), [skinlaunch]]]
 # odd sizes cropped or padded.
 script_tests += [['pipeline_scripts', files('pipeline_scripts.sh'),
   [meson.project_source_root() / 'pipelines']]]
+# docs/roughness.md's calibration steps run as written.
+script_tests += [['calibration_doc', files('calibration_doc.sh'),
+  [meson.project_source_root() / 'docs' / 'roughness.md',
+   meson.project_build_root() / 'tools']]]
