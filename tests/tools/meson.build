@@ -6,6 +6,12 @@ clitest_dep = declare_dependency(link_with : clitest_lib,
 core_tests += [['test_skinsynth_cli', files('test_skinsynth_cli.c'), [clitest_dep]]]
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
   [clitest_dep, sr_common_dep]]]
+# Signals, --outputs/--every, calibration options, folders, the manual.
+element_tests += [['test_skinrough_run', files('test_skinrough_run.c'),
+  [clitest_dep]]]
+# Every image format of skinrough's manual against known samples.
+element_tests += [['test_skinrough_formats', files('test_skinrough_formats.c'),
+  [clitest_dep, gstapp_dep, gstvideo_dep]]]
 # skineval --quick: the report, the CSVs and the numbers in them. Owner: eval.
 script_tests += [['skineval_quick', files('skineval_quick.sh'),
   [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]
@@ -14,3 +20,11 @@ script_tests += [['skinbench_smoke', files('skinbench_smoke.sh'),
   [bench_chain, meson.project_build_root() / 'tools' / 'skinbench']]]
 # skinlaunch records the roughness messages as CSV. Owner: lead.
 script_tests += [['skinlaunch', files('skinlaunch.sh'), [skinlaunch]]]
+# pipelines/image-to-png.sh and video-to-mp4.sh: one PNG, videos refused,
+# odd sizes cropped or padded.
+script_tests += [['pipeline_scripts', files('pipeline_scripts.sh'),
+  [meson.project_source_root() / 'pipelines']]]
+# docs/roughness.md's calibration steps run as written.
+script_tests += [['calibration_doc', files('calibration_doc.sh'),
+  [meson.project_source_root() / 'docs' / 'roughness.md',
+   meson.project_build_root() / 'tools']]]
