@@ -2,6 +2,9 @@
 # Sobel in core; the skinstretch, bilateral and sobelgrad elements.
 core_tests += [['test_pre_core', files('test_pre_core.c'), [sr_pre_dep]]]
 core_tests += [['test_bilateral_simd', files('test_bilateral_simd.c'), [sr_pre_dep]]]
-element_tests += [['test_pre_elements', files('test_pre_elements.c'), []]]
-element_tests += [['test_pre_pipeline', files('test_pre_pipeline.c'), []]]
+# One file per element; elemtest.c holds what they share.
+foreach el : ['skinstretch', 'bilateral', 'sobelgrad']
+  element_tests += [['test_' + el, files('test_' + el + '.c', 'elemtest.c'), []]]
+endforeach
+element_tests += [['test_pre_pipeline', files('test_pre_pipeline.c', 'elemtest.c'), []]]
 script_tests += [['pre_pipeline_png', files('pipeline_png.sh'), []]]

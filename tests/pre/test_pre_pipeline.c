@@ -5,13 +5,15 @@
  * The file must hold 2*W*H float32 values (gx plane, gy plane) that agree
  * within 1e-4 with luma -> eq. (1) -> the direct bilateral sums -> the
  * Sobel stencil evaluated here on the same decoded pixels (taken from the
- * same decoding chain ending in an appsink). */
+ * same decoding chain ending in an appsink). The same chain in one
+ * GstHarness on a random RGB frame, with its metas. */
 #include <gst/check/gstcheck.h>
 #include <gst/video/video.h>
 #include <glib/gstdio.h>
 #include <math.h>
 #include <string.h>
 
+#include "elemtest.h"
 #include "preref.h"
 
 typedef struct {
@@ -161,6 +163,51 @@ GST_START_TEST (test_photo_chain)
 }
 GST_END_TEST;
 
+/* The chain skinstretch ! bilateral ! sobelgrad in one harness, against
+ * the chained references, with the metas carried and pooled output. */
+GST_START_TEST (test_chain_rgb)
+{
+  const int w = 45, h = 31;
+  const gsize n = (gsize) w * h;
+  GstHarness *hs = gst_harness_new_parse ("skinstretch ! bilateral ! sobelgrad");
+  GstVideoInfo vi;
+  GstCaps *caps = video_caps ("RGB", w, h);
+  double *g = g_new (double, n), *sm = g_new (double, n), *grad =
+      g_new (double, 2 * n);
+  GstBuffer *in, *out;
+  SrTestRng rng;
+  SrSourceFrameMeta *meta;
+
+  sr_test_rng_seed (&rng, 21);
+  fail_unless (gst_video_info_from_caps (&vi, caps));
+  gst_harness_set_src_caps (hs, caps);
+  in = make_video_frame (&elem_formats[2], &vi, &rng, 0, g);
+  gst_buffer_add_video_region_of_interest_meta (in, "skin", 1, 2, 3, 4);
+  GST_BUFFER_PTS (in) = GST_SECOND;
+  ref_stretch (g, n);
+  for (gsize i = 0; i < n; i++)
+    g[i] = (float) g[i];
+  ref_bilateral (g, sm, w, h, 5, 2.0, 0.15);
+  for (gsize i = 0; i < n; i++)
+    sm[i] = (float) sm[i];
+  ref_sobel (sm, grad, grad + n, w, h, 0.125);
+  out = gst_harness_push_and_pull (hs, gst_buffer_ref (in));
+  fail_unless (max_diff_buffer (out, grad, 2 * n) <= 1e-4);
+  fail_unless_equals_uint64 (GST_BUFFER_PTS (out), GST_SECOND);
+  meta = source_meta (out);
+  fail_unless (meta != NULL && meta->frame == in);
+  fail_unless (gst_buffer_get_video_region_of_interest_meta (out) != NULL);
+  /* Output memory comes from a pool, not a fresh allocation a frame. */
+  fail_unless (out->pool != NULL);
+  gst_buffer_unref (out);
+  gst_buffer_unref (in);
+  g_free (g);
+  g_free (sm);
+  g_free (grad);
+  gst_harness_teardown (hs);
+}
+GST_END_TEST;
+
 static Suite *
 pre_pipeline_suite (void)
 {
@@ -168,6 +215,9 @@ pre_pipeline_suite (void)
   TCase *tc = tcase_create ("photo");
   tcase_set_timeout (tc, 120);
   tcase_add_loop_test (tc, test_photo_chain, 0, G_N_ELEMENTS (cases));
+  suite_add_tcase (s, tc);
+  tc = tcase_create ("chain");
+  tcase_add_test (tc, test_chain_rgb);
   suite_add_tcase (s, tc);
   return s;
 }
