@@ -417,7 +417,6 @@ write_ground_truth (SrSkinTestSrc * self, const gchar * dir, guint64 n)
   size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
   gfloat *z = self->gt_f32, *K = z + nv, *R = z + 2 * nv;
   SrSurfStats st;
-  SrMesh mesh;
   gchar name[64], *path = NULL;
   char err[256];
   int rc = 0, k;
@@ -451,11 +450,7 @@ write_ground_truth (SrSkinTestSrc * self, const gchar * dir, guint64 n)
     g_snprintf (name, sizeof name, "mesh-%06" G_GUINT64_FORMAT ".ply", n);
     g_free (path);
     path = g_build_filename (dir, name, NULL);
-    sr_mesh_init (&mesh);
-    rc = sr_mesh_from_grid (&mesh, z, R, W + 1, H + 1, 1.0, err, sizeof err);
-    if (rc == 0)
-      rc = sr_ply_write (path, &mesh, err, sizeof err);
-    sr_mesh_clear (&mesh);
+    rc = sr_ply_write_grid (path, z, R, W + 1, H + 1, 1.0, err, sizeof err);
   }
   if (rc != 0)
     GST_ELEMENT_ERROR (self, RESOURCE, WRITE,

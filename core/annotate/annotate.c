@@ -180,14 +180,15 @@ draw_text (SrAnnotator * a, uint8_t * rgb, size_t stride,
   }
 }
 
-int
+SrStatus
 sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     const SrSurfStats * st, const SrAnnotateParams * p, double *lo_out,
     double *hi_out)
 {
   double lo, hi, alpha;
+  SrStatus rc;
   if (!a || !rgb || !R || !p || stride < (size_t) a->w * 3)
-    return -1;
+    return SR_ERR_ARG;
   if (p->auto_scale) {
     auto_range (R, (size_t) a->fw * a->fh, st, &lo, &hi);
   } else {
@@ -211,10 +212,11 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
         a->clean[i] = isnan (R[i]) ? (float) lo : R[i];
       src = a->clean;
     }
-    if (sr_cv_colormap_f32 (src, (size_t) a->fw * sizeof (float), a->fw,
-            a->fh, (float) lo, (float) hi, p->cmap, nan_grey, a->map,
-            (size_t) a->w * 3, a->w, a->h) != 0)
-      return -2;
+    rc = sr_cv_colormap_f32 (src, (size_t) a->fw * sizeof (float), a->fw,
+        a->fh, (float) lo, (float) hi, p->cmap, nan_grey, a->map,
+        (size_t) a->w * 3, a->w, a->h);
+    if (rc != SR_OK)
+      return rc;
     if (nnan) {
       int x, y;
       for (y = 0; y < a->h; y++) {
@@ -228,9 +230,10 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     }
   }
   alpha = p->alpha < 0.0 ? 0.0 : p->alpha > 1.0 ? 1.0 : p->alpha;
-  if (sr_cv_blend_rgb (rgb, stride, a->map, (size_t) a->w * 3, a->w, a->h,
-          alpha) != 0)
-    return -2;
+  rc = sr_cv_blend_rgb (rgb, stride, a->map, (size_t) a->w * 3, a->w, a->h,
+      alpha);
+  if (rc != SR_OK)
+    return rc;
   if (p->draw_roi && st && st->has_roi) {
     int t = a->h >= 480 ? 2 : 1;
     sr_cv_rect_rgb (rgb, stride, a->w, a->h, st->roi.x, st->roi.y,
@@ -240,5 +243,5 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     draw_bar (a, rgb, stride, lo, hi, p->cmap);
   if (p->draw_text && st)
     draw_text (a, rgb, stride, st);
-  return 0;
+  return SR_OK;
 }

@@ -39,9 +39,9 @@ void sr_annotator_free (SrAnnotator * a);
 
 /* Draws on rgb (out_w x out_h, 3 bytes a pixel, stride bytes a row) in
  * place. R: fw x fh float32, tightly packed. st may be NULL (no text).
- * The range used is returned through lo/hi when not NULL. 0 or < 0 on
- * error. */
-int sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride,
+ * The range used is returned through lo/hi when not NULL. Returns SR_OK,
+ * SR_ERR_ARG on bad arguments, or the status of the drawing's failure. */
+SrStatus sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride,
     const float *R, const SrSurfStats * st, const SrAnnotateParams * p,
     double *lo, double *hi);
 

@@ -1,5 +1,5 @@
 // common/cvglue.cpp: the only C++ in skinrough. It wraps OpenCV calls behind the C
-// API of cvglue.h and turns every exception into an error return.
+// API of cvglue.h and turns every exception into an SrStatus (status.h).
 #include "common/cvglue.h"
 
 #include <opencv2/core.hpp>
@@ -13,10 +13,11 @@
 
 namespace {
 
-void set_err (char *err, size_t errlen, const char *what)
+// The status of an OpenCV exception: its allocation failure, or a failure
+// inside the library.
+SrStatus cv_status (const cv::Exception &e)
 {
-  if (err && errlen)
-    std::snprintf (err, errlen, "%s", what);
+  return e.code == cv::Error::StsNoMem ? SR_ERR_NOMEM : SR_ERR_NUMERIC;
 }
 
 // Wraps caller memory without copying; OpenCV never owns it.
@@ -27,70 +28,72 @@ cv::Mat wrap (const void *p, int w, int h, int type, size_t stride)
 
 }  // namespace
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_bilateral_f32 (const float *src, size_t src_stride, float *dst,
     size_t dst_stride, int width, int height, int radius, double sigma_range,
     double sigma_space)
 {
   if (!src || !dst || width <= 0 || height <= 0 || radius < 0 || src == dst)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     cv::Mat d = wrap (dst, width, height, CV_32FC1, dst_stride);
     if (radius == 0) {
       s.copyTo (d);
-      return 0;
+      return SR_OK;
     }
     cv::bilateralFilter (s, d, 2 * radius + 1, sigma_range, sigma_space,
         cv::BORDER_REFLECT_101);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_sobel_f32 (const float *src, size_t src_stride, float *gx, float *gy,
     size_t dst_stride, int width, int height, double scale)
 {
   if (!src || !gx || !gy || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     cv::Mat dx = wrap (gx, width, height, CV_32FC1, dst_stride);
     cv::Mat dy = wrap (gy, width, height, CV_32FC1, dst_stride);
     cv::Sobel (s, dx, CV_32F, 1, 0, 3, scale, 0.0, cv::BORDER_REFLECT_101);
     cv::Sobel (s, dy, CV_32F, 0, 1, 3, scale, 0.0, cv::BORDER_REFLECT_101);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_imread (const char *path, int channels, uint8_t **pixels, int *width,
-    int *height, char *err, size_t errlen)
+    int *height, SrError *err)
 {
   if (!path || !pixels || !width || !height || (channels != 1 && channels != 3)) {
-    set_err (err, errlen, "invalid arguments");
-    return -1;
+    return sr_error_set (err, SR_ERR_ARG, "image '%s': invalid arguments",
+        path ? path : "(null)");
   }
   *pixels = nullptr;
   try {
     cv::Mat m = cv::imread (path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
     if (m.empty ()) {
-      char msg[512];
-      std::snprintf (msg, sizeof msg, "cannot read image '%s' (missing, unreadable or not an image)", path);
-      set_err (err, errlen, msg);
-      return -2;
+      return sr_error_set (err, SR_ERR_IO, "cannot read image '%s' (missing, "
+          "unreadable or not an image)", path);
     }
     if (channels == 3)
       cv::cvtColor (m, m, cv::COLOR_BGR2RGB);
     size_t row = (size_t) m.cols * channels;
     uint8_t *out = static_cast<uint8_t *> (std::malloc (row * m.rows));
     if (!out) {
-      set_err (err, errlen, "out of memory");
-      return -3;
+      return sr_error_set (err, SR_ERR_NOMEM, "image '%s': out of memory "
+          "for %dx%d pixels", path, m.cols, m.rows);
     }
     for (int y = 0; y < m.rows; y++)
       std::memcpy (out + row * y, m.ptr (y), row);
@@ -98,19 +101,21 @@ sr_cv_imread (const char *path, int channels, uint8_t **pixels, int *width,
     *width = m.cols;
     *height = m.rows;
   } catch (const cv::Exception &e) {
-    set_err (err, errlen, e.what ());
-    return -2;
+    return sr_error_set (err, cv_status (e), "image '%s': %s", path, e.what ());
+  } catch (...) {
+    return sr_error_set (err, SR_ERR_NUMERIC, "image '%s': OpenCV failed",
+        path);
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
-    int width, int height, int channels, char *err, size_t errlen)
+    int width, int height, int channels, SrError *err)
 {
   if (!path || !pixels || width <= 0 || height <= 0 || (channels != 1 && channels != 3)) {
-    set_err (err, errlen, "invalid arguments");
-    return -1;
+    return sr_error_set (err, SR_ERR_ARG, "image '%s': invalid arguments",
+        path ? path : "(null)");
   }
   try {
     cv::Mat m = wrap (pixels, width, height, channels == 1 ? CV_8UC1 : CV_8UC3, stride);
@@ -120,19 +125,18 @@ sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
     else
       bgr = m;
     if (!cv::imwrite (path, bgr)) {
-      char msg[512];
-      std::snprintf (msg, sizeof msg, "cannot write image '%s'", path);
-      set_err (err, errlen, msg);
-      return -2;
+      return sr_error_set (err, SR_ERR_IO, "cannot write image '%s'", path);
     }
   } catch (const cv::Exception &e) {
-    set_err (err, errlen, e.what ());
-    return -2;
+    return sr_error_set (err, cv_status (e), "image '%s': %s", path, e.what ());
+  } catch (...) {
+    return sr_error_set (err, SR_ERR_NUMERIC, "image '%s': OpenCV failed",
+        path);
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     float lo, float hi, SrColormap map, const uint8_t nan_rgb[3], uint8_t *rgb,
     size_t rgb_stride, int out_w, int out_h)
@@ -142,7 +146,7 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     cv::COLORMAP_CIVIDIS };
   if (!src || !rgb || width <= 0 || height <= 0 || out_w <= 0 || out_h <= 0 ||
       (int) map < 0 || (size_t) map >= sizeof maps / sizeof maps[0])
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     // OpenCV's vectorised comparisons do not flag NaN, so mark it by hand.
@@ -176,35 +180,39 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     cv::cvtColor (bgr, out, cv::COLOR_BGR2RGB);
     if (nan_rgb)
       out.setTo (cv::Scalar (nan_rgb[0], nan_rgb[1], nan_rgb[2]), nanr);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_blend_rgb (uint8_t *dst, size_t dst_stride, const uint8_t *src,
     size_t src_stride, int width, int height, double alpha)
 {
   if (!dst || !src || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat d = wrap (dst, width, height, CV_8UC3, dst_stride);
     cv::Mat s = wrap (src, width, height, CV_8UC3, src_stride);
     cv::addWeighted (s, alpha, d, 1.0 - alpha, 0.0, d);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
     int y, const char *text, double font_scale, const uint8_t col[3],
     int *text_w, int *text_h)
 {
   if (!rgb || !text || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
     int thick = font_scale >= 1.0 ? 2 : 1;
@@ -218,42 +226,48 @@ sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
         cv::Scalar (0, 0, 0), thick + 2, cv::LINE_AA);
     cv::putText (m, text, cv::Point (x, y), cv::FONT_HERSHEY_SIMPLEX, font_scale,
         cv::Scalar (col[0], col[1], col[2]), thick, cv::LINE_AA);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
     int y, int w, int h, const uint8_t col[3], int thickness)
 {
   if (!rgb || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
     cv::rectangle (m, cv::Rect (x, y, w, h), cv::Scalar (col[0], col[1], col[2]),
         thickness, cv::LINE_8);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
-extern "C" int
+extern "C" SrStatus
 sr_cv_resize_f32 (const float *src, size_t src_stride, int sw, int sh,
     float *dst, size_t dst_stride, int dw, int dh)
 {
   if (!src || !dst || sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0)
-    return -1;
+    return SR_ERR_ARG;
   try {
     cv::Mat s = wrap (src, sw, sh, CV_32FC1, src_stride);
     cv::Mat d = wrap (dst, dw, dh, CV_32FC1, dst_stride);
     cv::resize (s, d, cv::Size (dw, dh), 0, 0, cv::INTER_LINEAR);
-  } catch (const cv::Exception &) {
-    return -2;
+  } catch (const cv::Exception &e) {
+    return cv_status (e);
+  } catch (...) {
+    return SR_ERR_NUMERIC;
   }
-  return 0;
+  return SR_OK;
 }
 
 extern "C" int

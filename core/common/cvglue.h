@@ -1,8 +1,10 @@
 /* common/cvglue.h: the C API over the few OpenCV 4.6 functions skinrough uses.
  *
- * All images are row-major. Strides are in bytes. Functions return 0 on
- * success and a negative value on failure (with a message in err where an
- * err buffer is taken); none of them throws across the C boundary.
+ * All images are row-major. Strides are in bytes. Functions return an
+ * SrStatus (common/status.h): SR_OK, SR_ERR_ARG on bad arguments,
+ * SR_ERR_NOMEM or SR_ERR_NUMERIC when OpenCV failed; the file functions
+ * also SR_ERR_IO, with the sentence in err. None of them throws across the
+ * C boundary.
  */
 #ifndef SR_CVGLUE_H
 #define SR_CVGLUE_H
@@ -10,29 +12,31 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 /* Bilateral filter of a float32 plane (cv::bilateralFilter, d = 2r+1,
  * circular window dx^2+dy^2 <= r^2, reflect-101 borders). */
-int sr_cv_bilateral_f32 (const float *src, size_t src_stride, float *dst,
+SrStatus sr_cv_bilateral_f32 (const float *src, size_t src_stride, float *dst,
     size_t dst_stride, int width, int height, int radius,
     double sigma_range, double sigma_space);
 
 /* 3x3 Sobel derivatives (cv::Sobel, reflect-101) times scale. */
-int sr_cv_sobel_f32 (const float *src, size_t src_stride, float *gx,
+SrStatus sr_cv_sobel_f32 (const float *src, size_t src_stride, float *gx,
     float *gy, size_t dst_stride, int width, int height, double scale);
 
 /* Reads an image file as 8-bit RGB (channels = 3) or grey (channels = 1).
  * *pixels is malloc()ed, tightly packed; free() it. */
-int sr_cv_imread (const char *path, int channels, uint8_t **pixels,
-    int *width, int *height, char *err, size_t errlen);
+SrStatus sr_cv_imread (const char *path, int channels, uint8_t **pixels,
+    int *width, int *height, SrError *err);
 
 /* Writes 8-bit RGB (channels = 3) or grey (1) pixels; the format follows
  * the file name's extension (.png, .jpg, ...). */
-int sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
-    int width, int height, int channels, char *err, size_t errlen);
+SrStatus sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
+    int width, int height, int channels, SrError *err);
 
 /* Colour maps (OpenCV's perceptual ones). */
 typedef enum {
@@ -48,27 +52,27 @@ typedef enum {
  * [0, 255] (clamped). NaN and +-Inf map to the colour given in nan_rgb.
  * Output is 8-bit RGB, rgb_stride bytes a row. The output size may differ
  * from the input: the plane is resized bilinearly to out_w x out_h. */
-int sr_cv_colormap_f32 (const float *src, size_t src_stride, int width,
+SrStatus sr_cv_colormap_f32 (const float *src, size_t src_stride, int width,
     int height, float lo, float hi, SrColormap map, const uint8_t nan_rgb[3],
     uint8_t *rgb, size_t rgb_stride, int out_w, int out_h);
 
 /* Blends src over dst in place: dst = alpha*src + (1-alpha)*dst (8-bit RGB). */
-int sr_cv_blend_rgb (uint8_t *dst, size_t dst_stride, const uint8_t *src,
+SrStatus sr_cv_blend_rgb (uint8_t *dst, size_t dst_stride, const uint8_t *src,
     size_t src_stride, int width, int height, double alpha);
 
 /* Draws text (Hershey simplex) with its baseline-left corner at (x, y) on an
  * 8-bit RGB image; a dark outline keeps it readable on any background.
  * Returns the text width in pixels through *text_w when not NULL. */
-int sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height,
+SrStatus sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height,
     int x, int y, const char *text, double font_scale, const uint8_t col[3],
     int *text_w, int *text_h);
 
 /* Draws a rectangle outline on an 8-bit RGB image. */
-int sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height,
+SrStatus sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height,
     int x, int y, int w, int h, const uint8_t col[3], int thickness);
 
 /* Resizes a float32 plane bilinearly (cv::resize INTER_LINEAR). */
-int sr_cv_resize_f32 (const float *src, size_t src_stride, int sw, int sh,
+SrStatus sr_cv_resize_f32 (const float *src, size_t src_stride, int sw, int sh,
     float *dst, size_t dst_stride, int dw, int dh);
 
 /* Number of threads OpenCV uses (cv::setNumThreads); n < 0 keeps it. */

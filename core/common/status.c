@@ -18,6 +18,7 @@ sr_status_name (SrStatus st)
     case SR_ERR_TIMEOUT: return "timed out";
     case SR_ERR_UNSUPPORTED: return "not supported";
     case SR_ERR_STATE: return "wrong state";
+    case SR_ERR_NONFINITE: return "non-finite values";
   }
   return "unknown status";
 }

@@ -5,7 +5,13 @@
  * sentence a user can act on ("gradient field 0x5: width and height must be
  * positive"). SrError may be NULL: the status alone still tells what class
  * of failure it was. The file readers keep their own finer codes (io/), and
- * map onto these where they meet the rest of the core.
+ * map onto these where they meet the rest of the core (sr_io_status in
+ * io/fileio.h).
+ *
+ * Which functions take an SrError: those whose failure a user must read to
+ * act on (a file, a device, a solver, a limit). Functions that can fail
+ * only on bad arguments or memory return the SrStatus alone. Constructors
+ * (x_new) return NULL on bad sizes or no memory.
  */
 #ifndef SR_COMMON_STATUS_H
 #define SR_COMMON_STATUS_H
@@ -26,7 +32,8 @@ typedef enum {
   SR_ERR_PROTO = -6,        /* malformed data from a device or a file */
   SR_ERR_TIMEOUT = -7,      /* a device or thread stopped answering */
   SR_ERR_UNSUPPORTED = -8,  /* well formed, but not built or not handled */
-  SR_ERR_STATE = -9         /* called in the wrong state (not started, ...) */
+  SR_ERR_STATE = -9,        /* called in the wrong state (not started, ...) */
+  SR_ERR_NONFINITE = -10    /* NaN or +-Inf where finite values are needed */
 } SrStatus;
 
 #define SR_ERROR_MSG_LEN 256

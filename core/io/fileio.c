@@ -10,6 +10,32 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+SrStatus
+sr_io_status (int code)
+{
+  switch (code) {
+    case SR_IO_OK: return SR_OK;
+    case SR_IO_ERR_OPEN: return SR_ERR_IO;
+    case SR_IO_ERR_FORMAT: return SR_ERR_PROTO;
+    case SR_IO_ERR_UNSUPPORTED: return SR_ERR_UNSUPPORTED;
+    case SR_IO_ERR_NOMEM: return SR_ERR_NOMEM;
+    case SR_IO_ERR_WRITE: return SR_ERR_IO;
+    case SR_IO_ERR_ARG: return SR_ERR_ARG;
+  }
+  return SR_ERR_IO;
+}
+
+SrStatus
+sr_io_error (SrError * err, int code, const char *msg)
+{
+  SrStatus st = sr_io_status (code);
+  if (st == SR_OK) {
+    sr_error_clear (err);
+    return st;
+  }
+  return sr_error_set (err, st, "%s", msg && *msg ? msg : sr_status_name (st));
+}
+
 int
 sr_io_fail (char *err, size_t errlen, int code, const char *fmt, ...)
 {
@@ -75,6 +101,32 @@ sr_io_read_file (const char *path, uint8_t ** data, size_t * len,
   *data = buf;
   *len = got;
   return SR_IO_OK;
+}
+
+int
+sr_io_read_parse (const char *path, SrIoParseFunc parse, void *out,
+    char *err, size_t errlen)
+{
+  uint8_t *buf;
+  size_t len;
+  int rc = sr_io_read_file (path, &buf, &len, err, errlen);
+  if (rc != SR_IO_OK)
+    return rc;
+  rc = parse (buf, len, out, err, errlen);
+  free (buf);
+  if (rc != SR_IO_OK && err && errlen > 0) {
+    /* "path: message", cut to errlen */
+    size_t np = strlen (path), nm = strnlen (err, errlen - 1);
+    if (np + 2 < errlen) {
+      size_t keep = nm < errlen - 1 - (np + 2) ? nm : errlen - 1 - (np + 2);
+      memmove (err + np + 2, err, keep);
+      memcpy (err, path, np);
+      err[np] = ':';
+      err[np + 1] = ' ';
+      err[np + 2 + keep] = '\0';
+    }
+  }
+  return rc;
 }
 
 int

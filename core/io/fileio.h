@@ -13,7 +13,10 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* Return codes of every reader and writer in core/ (0 is success). */
+#include "common/status.h"
+
+/* Return codes of the file readers and writers of io/ (0 is success): finer
+ * than SrStatus, which the rest of the core uses; sr_io_status maps them. */
 typedef enum {
   SR_IO_OK = 0,
   SR_IO_ERR_OPEN = -1,        /* missing, unreadable or not a regular file */
@@ -27,6 +30,15 @@ typedef enum {
 /* Largest file a reader loads (4 GiB). */
 #define SR_IO_MAX_FILE_SIZE ((uint64_t) 4 << 30)
 
+/* The SrStatus of a reader's or writer's code: OPEN and WRITE are
+ * SR_ERR_IO, FORMAT SR_ERR_PROTO, UNSUPPORTED, NOMEM and ARG their
+ * namesakes. */
+SrStatus sr_io_status (int code);
+
+/* Fills err (when not NULL) with the SrStatus of code and msg; returns
+ * that status. For callers that meet a reader from SrStatus code. */
+SrStatus sr_io_error (SrError * err, int code, const char *msg);
+
 /* printf-style message into err[errlen] (err may be NULL); returns code. */
 int sr_io_fail (char *err, size_t errlen, int code, const char *fmt, ...)
     __attribute__ ((format (printf, 4, 5)));
@@ -34,6 +46,16 @@ int sr_io_fail (char *err, size_t errlen, int code, const char *fmt, ...)
 /* Reads the whole file. On success *data (malloc'ed, with one extra NUL
  * byte after *len bytes so text parsers may stop on it) and *len. */
 int sr_io_read_file (const char *path, uint8_t ** data, size_t * len,
+    char *err, size_t errlen);
+
+/* A parser of a whole file held in memory into out (a reader's own type). */
+typedef int (*SrIoParseFunc) (const uint8_t * buf, size_t len, void *out,
+    char *err, size_t errlen);
+
+/* What every reader does: reads the whole file, parses it with parse, frees
+ * the buffer, and on a parse error prefixes the message with the path so
+ * it stands on its own. Returns the reader's code. */
+int sr_io_read_parse (const char *path, SrIoParseFunc parse, void *out,
     char *err, size_t errlen);
 
 typedef struct {

@@ -8,6 +8,7 @@
 
 #include "io/fileio.h"
 
+
 void
 sr_mesh_init (SrMesh * m)
 {
@@ -24,9 +25,9 @@ sr_mesh_clear (SrMesh * m)
   memset (m, 0, sizeof (*m));
 }
 
-int
+SrStatus
 sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
-    int width, int height, double pixel_size, char *err, size_t errlen)
+    int width, int height, double pixel_size, SrError * err)
 {
   size_t w, h, n, nt = 0, nv = 0, x, y, k;
   int32_t *remap = NULL;
@@ -34,15 +35,15 @@ sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
 
   sr_mesh_init (m);
   if (width < 1 || height < 1 || !z)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG,
+    return sr_error_set (err, SR_ERR_ARG,
         "grid of %d x %d vertices has no vertices", width, height);
   if (!(pixel_size > 0) || !isfinite (pixel_size))
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG,
+    return sr_error_set (err, SR_ERR_ARG,
         "pixel size %g must be positive", pixel_size);
   w = (size_t) width;
   h = (size_t) height;
   if (w > SR_MESH_MAX_VERTICES / h)
-    return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "grid too large");
+    return sr_error_set (err, SR_ERR_ARG, "grid too large");
   n = w * h;
   used = calloc (n, 1);
   remap = malloc (n * sizeof (int32_t));
@@ -99,13 +100,13 @@ sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
   m->n_triangles = nt;
   free (used);
   free (remap);
-  return SR_IO_OK;
+  return SR_OK;
 
 nomem:
   free (used);
   free (remap);
   sr_mesh_clear (m);
-  return sr_io_fail (err, errlen, SR_IO_ERR_NOMEM,
+  return sr_error_set (err, SR_ERR_NOMEM,
       "out of memory building a mesh of %d x %d vertices", width, height);
 }
 
@@ -132,28 +133,28 @@ sr_mesh_bbox_diagonal (const SrMesh * m, double lo[3], double hi[3])
       + (u[2] - l[2]) * (u[2] - l[2]));
 }
 
-int
-sr_mesh_validate (const SrMesh * m, char *err, size_t errlen)
+SrStatus
+sr_mesh_validate (const SrMesh * m, SrError * err)
 {
   size_t i;
 
   if (m->n_vertices > SR_MESH_MAX_VERTICES)
-    return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT,
+    return sr_error_set (err, SR_ERR_PROTO,
         "mesh has %zu vertices, more than %zu", m->n_vertices,
         SR_MESH_MAX_VERTICES);
   for (i = 0; i < 3 * m->n_triangles; i++)
     if (m->tri[i] < 0 || (size_t) m->tri[i] >= m->n_vertices)
-      return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT,
+      return sr_error_set (err, SR_ERR_PROTO,
           "triangle %zu refers to vertex %d, but the mesh has %zu vertices",
           i / 3, (int) m->tri[i], m->n_vertices);
   for (i = 0; i < 3 * m->n_vertices; i++)
     if (!isfinite (m->v[i]))
-      return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT,
+      return sr_error_set (err, SR_ERR_PROTO,
           "vertex %zu has a coordinate that is not a finite number", i / 3);
-  return SR_IO_OK;
+  return SR_OK;
 }
 
-int
+SrStatus
 sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
     double *pixel_size, int64_t ** vertex_cell)
 {
@@ -167,7 +168,7 @@ sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
   if (vertex_cell)
     *vertex_cell = NULL;
   if (m->n_triangles == 0 || m->n_vertices < 3)
-    return -1;
+    return SR_ERR_UNSUPPORTED;
   /* a cell triangle spans one spacing in x and in y */
   {
     const double *a = m->v + 3 * (size_t) m->tri[0];
@@ -176,18 +177,18 @@ sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
     p = fmax (fmax (a[0], b[0]), c[0]) - fmin (fmin (a[0], b[0]), c[0]);
   }
   if (!(p > 0) || !isfinite (p))
-    return -1;
+    return SR_ERR_UNSUPPORTED;
   tol = 0.01 * p;
   sr_mesh_bbox_diagonal (m, lo, hi);
   x0 = lo[0];
   y0 = lo[1];
   if ((hi[0] - x0) / p > 1e6 || (hi[1] - y0) / p > 1e6)
-    return -1;
+    return SR_ERR_UNSUPPORTED;
   w = (size_t) llround ((hi[0] - x0) / p) + 1;
   h = (size_t) llround ((hi[1] - y0) / p) + 1;
   /* a sparse lattice is not a grid mesh (and would cost memory) */
   if (w < 2 || h < 2 || w > INT32_MAX / h || w * h > 16 * m->n_vertices + 16)
-    return -1;
+    return SR_ERR_UNSUPPORTED;
   n = w * h;
   ncells = (w - 1) * (h - 1);
   cell = malloc (m->n_vertices * sizeof (int64_t));
@@ -261,11 +262,20 @@ sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
     *vertex_cell = cell;
   else
     free (cell);
-  return 0;
+  return SR_OK;
 
 not_grid:
   free (cell);
   free (g);
   free (tmark);
-  return -1;
+  return SR_ERR_UNSUPPORTED;
+}
+
+int
+sr_mesh_validate_io (const SrMesh * m, char *err, size_t errlen)
+{
+  SrError e;
+  if (sr_mesh_validate (m, &e) == SR_OK)
+    return SR_IO_OK;
+  return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT, "%s", e.msg);
 }

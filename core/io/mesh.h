@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "common/status.h"
+
 typedef struct {
   size_t n_vertices;
   size_t n_triangles;
@@ -31,26 +33,32 @@ void sr_mesh_clear (SrMesh * m);
  * Triangles touching a NaN vertex are left out, and vertices no triangle
  * uses are dropped (kept vertices stay in row-major order; grid_index says
  * where each came from). quality may be NULL; else it is copied per kept
- * vertex. Returns SR_IO_OK or an error code with a message. */
-int sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
-    int width, int height, double pixel_size, char *err, size_t errlen);
+ * vertex. Returns SR_OK, or SR_ERR_ARG (no vertices, a pixel size that is
+ * not positive, too many vertices) or SR_ERR_NOMEM with the sentence in
+ * err; m is then empty. */
+SrStatus sr_mesh_from_grid (SrMesh * m, const float *z, const float *quality,
+    int width, int height, double pixel_size, SrError * err);
 
 /* Recognises a grid mesh, the inverse of sr_mesh_from_grid, whatever the
  * vertex order (as after a PLY or OBJ round trip): the vertices sit on a
  * lattice (x0 + i p, y0 + j p) (within 1% of p), no two on one lattice
  * point; every triangle is one of the two of its cell; and every cell
- * triangle whose three corners are present is there. On success returns 0
- * with *z (malloc'ed width x height floats, NaN where no vertex), the grid
+ * triangle whose three corners are present is there. On success returns
+ * SR_OK with *z (malloc'ed width x height floats, NaN where no vertex), the grid
  * size, the spacing p and, if vertex_cell is not NULL, a malloc'ed map from
- * vertex to grid index. Returns -1 (nothing allocated) when m is not such
- * a grid. */
-int sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
+ * vertex to grid index. Returns SR_ERR_UNSUPPORTED (nothing allocated)
+ * when m is not such a grid. */
+SrStatus sr_mesh_to_grid (const SrMesh * m, float **z, int *width, int *height,
     double *pixel_size, int64_t ** vertex_cell);
 
 /* Axis-aligned bounds and their diagonal; 0 for an empty mesh. */
 double sr_mesh_bbox_diagonal (const SrMesh * m, double lo[3], double hi[3]);
 
-/* Checks indices and counts; SR_IO_OK or SR_IO_ERR_FORMAT with a message. */
-int sr_mesh_validate (const SrMesh * m, char *err, size_t errlen);
+/* Checks counts, indices and that coordinates are finite; SR_OK, or
+ * SR_ERR_PROTO with the sentence in err. */
+SrStatus sr_mesh_validate (const SrMesh * m, SrError * err);
+/* The same for the file readers and writers: SR_IO_OK, or SR_IO_ERR_FORMAT
+ * with the sentence in err[errlen]. */
+int sr_mesh_validate_io (const SrMesh * m, char *err, size_t errlen);
 
 #endif

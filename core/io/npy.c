@@ -322,26 +322,18 @@ sr_npy_parse (const uint8_t * buf, size_t len, SrNpyArray * out,
   return SR_IO_OK;
 }
 
+static int
+parse_into (const uint8_t * buf, size_t len, void *out, char *err,
+    size_t errlen)
+{
+  return sr_npy_parse (buf, len, out, err, errlen);
+}
+
 int
 sr_npy_read (const char *path, SrNpyArray * out, char *err, size_t errlen)
 {
-  uint8_t *buf;
-  size_t len;
-  int rc;
-
   memset (out, 0, sizeof (*out));
-  rc = sr_io_read_file (path, &buf, &len, err, errlen);
-  if (rc != SR_IO_OK)
-    return rc;
-  rc = sr_npy_parse (buf, len, out, err, errlen);
-  free (buf);
-  if (rc != SR_IO_OK && err && errlen > 0) {
-    /* prefix the file name so the message stands on its own */
-    char tmp[512];
-    snprintf (tmp, sizeof (tmp), "%s: %s", path, err);
-    snprintf (err, errlen, "%s", tmp);
-  }
-  return rc;
+  return sr_io_read_parse (path, parse_into, out, err, errlen);
 }
 
 void

@@ -168,7 +168,7 @@ parse_lines (const uint8_t * buf, size_t len, SrMesh * m, locale_t cloc,
       return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT,
           "OBJ face refers to vertex %d, but the file has %zu vertices",
           (int) m->tri[i] + 1, m->n_vertices);
-  return sr_mesh_validate (m, err, errlen);
+  return sr_mesh_validate_io (m, err, errlen);
 }
 
 int
@@ -189,23 +189,16 @@ sr_obj_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
   return rc;
 }
 
+static int
+parse_into (const uint8_t * buf, size_t len, void *out, char *err,
+    size_t errlen)
+{
+  return sr_obj_parse (buf, len, out, err, errlen);
+}
+
 int
 sr_obj_read (const char *path, SrMesh * m, char *err, size_t errlen)
 {
-  uint8_t *buf;
-  size_t len;
-  int rc;
-
   sr_mesh_init (m);
-  rc = sr_io_read_file (path, &buf, &len, err, errlen);
-  if (rc != SR_IO_OK)
-    return rc;
-  rc = sr_obj_parse (buf, len, m, err, errlen);
-  free (buf);
-  if (rc != SR_IO_OK && err && errlen > 0) {
-    char tmp[512];
-    snprintf (tmp, sizeof (tmp), "%s: %s", path, err);
-    snprintf (err, errlen, "%s", tmp);
-  }
-  return rc;
+  return sr_io_read_parse (path, parse_into, m, err, errlen);
 }

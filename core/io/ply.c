@@ -43,7 +43,7 @@ sr_ply_write (const char *path, const SrMesh * m, char *err, size_t errlen)
   size_t i, vs = m->quality ? 16 : 12;
   int rc;
 
-  rc = sr_mesh_validate (m, err, errlen);
+  rc = sr_mesh_validate_io (m, err, errlen);
   if (rc != SR_IO_OK)
     return sr_io_fail (err, errlen, SR_IO_ERR_ARG, "cannot write '%s'", path);
   rc = sr_atomic_file_open (&af, path, err, errlen);
@@ -80,6 +80,23 @@ write_error:
   sr_atomic_file_abort (&af);
   return sr_io_fail (err, errlen, SR_IO_ERR_WRITE, "cannot write '%s': %s",
       path, strerror (errno));
+}
+
+int
+sr_ply_write_grid (const char *path, const float *z, const float *quality,
+    int width, int height, double pixel_size, char *err, size_t errlen)
+{
+  SrMesh m;
+  SrError e;
+  int rc;
+  if (sr_mesh_from_grid (&m, z, quality, width, height, pixel_size, &e)
+      != SR_OK)
+    return sr_io_fail (err, errlen, e.status == SR_ERR_NOMEM ?
+        SR_IO_ERR_NOMEM : SR_IO_ERR_ARG, "cannot write '%s': %s",
+        path ? path : "(null)", e.msg);
+  rc = sr_ply_write (path, &m, err, errlen);
+  sr_mesh_clear (&m);
+  return rc;
 }
 
 /* --- reading: header ---------------------------------------------------- */
@@ -576,7 +593,7 @@ read_body (PlyReader * r, SrMesh * m)
       }
     }
   }
-  return sr_mesh_validate (m, r->err, r->errlen);
+  return sr_mesh_validate_io (m, r->err, r->errlen);
 }
 
 int
@@ -613,23 +630,16 @@ sr_ply_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
   return rc;
 }
 
+static int
+parse_into (const uint8_t * buf, size_t len, void *out, char *err,
+    size_t errlen)
+{
+  return sr_ply_parse (buf, len, out, err, errlen);
+}
+
 int
 sr_ply_read (const char *path, SrMesh * m, char *err, size_t errlen)
 {
-  uint8_t *buf;
-  size_t len;
-  int rc;
-
   sr_mesh_init (m);
-  rc = sr_io_read_file (path, &buf, &len, err, errlen);
-  if (rc != SR_IO_OK)
-    return rc;
-  rc = sr_ply_parse (buf, len, m, err, errlen);
-  free (buf);
-  if (rc != SR_IO_OK && err && errlen > 0) {
-    char tmp[512];
-    snprintf (tmp, sizeof (tmp), "%s: %s", path, err);
-    snprintf (err, errlen, "%s", tmp);
-  }
-  return rc;
+  return sr_io_read_parse (path, parse_into, m, err, errlen);
 }

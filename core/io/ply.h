@@ -24,6 +24,13 @@
 int sr_ply_write (const char *path, const SrMesh * m, char *err,
     size_t errlen);
 
+/* The contract's mesh of a height grid (sr_mesh_from_grid: width x height
+ * vertices, row-major z with NaN missing, spacing pixel_size, quality may be
+ * NULL) written as above: what the tools and skintestsrc save as mesh.ply. */
+int sr_ply_write_grid (const char *path, const float *z,
+    const float *quality, int width, int height, double pixel_size,
+    char *err, size_t errlen);
+
 /* Parses a whole PLY file held in memory into m (initialised here). */
 int sr_ply_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
     size_t errlen);

@@ -9,19 +9,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int
+static SrStatus
 check_args (const float *src, float *dst, int width, int height, int radius,
     double sigma_space, double sigma_range)
 {
   if (!src || !dst || width <= 0 || height <= 0 || radius < 0)
-    return -1;
+    return SR_ERR_ARG;
   if (!(sigma_space > 0.0) || !(sigma_range > 0.0) || !isfinite (sigma_space)
       || !isfinite (sigma_range))
-    return -1;
-  return 0;
+    return SR_ERR_ARG;
+  return SR_OK;
 }
 
-int
+SrStatus
 sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
     int radius, double sigma_space, double sigma_range)
 {
@@ -32,10 +32,10 @@ sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
   const double gs = -0.5 / (sigma_space * sigma_space);
 
   if (check_args (src, dst, width, height, radius, sigma_space, sigma_range))
-    return -1;
+    return SR_ERR_ARG;
   if (radius == 0) {
     memcpy (dst, src, sizeof (float) * (size_t) width * height);
-    return 0;
+    return SR_OK;
   }
   side = 2 * radius + 1;
   odx = malloc (sizeof (int) * side * side);
@@ -45,7 +45,7 @@ sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
     free (odx);
     free (ody);
     free (ows);
-    return -2;
+    return SR_ERR_NOMEM;
   }
   /* The circular window S(p) of eq. (3) with its spatial weights. */
   for (int dy = -radius; dy <= radius; dy++)
@@ -96,7 +96,7 @@ sr_bilateral_direct_f32 (const float *src, float *dst, int width, int height,
   free (odx);
   free (ody);
   free (ows);
-  return 0;
+  return SR_OK;
 }
 
 /* cv::bilateralFilter on float32 reads the range kernel from a table of
@@ -128,34 +128,32 @@ opencv_is_accurate (const float *src, size_t n, int radius, double sigma_space,
   return S * h * h / (4.0 * sigma_range) <= CV_MAX_ERROR_BOUND;
 }
 
-int
+SrStatus
 sr_bilateral_f32 (const float *src, float *dst, int width, int height,
     int radius, double sigma_space, double sigma_range)
 {
   size_t n;
   if (check_args (src, dst, width, height, radius, sigma_space, sigma_range))
-    return -1;
+    return SR_ERR_ARG;
   n = (size_t) width * height;
   if (src == dst || (src < dst + n && dst < src + n))
-    return -1;
+    return SR_ERR_ARG;
   if (radius == 0) {
     memcpy (dst, src, sizeof (float) * n);
-    return 0;
+    return SR_OK;
   }
   /* The SIMD sums are exact to about 1e-7 and six times cheaper than
    * OpenCV; they refuse non-finite frames and extreme parameters, which go
    * on to the paths below. */
   if (sr_bilateral_simd_f32 (src, dst, width, height, radius, sigma_space,
           sigma_range) == 0)
-    return 0;
+    return SR_OK;
   /* OpenCV only gets finite frames it filters within the contract's 1e-4. */
   if (sr_has_nonfinite_f32 (src, n) ||
       !opencv_is_accurate (src, n, radius, sigma_space, sigma_range))
     return sr_bilateral_direct_f32 (src, dst, width, height, radius,
         sigma_space, sigma_range);
-  if (sr_cv_bilateral_f32 (src, sizeof (float) * width, dst,
-          sizeof (float) * width, width, height, radius, sigma_range,
-          sigma_space) != 0)
-    return -2;
-  return 0;
+  return sr_cv_bilateral_f32 (src, sizeof (float) * width, dst,
+      sizeof (float) * width, width, height, radius, sigma_range,
+      sigma_space);
 }

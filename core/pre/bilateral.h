@@ -16,6 +16,8 @@
 
 #include <stddef.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,14 +32,16 @@ extern "C" {
  * sigma_range < 0.0034 (max - min) at the default radius and sigma-space);
  * such frames and frames holding NaN or Inf go to sr_bilateral_direct_f32:
  * OpenCV indexes its table with pixel differences and must never see
- * non-finite ones. Returns 0, or a negative value on bad arguments
- * (radius < 0, sigma <= 0, sizes <= 0) or failure. */
-int sr_bilateral_f32 (const float *src, float *dst, int width, int height,
+ * non-finite ones. Returns SR_OK, SR_ERR_ARG on bad arguments (radius < 0,
+ * sigma <= 0, sizes <= 0, overlapping planes), SR_ERR_NOMEM, or the
+ * status of cv::bilateralFilter's failure. */
+SrStatus sr_bilateral_f32 (const float *src, float *dst, int width, int height,
     int radius, double sigma_space, double sigma_range);
 
 /* The direct sums in C (double accumulators). Non-finite neighbours are
- * left out of both sums; a non-finite centre gives NaN. */
-int sr_bilateral_direct_f32 (const float *src, float *dst, int width,
+ * left out of both sums; a non-finite centre gives NaN. Returns SR_OK,
+ * SR_ERR_ARG, SR_ERR_NOMEM. */
+SrStatus sr_bilateral_direct_f32 (const float *src, float *dst, int width,
     int height, int radius, double sigma_space, double sigma_range);
 
 /* sr_reflect101 and sr_has_nonfinite_f32 live in common/grid.h. */

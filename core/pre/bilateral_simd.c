@@ -110,13 +110,13 @@ sr_bilateral_simd_release (void)
 
 /* Sizes the buffers and the window table of eq. (3) for this call; a no-op
  * when size, radius and sigma-space are those of the previous call. */
-static int
+static SrStatus
 cache_prepare (SrSimdCache *c, int width, int height, int radius,
     double sigma_space)
 {
   if (c->pad && c->width == width && c->height == height
       && c->radius == radius && c->sigma_space == sigma_space)
-    return 0;
+    return SR_OK;
   {
     /* source columns [-r, W + r) in whole blocks, read up to r beyond */
     const int span = (width + 2 * radius + SR_BLOCK - 1) / SR_BLOCK * SR_BLOCK;
@@ -181,7 +181,7 @@ cache_prepare (SrSimdCache *c, int width, int height, int radius,
     c->radius = radius;
     c->sigma_space = sigma_space;
   }
-  return 0;
+  return SR_OK;
 }
 
 /* Copies src into the padded plane and returns the largest |I| as float
@@ -215,18 +215,6 @@ pad_frame (const SrSimdCache *c, const float *src)
   return mx;
 }
 
-static int
-has_nonfinite (const float *data, size_t n)
-{
-  uint32_t mx = 0;
-  for (size_t i = 0; i < n; i++) {
-    uint32_t u;
-    memcpy (&u, &data[i], sizeof u);
-    u &= 0x7fffffffu;
-    mx = u > mx ? u : mx;
-  }
-  return mx >= 0x7f800000u;
-}
 
 /* ---- the kernel, stamped out per instruction set -------------------------
  *
@@ -417,7 +405,7 @@ const char *
 sr_bilateral_simd_strerror (int code)
 {
   switch (code) {
-    case 0:
+    case SR_OK:
       return "no error";
     case SR_BILATERAL_SIMD_EARGS:
       return "bilateral: bad arguments (NULL plane, size or radius out of "
@@ -434,7 +422,7 @@ sr_bilateral_simd_strerror (int code)
   }
 }
 
-int
+SrStatus
 sr_bilateral_simd_set_isa (const char *name)
 {
   int isa = 0;
@@ -442,11 +430,13 @@ sr_bilateral_simd_set_isa (const char *name)
     for (int i = 1; i <= 3; i++)
       if (strcmp (name, isa_names[i]) == 0)
         isa = i;
-    if (!isa || !isa_available (isa))
-      return -1;
+    if (!isa)
+      return SR_ERR_ARG;
+    if (!isa_available (isa))
+      return SR_ERR_UNSUPPORTED;
   }
   __atomic_store_n (&forced_isa, isa, __ATOMIC_RELAXED);
-  return 0;
+  return SR_OK;
 }
 
 typedef struct
@@ -467,7 +457,7 @@ run_job (void *p)
   return NULL;
 }
 
-int
+SrStatus
 sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
     int height, int radius, double sigma_space, double sigma_range,
     int n_threads)
@@ -477,7 +467,7 @@ sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
   uint32_t maxbits, lim;
   const float max_abs = SR_MAX_ABS;
   double cr;
-  int rc;
+  SrStatus rc;
 
   if (!src || !dst || width <= 0 || height <= 0 || radius < 0
       || !(sigma_space > 0.0) || !(sigma_range > 0.0)
@@ -490,10 +480,10 @@ sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
   if (!(cr < 1e30))
     return SR_BILATERAL_SIMD_EUNSUPPORTED;
   if (radius == 0) {
-    if (has_nonfinite (src, (size_t) width * height))
+    if (sr_has_nonfinite_f32 (src, (size_t) width * height))
       return SR_BILATERAL_SIMD_ENONFINITE;
     memmove (dst, src, sizeof (float) * (size_t) width * height);
-    return 0;
+    return SR_OK;
   }
   c = cache_get ();
   if (!c)
@@ -560,10 +550,10 @@ sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
   } else {
     kernel (c, dst, (float) cr, 0, height, c->ring);
   }
-  return 0;
+  return SR_OK;
 }
 
-int
+SrStatus
 sr_bilateral_simd_f32 (const float *src, float *dst, int width, int height,
     int radius, double sigma_space, double sigma_range)
 {

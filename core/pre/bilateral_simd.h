@@ -13,30 +13,33 @@
 #ifndef SR_BILATERAL_SIMD_H
 #define SR_BILATERAL_SIMD_H
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* Return codes besides 0. The last three mean "use another filter". */
-#define SR_BILATERAL_SIMD_EARGS        (-1) /* NULL, size/radius/sigma bad */
-#define SR_BILATERAL_SIMD_ENOMEM       (-2) /* scratch allocation failed */
-#define SR_BILATERAL_SIMD_ENONFINITE   (-3) /* src holds NaN or +-Inf */
-#define SR_BILATERAL_SIMD_EUNSUPPORTED (-4) /* outside float's safe range */
+/* The statuses it returns besides SR_OK, by what they mean here. The last
+ * three mean "use another filter". */
+#define SR_BILATERAL_SIMD_EARGS        SR_ERR_ARG /* NULL, size/radius/sigma bad */
+#define SR_BILATERAL_SIMD_ENOMEM       SR_ERR_NOMEM /* scratch allocation failed */
+#define SR_BILATERAL_SIMD_ENONFINITE   SR_ERR_NONFINITE /* src holds NaN or +-Inf */
+#define SR_BILATERAL_SIMD_EUNSUPPORTED SR_ERR_UNSUPPORTED /* outside float's safe range */
 
-/* Planes are float32, row-major, width floats a row. Returns 0 or one of
- * the codes above; dst is untouched on error. Unsupported: radius > 255,
- * |I| > 1e18, 1/(2 sigma_range^2) above 1e30 (sigma_range
+/* Planes are float32, row-major, width floats a row. Returns SR_OK or one
+ * of the statuses above; dst is untouched on error. Unsupported: radius >
+ * 255, |I| > 1e18, 1/(2 sigma_range^2) above 1e30 (sigma_range
  * below 7e-16). */
-int sr_bilateral_simd_f32 (const float *src, float *dst, int width,
+SrStatus sr_bilateral_simd_f32 (const float *src, float *dst, int width,
     int height, int radius, double sigma_space, double sigma_range);
 
 /* The same, rows split over n_threads threads (started per call, at most
  * 8; 1 or less runs in the caller's thread). Output is identical. */
-int sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
+SrStatus sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
     int height, int radius, double sigma_space, double sigma_range,
     int n_threads);
 
-/* A sentence for a return code, for error messages. */
+/* A sentence for a status it returned, for error messages. */
 const char *sr_bilateral_simd_strerror (int code);
 
 /* Name of the code path the dispatcher picks ("avx512f", "avx2",
@@ -44,8 +47,9 @@ const char *sr_bilateral_simd_strerror (int code);
 const char *sr_bilateral_simd_isa (void);
 
 /* Forces a code path by name (as above) for tests and benchmarks; NULL or
- * "" restores the automatic choice. Returns -1 when the CPU lacks it. */
-int sr_bilateral_simd_set_isa (const char *name);
+ * "" restores the automatic choice. Returns SR_ERR_ARG for an unknown name,
+ * SR_ERR_UNSUPPORTED when the CPU lacks it. */
+SrStatus sr_bilateral_simd_set_isa (const char *name);
 
 /* Frees the calling thread's cache now (it is also freed at thread exit). */
 void sr_bilateral_simd_release (void);

@@ -5,8 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
-
-int
+SrStatus
 sr_sobel_f32 (const float *src, int width, int height, double scale,
     float *gx, float *gy, float *scratch)
 {
@@ -14,11 +13,11 @@ sr_sobel_f32 (const float *src, int width, int height, double scale,
   const float k = (float) scale;
 
   if (!src || !gx || !gy || width <= 0 || height <= 0 || !isfinite (scale))
-    return -1;
+    return SR_ERR_ARG;
   if (!buf) {
     buf = malloc (sizeof (float) * 2 * (size_t) width);
     if (!buf)
-      return -2;
+      return SR_ERR_NOMEM;
   }
   s = buf;                      /* vertical smoothing  [1 2 1]^T  */
   t = buf + width;              /* vertical difference [-1 0 1]^T */
@@ -52,7 +51,7 @@ sr_sobel_f32 (const float *src, int width, int height, double scale,
   }
   if (buf != scratch)
     free (buf);
-  return 0;
+  return SR_OK;
 }
 
 size_t

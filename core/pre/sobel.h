@@ -13,6 +13,8 @@
 
 #include <stddef.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -21,8 +23,8 @@ extern "C" {
  * size), or NULL to allocate for the call. The zero-weight taps are not
  * evaluated (as in cv::Sobel), so a NaN pixel reaches the gradients of
  * its neighbours but not its own; sr_sobel_mark_missing covers that.
- * Returns 0, -1 on bad arguments, -2 when out of memory. */
-int sr_sobel_f32 (const float *src, int width, int height, double scale,
+ * Returns SR_OK, SR_ERR_ARG on bad arguments, SR_ERR_NOMEM. */
+SrStatus sr_sobel_f32 (const float *src, int width, int height, double scale,
     float *gx, float *gy, float *scratch);
 
 /* Sets gx = gy = NaN at every pixel whose intensity is not finite or,

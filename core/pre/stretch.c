@@ -71,17 +71,17 @@ sr_pixel_layout_name (SrPixelLayout layout)
   return layout_names[layout];
 }
 
-int
+SrStatus
 sr_luma_image (SrPixelLayout layout, const uint8_t * src, size_t stride,
     int width, int height, float *out)
 {
   SrLumaRowFunc f = sr_luma_row_func (layout);
   double *row;
   if (!f || !src || !out || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   row = malloc (sizeof (double) * (size_t) width);
   if (!row)
-    return -2;
+    return SR_ERR_NOMEM;
   for (int y = 0; y < height; y++) {
     float *o = out + (size_t) y * width;
     f (src + (size_t) y * stride, width, row);
@@ -89,10 +89,10 @@ sr_luma_image (SrPixelLayout layout, const uint8_t * src, size_t stride,
       o[x] = (float) row[x];
   }
   free (row);
-  return 0;
+  return SR_OK;
 }
 
-int
+SrStatus
 sr_stretch_image (SrLumaRowFunc luma, const uint8_t * src, size_t stride,
     int width, int height, float *out, double *row_scratch, double *c_out,
     double *d_out)
@@ -101,11 +101,11 @@ sr_stretch_image (SrLumaRowFunc luma, const uint8_t * src, size_t stride,
   double c = INFINITY, d = -INFINITY, inv;
 
   if (!luma || !src || !out || width <= 0 || height <= 0)
-    return -1;
+    return SR_ERR_ARG;
   if (!row) {
     row = malloc (sizeof (double) * (size_t) width);
     if (!row)
-      return -2;
+      return SR_ERR_NOMEM;
   }
   /* Pass 1: c and d. The rows are converted again in pass 2 rather than
    * kept as float, so the stretch never amplifies a float rounding of g. */
@@ -132,7 +132,7 @@ sr_stretch_image (SrLumaRowFunc luma, const uint8_t * src, size_t stride,
     *c_out = c;
   if (d_out)
     *d_out = d;
-  return 0;
+  return SR_OK;
 }
 
 void

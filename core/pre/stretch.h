@@ -15,6 +15,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -39,15 +41,15 @@ SrLumaRowFunc sr_luma_row_func (SrPixelLayout layout);
 const char *sr_pixel_layout_name (SrPixelLayout layout);
 
 /* Luma of a whole image, without the stretch, as float (width a row).
- * Returns 0, or -1 on bad arguments. */
-int sr_luma_image (SrPixelLayout layout, const uint8_t * src, size_t stride,
+ * Returns SR_OK, SR_ERR_ARG on bad arguments, SR_ERR_NOMEM. */
+SrStatus sr_luma_image (SrPixelLayout layout, const uint8_t * src, size_t stride,
     int width, int height, float *out);
 
 /* Grey conversion + eq. (1). `row_scratch` holds `width` doubles (the
  * caller allocates it once per size); with NULL the function allocates
  * it for the call. Optionally returns c and d (NULL to skip).
- * Returns 0, -1 on bad arguments, -2 when out of memory. */
-int sr_stretch_image (SrLumaRowFunc luma, const uint8_t * src, size_t stride,
+ * Returns SR_OK, SR_ERR_ARG on bad arguments, SR_ERR_NOMEM. */
+SrStatus sr_stretch_image (SrLumaRowFunc luma, const uint8_t * src, size_t stride,
     int width, int height, float *out, double *row_scratch,
     double *c_out, double *d_out);
 

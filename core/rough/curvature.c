@@ -263,7 +263,7 @@ inner_deficits (const double *restrict pre, const double *restrict pim,
   }
 }
 
-int
+SrStatus
 sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
     double *K)
 {
@@ -271,7 +271,7 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
   double *prev, *cur, *zd0, *zd1, *pre, *pim, *ptn;
 
   if (!mw || !z || !K || !(p > 0.0) || !isfinite (p) || zs < (size_t) mw->width)
-    return -1;
+    return SR_ERR_ARG;
   w = mw->width;
   h = mw->height;
   n = w - 1;
@@ -283,7 +283,7 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
       memset (mw->w_h, 0, (size_t) n * h * sizeof (double));
     if (h > 1)
       memset (mw->w_v, 0, (size_t) w * (h - 1) * sizeof (double));
-    return 0;
+    return SR_OK;
   }
   prev = mw->rows;
   cur = mw->rows + NCOT * n;
@@ -359,5 +359,5 @@ sr_angle_deficit (SrMeshWork * mw, const float *z, size_t zs, double p,
   }
   K[(size_t) (h - 1) * w] = vertex_deficit (z, zs, w, h, 0, h - 1, p);
   K[(size_t) (h - 1) * w + n] = vertex_deficit (z, zs, w, h, n, h - 1, p);
-  return 0;
+  return SR_OK;
 }

@@ -21,6 +21,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -42,9 +44,9 @@ void sr_mesh_work_free (SrMeshWork * mw);
 
 /* Angle-deficit curvature of the height plane z (W x H float32, z_stride
  * floats a row), mesh spacing p > 0. Writes K (W x H doubles, tightly
- * packed) and the cotangent weights in mw. Returns 0, or -1 on bad
- * arguments. */
-int sr_angle_deficit (SrMeshWork * mw, const float *z, size_t z_stride,
+ * packed) and the cotangent weights in mw. Returns SR_OK, or SR_ERR_ARG
+ * on bad arguments. */
+SrStatus sr_angle_deficit (SrMeshWork * mw, const float *z, size_t z_stride,
     double p, double *K);
 
 #ifdef __cplusplus

@@ -42,21 +42,21 @@ inner_row (const double *restrict ku, const double *restrict k0,
   }
 }
 
-int
+SrStatus
 sr_cotan_roughness (const SrMeshWork * mw, const double *K, double *R)
 {
   int w, h, x, y;
   size_t n, i;
 
   if (!mw || !K || !R)
-    return -1;
+    return SR_ERR_ARG;
   w = mw->width;
   h = mw->height;
   n = (size_t) w * h;
   if (w < 2 || h < 2) {
     for (i = 0; i < n; i++)
       R[i] = NAN;
-    return 0;
+    return SR_OK;
   }
 
   /* Border rows and columns edge by edge (few), then the inside. */
@@ -94,5 +94,5 @@ sr_cotan_roughness (const SrMeshWork * mw, const double *K, double *R)
         mw->w_d + (size_t) (y - 1) * (w - 1), mw->w_d + (size_t) y * (w - 1),
         w, R + r0);
   }
-  return 0;
+  return SR_OK;
 }

@@ -14,8 +14,8 @@ extern "C" {
 #endif
 
 /* K: W x H doubles from sr_angle_deficit on the same mw; R: W x H doubles
- * out (NaN where K is NaN). Returns 0, or -1 on bad arguments. */
-int sr_cotan_roughness (const SrMeshWork * mw, const double *K, double *R);
+ * out (NaN where K is NaN). Returns SR_OK, or SR_ERR_ARG on bad arguments. */
+SrStatus sr_cotan_roughness (const SrMeshWork * mw, const double *K, double *R);
 
 #ifdef __cplusplus
 }

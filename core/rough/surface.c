@@ -77,17 +77,18 @@ sr_surface_r (const SrSurface * s)
   return s ? s->R : NULL;
 }
 
-int
+SrStatus
 sr_surface_compute (SrSurface * s, const float *z, size_t zs, double p,
     const SrRoi * roi, float *K_out, float *R_out, SrSurfStats * st)
 {
   size_t i, n;
+  SrStatus st_k;
   if (!s || !z || !st)
-    return -1;
-  if (sr_angle_deficit (s->mesh, z, zs, p, s->K) != 0)
-    return -1;
-  if (sr_cotan_roughness (s->mesh, s->K, s->R) != 0)
-    return -1;
+    return SR_ERR_ARG;
+  if ((st_k = sr_angle_deficit (s->mesh, z, zs, p, s->K)) != SR_OK)
+    return st_k;
+  if ((st_k = sr_cotan_roughness (s->mesh, s->K, s->R)) != SR_OK)
+    return st_k;
   n = (size_t) s->w * s->h;
   if (K_out)
     for (i = 0; i < n; i++)

@@ -29,8 +29,8 @@ int sr_surface_form_degree (const SrSurface * s);
  * optional region of interest. Writes K and R as float32 (W x H, tightly
  * packed) when the pointers are not NULL, and the statistics. The double
  * K and R of the last frame stay readable through sr_surface_k/_r.
- * Returns 0, or -1 on bad arguments. */
-int sr_surface_compute (SrSurface * s, const float *z, size_t zs, double p,
+ * Returns SR_OK, or SR_ERR_ARG on bad arguments. */
+SrStatus sr_surface_compute (SrSurface * s, const float *z, size_t zs, double p,
     const SrRoi * roi, float *K_out, float *R_out, SrSurfStats * st);
 const double *sr_surface_k (const SrSurface * s);
 const double *sr_surface_r (const SrSurface * s);

@@ -230,7 +230,7 @@ solve_spd (double *G, double *r, double *c, int n)
   return used;
 }
 
-int
+SrStatus
 sr_iso_params (SrFormWork * fw, const float *z, size_t zs, double *resid,
     SrSurfStats * st)
 {
@@ -240,7 +240,7 @@ sr_iso_params (SrFormWork * fw, const float *z, size_t zs, double *resid,
   size_t nvalid = 0, nnan = 0;
 
   if (!fw || !z || !st || zs < (size_t) fw->w)
-    return -1;
+    return SR_ERR_ARG;
   w = fw->w;
   h = fw->h;
   d = fw->degree;
@@ -276,7 +276,7 @@ sr_iso_params (SrFormWork * fw, const float *z, size_t zs, double *resid,
       for (y = 0; y < h; y++)
         for (x = 0; x < w; x++)
           resid[(size_t) y * w + x] = NAN;
-    return 0;
+    return SR_OK;
   }
   for (a = 0; a < nb; a++) {
     const double *q = fw->py + (size_t) fw->bl[a] * h;
@@ -366,5 +366,5 @@ sr_iso_params (SrFormWork * fw, const float *z, size_t zs, double *resid,
     st->sku = 0.0;
   }
   st->sz = hi - lo;
-  return 0;
+  return SR_OK;
 }

@@ -17,6 +17,8 @@
 
 #include <stddef.h>
 
+#include "common/status.h"
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -52,8 +54,8 @@ int sr_form_work_degree (const SrFormWork * fw);
 
 /* Fits the form to z (W x H float32, zs floats a row), fills sa..sz, nz,
  * form_terms of st; when resid is not NULL writes the residual (W x H
- * doubles, NaN at NaN z). Returns 0, or -1 on bad arguments. */
-int sr_iso_params (SrFormWork * fw, const float *z, size_t zs,
+ * doubles, NaN at NaN z). Returns SR_OK, or SR_ERR_ARG on bad arguments. */
+SrStatus sr_iso_params (SrFormWork * fw, const float *z, size_t zs,
     double *resid, SrSurfStats * st);
 
 #ifdef __cplusplus

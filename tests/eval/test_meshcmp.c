@@ -103,10 +103,9 @@ grid_mesh (SrMesh * m, int w, int h, double p, double x0, double y0,
     double z)
 {
   float *zz = malloc (sizeof (float) * w * h);
-  char err[256];
   for (int i = 0; i < w * h; i++)
     zz[i] = 0;
-  ck_assert_int_eq (sr_mesh_from_grid (m, zz, NULL, w, h, p, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (m, zz, NULL, w, h, p, NULL), 0);
   for (size_t i = 0; i < m->n_vertices; i++) {
     m->v[3 * i] += x0;
     m->v[3 * i + 1] += y0;
@@ -261,12 +260,11 @@ static void
 bumpy_mesh (SrMesh * m)
 {
   float z[41 * 41];
-  char err[256];
   for (int y = 0; y < 41; y++)
     for (int x = 0; x < 41; x++)
       z[y * 41 + x] = (float) (3 * sin (0.3 * x) * cos (0.25 * y) +
           0.002 * x * x + 0.5 * sin (0.9 * x + 0.4 * y));
-  ck_assert_int_eq (sr_mesh_from_grid (m, z, NULL, 41, 41, 1, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (m, z, NULL, 41, 41, 1, NULL), 0);
 }
 
 /* x -> s R0 x + t0 applied to every vertex */

@@ -48,8 +48,7 @@ START_TEST (test_grid_full)
    * grid index y*2+x: 0=(0,0) 1=(1,0) 2=(0,1) 3=(1,1) */
   const float z[4] = { 1, 2, 3, 4 };
   SrMesh m;
-  char err[256];
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 2, 2, 0.5, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 2, 2, 0.5, NULL), 0);
   ck_assert_uint_eq (m.n_vertices, 4);
   ck_assert_uint_eq (m.n_triangles, 2);
   assert_tri (&m, 0, 0, 1, 3);
@@ -70,8 +69,7 @@ START_TEST (test_grid_nan)
   float z[9] = { 0, 1, 2, 3, NAN, 5, 6, 7, 8 };
   float q[9] = { 10, 11, 12, 13, 14, 15, 16, 17, 18 };
   SrMesh m;
-  char err[256];
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, q, 3, 3, 2.0, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, q, 3, 3, 2.0, NULL), 0);
   ck_assert_uint_eq (m.n_vertices, 6);
   ck_assert_uint_eq (m.n_triangles, 2);
   assert_tri (&m, 0, 0, 1, 3);
@@ -85,14 +83,14 @@ START_TEST (test_grid_nan)
   /* all NaN: an empty mesh, not an error */
   for (int i = 0; i < 9; i++)
     z[i] = NAN;
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 3, 3, 1, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 3, 3, 1, NULL), 0);
   ck_assert_uint_eq (m.n_vertices, 0);
   ck_assert_uint_eq (m.n_triangles, 0);
   sr_mesh_clear (&m);
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 0, 3, 1, err, 256),
-      SR_IO_ERR_ARG);
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 3, 3, -1, err, 256),
-      SR_IO_ERR_ARG);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 0, 3, 1, NULL),
+      SR_ERR_ARG);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 3, 3, -1, NULL),
+      SR_ERR_ARG);
 }
 END_TEST
 
@@ -104,11 +102,10 @@ START_TEST (test_grid_recognised)
    * too. */
   float z[12] = { 0, 1, 2, 3, 4, 5, NAN, 7, 8, 9, 10, 11 }, *g;
   SrMesh m;
-  char err[256];
   int w, h;
   double p;
   int64_t *cell;
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 4, 3, 0.5, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 4, 3, 0.5, NULL), 0);
   for (size_t i = 0; i < m.n_vertices; i++) {
     m.v[3 * i] += 10;
     m.v[3 * i + 1] -= 3;
@@ -134,13 +131,15 @@ START_TEST (test_grid_recognised)
   free (cell);
   /* the other diagonal in one cell: not a skinrough grid mesh */
   m.tri[0] = m.tri[1];
-  ck_assert_int_eq (sr_mesh_to_grid (&m, &g, &w, &h, &p, NULL), -1);
+  ck_assert_int_eq (sr_mesh_to_grid (&m, &g, &w, &h, &p, NULL),
+      SR_ERR_UNSUPPORTED);
   ck_assert_ptr_null (g);
   sr_mesh_clear (&m);
   /* a missing triangle (all its corners present): not a grid mesh */
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 4, 3, 1, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 4, 3, 1, NULL), 0);
   m.n_triangles--;
-  ck_assert_int_eq (sr_mesh_to_grid (&m, &g, &w, &h, &p, NULL), -1);
+  ck_assert_int_eq (sr_mesh_to_grid (&m, &g, &w, &h, &p, NULL),
+      SR_ERR_UNSUPPORTED);
   sr_mesh_clear (&m);
 }
 END_TEST
@@ -162,7 +161,7 @@ START_TEST (test_ply_write_bytes)
   size_t len;
   ByteBuf exp;
 
-  ck_assert_int_eq (sr_mesh_from_grid (&m, z, q, 2, 2, 1, err, 256), 0);
+  ck_assert_int_eq (sr_mesh_from_grid (&m, z, q, 2, 2, 1, NULL), 0);
   snprintf (path, sizeof (path), "%s/m.ply", dir);
   ck_assert_int_eq (sr_ply_write (path, &m, err, 256), 0);
   got = iotest_slurp (path, &len);

@@ -216,11 +216,11 @@ static int
 load_photo_intensity (double **out, float **outf, int *w, int *h)
 {
   uint8_t *px = NULL;
-  char err[256] = "";
+  SrError err = { SR_OK, "" };
   size_t n;
-  int rc = sr_cv_imread (ref_photo_path (), 3, &px, w, h, err, sizeof err);
+  int rc = sr_cv_imread (ref_photo_path (), 3, &px, w, h, &err);
   ck_assert_msg (rc == 0, "cannot read the test photograph %s (install "
-      "opencv-doc or set SR_PRE_PHOTO): %s", ref_photo_path (), err);
+      "opencv-doc or set SR_PRE_PHOTO): %s", ref_photo_path (), err.msg);
   n = (size_t) *w * *h;
   *out = malloc (sizeof (double) * n);
   *outf = malloc (sizeof (float) * n);

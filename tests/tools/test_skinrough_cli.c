@@ -172,11 +172,10 @@ START_TEST (test_first_stages)
   gchar *png = synth_png (1), *out = run_ok (png, NULL, NULL), *p;
   uint8_t *rgb = NULL;
   int iw, ih, x, y, dx, dy;
-  char err[256];
   float *I, *S, *gx, *gy;
   double g[W * H], lo = 1e9, hi = -1e9, worst = 0;
 
-  ck_assert (sr_cv_imread (png, 3, &rgb, &iw, &ih, err, sizeof err) == 0);
+  ck_assert (sr_cv_imread (png, 3, &rgb, &iw, &ih, NULL) == 0);
   ck_assert (iw == W && ih == H);
   p = clitest_path (out, "intensity", ".npy");
   I = clitest_check_npy (p, H, W);

@@ -76,8 +76,7 @@ make_frame (const char *path, uint8_t * rgb, const char **what)
 {
   uint8_t *px = NULL;
   int pw, ph;
-  char err[256];
-  if (sr_cv_imread (path, 3, &px, &pw, &ph, err, sizeof err) == 0) {
+  if (sr_cv_imread (path, 3, &px, &pw, &ph, NULL) == 0) {
     for (int y = 0; y < H; y++)
       for (int x = 0; x < W; x++)
         memcpy (rgb + 3 * (y * W + x),

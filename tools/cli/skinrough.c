@@ -380,7 +380,6 @@ write_frame_files (const Frame * f, const char *dir, double pixel_size,
 {
   int W = f->w[ST_INTENSITY], H = f->h[ST_INTENSITY];
   size_t np = (size_t) f->sw * f->sh;
-  SrMesh mesh;
   gchar *path;
   int rc;
 
@@ -409,15 +408,10 @@ write_frame_files (const Frame * f, const char *dir, double pixel_size,
               f->sh, err, errlen)))
     return rc;
 
-  sr_mesh_init (&mesh);
-  rc = sr_mesh_from_grid (&mesh, f->surface, f->surface + 2 * np, f->sw,
+  path = g_build_filename (dir, "mesh.ply", NULL);
+  rc = sr_ply_write_grid (path, f->surface, f->surface + 2 * np, f->sw,
       f->sh, pixel_size, err, errlen);
-  if (!rc) {
-    path = g_build_filename (dir, "mesh.ply", NULL);
-    rc = sr_ply_write (path, &mesh, err, errlen);
-    g_free (path);
-  }
-  sr_mesh_clear (&mesh);
+  g_free (path);
   if (rc)
     return rc;
 

@@ -369,7 +369,6 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   SrSynthRect rects[64];
   SrSynthPose pose;
   SrSurfStats st;
-  SrMesh mesh;
   GString *j;
   gchar *path;
   int rc = 0;
@@ -404,12 +403,8 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   }
   if (!rc) {
     OUT (".ply");
-    sr_mesh_init (&mesh);
-    rc = sr_mesh_from_grid (&mesh, w->z, w->R, W + 1, H + 1, o->pixel_size,
+    rc = sr_ply_write_grid (path, w->z, w->R, W + 1, H + 1, o->pixel_size,
         err, errlen);
-    if (!rc)
-      rc = sr_ply_write (path, &mesh, err, errlen);
-    sr_mesh_clear (&mesh);
   }
   if (rc) {
     g_free (path);

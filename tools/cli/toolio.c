@@ -113,9 +113,12 @@ sr_png_write_atomic (const char *path, const uint8_t * pixels, size_t stride,
   gchar *dir = g_path_get_dirname (path), *base = g_path_get_basename (path);
   gchar *tmpname = g_strdup_printf (".%s.%d.tmp.png", base, (int) getpid ());
   gchar *tmp = g_build_filename (dir, tmpname, NULL);
-  int rc = sr_cv_imwrite (tmp, pixels, stride, width, height, channels, err,
-      errlen);
-  if (rc == 0 && g_rename (tmp, path) != 0) {
+  SrError e;
+  int rc = sr_cv_imwrite (tmp, pixels, stride, width, height, channels, &e);
+  if (rc != 0) {
+    if (err && errlen)
+      snprintf (err, errlen, "%s", e.msg);
+  } else if (g_rename (tmp, path) != 0) {
     snprintf (err, errlen, "cannot rename '%s' to '%s': %s", tmp, path,
         g_strerror (errno));
     rc = -1;

@@ -107,7 +107,6 @@ cmd_gtsfg (int argc, char **argv)
   float *gx = NULL, *gy = NULL, *z = NULL, *K = NULL, *R = NULL;
   SrSurface *surf = NULL;
   SrSurfStats st;
-  SrMesh mesh;
   GString *js;
   gchar *p;
 
@@ -189,16 +188,12 @@ cmd_gtsfg (int argc, char **argv)
       || write_npy2 (dir, "curvature.npy", K, h + 1, w + 1)
       || write_npy2 (dir, "roughness.npy", R, h + 1, w + 1))
     goto done;
-  sr_mesh_init (&mesh);
   p = g_build_filename (dir, "mesh.ply", NULL);
-  if (sr_mesh_from_grid (&mesh, z, R, w + 1, h + 1, 1.0, err, sizeof err)
-      || sr_ply_write (p, &mesh, err, sizeof err)) {
+  if (sr_ply_write_grid (p, z, R, w + 1, h + 1, 1.0, err, sizeof err)) {
     fprintf (stderr, "skineval-helper: %s\n", err);
-    sr_mesh_clear (&mesh);
     g_free (p);
     goto done;
   }
-  sr_mesh_clear (&mesh);
   g_free (p);
 
   js = g_string_new (NULL);
@@ -303,23 +298,18 @@ cmd_heights (int argc, char **argv)
   }
   if (ply) {
     char err[256];
-    SrMesh m;
     float *z = malloc (sizeof (float) * e.count);
     if (!z)
       goto done;
     for (k = 0; k < e.count; k++)
       z[k] = (float) (a * e.data[k] + b);
-    sr_mesh_init (&m);
     /* No quality: skincompare then computes R of this rescaled surface. */
-    if (sr_mesh_from_grid (&m, z, NULL, (int) e.shape[1], (int) e.shape[0],
-            1.0, err, sizeof err) || sr_ply_write (ply, &m, err,
-            sizeof err)) {
+    if (sr_ply_write_grid (ply, z, NULL, (int) e.shape[1], (int) e.shape[0],
+            1.0, err, sizeof err)) {
       fprintf (stderr, "skineval-helper: %s\n", err);
-      sr_mesh_clear (&m);
       free (z);
       goto done;
     }
-    sr_mesh_clear (&m);
     free (z);
   }
   printf ("{\"scale\": %.9g, \"offset\": %.9g, \"rms\": %.9g, "
