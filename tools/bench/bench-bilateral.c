@@ -19,28 +19,7 @@
 
 #include "pre/bilateral_simd.h"
 #include "common/cvglue.h"
-
-static double
-clock_ms (clockid_t id)
-{
-  struct timespec ts;
-  clock_gettime (id, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
-
-static double
-quantile (double *v, int n, double q)
-{
-  qsort (v, n, sizeof *v, cmp_double);
-  return v[(int) floor (q * (n - 1) + 0.5)];
-}
+#include "benchutil.h"
 
 enum { M_SIMD, M_SIMD2, M_CV, M_CV1, N_METHODS };
 static const char *const method_names[N_METHODS] = {
@@ -126,8 +105,8 @@ main (int argc, char **argv)
           sr_cv_threads (cv_default);
         else if (m == M_CV1)
           sr_cv_threads (1);
-        t0 = clock_ms (CLOCK_MONOTONIC);
-        c0 = clock_ms (CLOCK_PROCESS_CPUTIME_ID);
+        t0 = sr_bench_now_ms ();
+        c0 = sr_bench_process_cpu_ms ();
         if (m == M_SIMD)
           rc = sr_bilateral_simd_f32 (src[s], out[s][m], w, h, radius, ss,
               sr);
@@ -137,8 +116,8 @@ main (int argc, char **argv)
         else
           rc = sr_cv_bilateral_f32 (src[s], sizeof (float) * w, out[s][m],
               sizeof (float) * w, w, h, radius, sr, ss);
-        c1 = clock_ms (CLOCK_PROCESS_CPUTIME_ID);
-        t1 = clock_ms (CLOCK_MONOTONIC);
+        c1 = sr_bench_process_cpu_ms ();
+        t1 = sr_bench_now_ms ();
         if (rc != 0) {
           fprintf (stderr, "bench-bilateral: %s failed (%d) at %dx%d\n",
               method_names[m], rc, w, h);
@@ -167,9 +146,9 @@ main (int argc, char **argv)
     const int w = sizes[s][0], h = sizes[s][1];
     double p95[N_METHODS], dmax = 0;
     for (int m = 0; m < N_METHODS; m++) {
-      cmed[s][m] = quantile (cpu[s][m], iters, 0.5);
-      p95[m] = quantile (wall[s][m], iters, 0.95);
-      med[s][m] = quantile (wall[s][m], iters, 0.5);
+      cmed[s][m] = sr_bench_median (cpu[s][m], (size_t) iters);
+      p95[m] = sr_bench_quantile (wall[s][m], (size_t) iters, 0.95);
+      med[s][m] = sr_bench_median (wall[s][m], (size_t) iters);
     }
     for (int m = 0; m < N_METHODS; m++) {
       char sz[32];

@@ -55,6 +55,7 @@
 #include "pre/stretch.h"
 #include "pre/bilateral.h"
 #include "pre/sobel.h"
+#include "benchutil.h"
 
 #define N_ELEM 5
 static const char *elem_names[N_ELEM] = {
@@ -89,29 +90,6 @@ typedef struct {
 
 static Run run;
 
-static double
-now_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-static double
-thread_cpu_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
-
 typedef struct {
   double median, p95;
   int n;
@@ -127,9 +105,8 @@ stat_of (const double *v, int n)
     if (isfinite (v[i]))
       c[s.n++] = v[i];
   if (s.n > 0) {
-    qsort (c, s.n, sizeof (double), cmp_double);
-    s.median = s.n % 2 ? c[s.n / 2] : 0.5 * (c[s.n / 2 - 1] + c[s.n / 2]);
-    s.p95 = c[(int) ceil (0.95 * s.n) - 1];
+    s.median = sr_bench_median (c, (size_t) s.n);
+    s.p95 = sr_bench_quantile (c, (size_t) s.n, 0.95);
   }
   free (c);
   return s;
@@ -223,11 +200,11 @@ elem_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
   if (i < 0)
     return GST_PAD_PROBE_OK;
   if (code % 2 == 0) {
-    run.in_cpu[k][i] = thread_cpu_ms ();
-    run.in_wall[k][i] = now_ms ();
+    run.in_cpu[k][i] = sr_bench_thread_cpu_ms ();
+    run.in_wall[k][i] = sr_bench_now_ms ();
   } else {
-    run.out_wall[k][i] = now_ms ();
-    run.out_cpu[k][i] = thread_cpu_ms ();
+    run.out_wall[k][i] = sr_bench_now_ms ();
+    run.out_cpu[k][i] = sr_bench_thread_cpu_ms ();
   }
   return GST_PAD_PROBE_OK;
 }
@@ -237,7 +214,7 @@ sink_probe (GstPad * pad, GstPadProbeInfo * info, gpointer user_data)
 {
   int fake = GPOINTER_TO_INT (user_data);
   int i = frame_index (GST_PAD_PROBE_INFO_BUFFER (info));
-  double t = now_ms ();
+  double t = sr_bench_now_ms ();
   (void) pad;
   if (i < 0)
     return GST_PAD_PROBE_OK;
@@ -277,7 +254,7 @@ bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
       /* the message at stop covers the ramp-down, not the running chain */
       if (!final) {
         run.n_stats++;
-        run.st_time = now_ms ();
+        run.st_time = sr_bench_now_ms ();
         run.st_ticks = ticks;
         run.st_missed = missed;
         run.st_skipped = skipped;
@@ -318,7 +295,7 @@ render_frames (const Config * c, double *ms)
       "appsink name=out sync=false", c->n_render, c->w, c->h);
   GError *err = NULL;
   GstElement *p = gst_parse_launch (desc, &err);
-  double t0 = now_ms ();
+  double t0 = sr_bench_now_ms ();
   if (!p) {
     fprintf (stderr, "bench-chain: cannot build the source pipeline: %s\n",
         err ? err->message : "?");
@@ -336,7 +313,7 @@ render_frames (const Config * c, double *ms)
     frames[i] = gst_buffer_ref (gst_sample_get_buffer (s));
     gst_sample_unref (s);
   }
-  *ms = now_ms () - t0;
+  *ms = sr_bench_now_ms () - t0;
   gst_element_set_state (p, GST_STATE_NULL);
   gst_object_unref (sink);
   gst_object_unref (p);
@@ -387,7 +364,7 @@ push_frame (GstAppSrc * src, GstBuffer * frame, int i)
   GST_BUFFER_DTS (b) = GST_CLOCK_TIME_NONE;
   GST_BUFFER_DURATION (b) = run.dur;
   GST_BUFFER_OFFSET (b) = i;
-  run.push[i] = now_ms ();
+  run.push[i] = sr_bench_now_ms ();
   gst_app_src_push_buffer (src, b);
 }
 
@@ -434,16 +411,16 @@ pre_baselines (const Config * c, GstBuffer * frame, int iters)
       rowbuf, NULL, NULL);
   gst_buffer_unmap (frame, &m);
   for (int i = -1; i < iters; i++) {
-    double t0 = now_ms (), t1, t2, t3, t4;
+    double t0 = sr_bench_now_ms (), t1, t2, t3, t4;
     sr_bilateral_f32 (I, J, w, h, 5, 2.0, 0.15);
-    t1 = now_ms ();
+    t1 = sr_bench_now_ms ();
     sr_cv_bilateral_f32 (I, 4 * w, J2, 4 * w, w, h, 5, 0.15, 2.0);
-    t2 = now_ms ();
+    t2 = sr_bench_now_ms ();
     sr_sobel_f32 (J, w, h, 0.125, g, g + n, scratch);
     sr_sobel_mark_missing (J, n, 0.0, g, g + n);
-    t3 = now_ms ();
+    t3 = sr_bench_now_ms ();
     sr_cv_sobel_f32 (J, 4 * w, g2, g2 + n, 4 * w, w, h, 0.125);
-    t4 = now_ms ();
+    t4 = sr_bench_now_ms ();
     if (i >= 0) {
       t[0][i] = t1 - t0;
       t[1][i] = t2 - t1;
@@ -607,9 +584,9 @@ run_one (const Config * c)
   b0 = a1;
   b1 = b0 + c->paced;
   {
-    double t0 = now_ms ();
+    double t0 = sr_bench_now_ms ();
     for (i = b0; i < b1; i++) {
-      double due = t0 + (i - b0) * 1e3 / paced_fps, wait = due - now_ms ();
+      double due = t0 + (i - b0) * 1e3 / paced_fps, wait = due - sr_bench_now_ms ();
       if (wait > 0)
         g_usleep ((gulong) (wait * 1e3));
       push_frame (GST_APP_SRC (src), frames[i % c->n_render], i);
@@ -619,7 +596,7 @@ run_one (const Config * c)
     goto failed;
   /* let the servo post one more window that covers the end of the run */
   {
-    double t_end = now_ms ();
+    double t_end = sr_bench_now_ms ();
     gint64 end = g_get_monotonic_time () + 1500 * 1000;
     g_mutex_lock (&run.lock);
     while (run.st_time < t_end)

@@ -21,6 +21,7 @@
 #include "pre/bilateral.h"
 #include "pre/sobel.h"
 #include "common/cvglue.h"
+#include "benchutil.h"
 
 #ifdef SR_HAVE_GSTCHECK
 #include <gst/gst.h>
@@ -30,21 +31,6 @@
 #define W 640
 #define H 480
 #define DEFAULT_PHOTO "/usr/share/doc/opencv-doc/examples/data/baboon.jpg"
-
-static double
-now_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
 
 typedef struct {
   const char *name;
@@ -56,10 +42,8 @@ typedef struct {
 static void
 summarise (Timing * tm)
 {
-  qsort (tm->t, tm->n, sizeof (double), cmp_double);
-  tm->median = tm->n % 2 ? tm->t[tm->n / 2] :
-      0.5 * (tm->t[tm->n / 2 - 1] + tm->t[tm->n / 2]);
-  tm->p95 = tm->t[(int) ceil (0.95 * tm->n) - 1];
+  tm->median = sr_bench_median (tm->t, (size_t) tm->n);
+  tm->p95 = sr_bench_quantile (tm->t, (size_t) tm->n, 0.95);
 }
 
 static void
@@ -115,9 +99,9 @@ static double
 time_push (GstHarness * h, const void *data, size_t size)
 {
   GstBuffer *in = gst_buffer_new_memdup (data, size), *out;
-  double t0 = now_ms (), t;
+  double t0 = sr_bench_now_ms (), t;
   out = gst_harness_push_and_pull (h, in);
-  t = now_ms () - t0;
+  t = sr_bench_now_ms () - t0;
   if (!out) {
     fprintf (stderr, "bench-pre: %s produced no buffer\n",
         GST_ELEMENT_NAME (h->element));
@@ -192,32 +176,32 @@ main (int argc, char **argv)
    * slow; they run every 4th iteration. */
   for (int i = -1; i < iters; i++) {
     double t0, dmax = 0;
-    t0 = now_ms ();
+    t0 = sr_bench_now_ms ();
     sr_stretch_image (sr_luma_row_func (SR_PIXEL_RGB), rgb, 3 * W, W, H, I,
         row, NULL, NULL);
     if (i >= 0)
-      tm[T_STRETCH].t[i] = now_ms () - t0;
+      tm[T_STRETCH].t[i] = sr_bench_now_ms () - t0;
 
-    t0 = now_ms ();
+    t0 = sr_bench_now_ms ();
     sr_bilateral_f32 (I, J, W, H, 5, 2.0, 0.15);
     if (i >= 0)
-      tm[T_BIL].t[i] = now_ms () - t0;
+      tm[T_BIL].t[i] = sr_bench_now_ms () - t0;
 
-    t0 = now_ms ();
+    t0 = sr_bench_now_ms ();
     sr_cv_bilateral_f32 (I, 4 * W, J2, 4 * W, W, H, 5, 0.15, 2.0);
     if (i >= 0)
-      tm[T_CVBIL].t[i] = now_ms () - t0;
+      tm[T_CVBIL].t[i] = sr_bench_now_ms () - t0;
 
-    t0 = now_ms ();
+    t0 = sr_bench_now_ms ();
     sr_sobel_f32 (J, W, H, 0.125, gx, gx + W * H, scratch);
     sr_sobel_mark_missing (J, (size_t) W * H, 0.0, gx, gx + W * H);
     if (i >= 0)
-      tm[T_SOBEL].t[i] = now_ms () - t0;
+      tm[T_SOBEL].t[i] = sr_bench_now_ms () - t0;
 
-    t0 = now_ms ();
+    t0 = sr_bench_now_ms ();
     sr_cv_sobel_f32 (J, 4 * W, cx, cx + W * H, 4 * W, W, H, 0.125);
     if (i >= 0)
-      tm[T_CVSOBEL].t[i] = now_ms () - t0;
+      tm[T_CVSOBEL].t[i] = sr_bench_now_ms () - t0;
 
 #ifdef SR_HAVE_GSTCHECK
     {
@@ -233,9 +217,9 @@ main (int argc, char **argv)
 #endif
 
     if (i >= 0 && i % 4 == 0) {
-      t0 = now_ms ();
+      t0 = sr_bench_now_ms ();
       sr_bilateral_direct_f32 (I, J2, W, H, 5, 2.0, 0.15);
-      tm[T_DIRECT].t[tm[T_DIRECT].n++] = now_ms () - t0;
+      tm[T_DIRECT].t[tm[T_DIRECT].n++] = sr_bench_now_ms () - t0;
       for (int k = 0; k < W * H; k++)
         dmax = fmax (dmax, fabs (J2[k] - J[k]));
       if (dmax > 1e-4) {

@@ -12,40 +12,16 @@
 
 #include "annotate/annotate.h"
 #include "rough/surface.h"
+#include "benchutil.h"
 
-static double
-now_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-/* CPU time of this thread: what the work costs when other processes
- * share the cores (wall time is reported too). */
-static double
-cpu_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
-
-static int
-cmp_d (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
-
+/* Wall time, and the thread's CPU time: what the work costs when other
+ * processes share the cores. */
 static void
 report (const char *what, double *t, double *c, int n)
 {
-  int i95 = (int) ceil (0.95 * n) - 1;
-  qsort (t, n, sizeof *t, cmp_d);
-  qsort (c, n, sizeof *c, cmp_d);
   printf ("%-34s median %7.2f ms  p95 %7.2f ms  (cpu median %6.2f ms)\n",
-      what, t[n / 2], t[i95], c[n / 2]);
+      what, sr_bench_median (t, (size_t) n),
+      sr_bench_quantile (t, (size_t) n, 0.95), sr_bench_median (c, (size_t) n));
 }
 
 /* The baseline: per triangle, angles by acos and cotangents by cos/sin, the
@@ -187,25 +163,25 @@ main (int argc, char **argv)
   sr_cv_threads (1);
   /* Each path in its own loop, as a stream runs it frame after frame. */
   for (i = 0; i < N; i++) {
-    double t0 = now_ms (), c0 = cpu_ms ();
+    double t0 = sr_bench_now_ms (), c0 = sr_bench_thread_cpu_ms ();
     sr_surface_compute (s, z, fw, 1.0, &roi, Kf, Rf, &st);
-    tf[i] = now_ms () - t0;
-    cf[i] = cpu_ms () - c0;
+    tf[i] = sr_bench_now_ms () - t0;
+    cf[i] = sr_bench_thread_cpu_ms () - c0;
     sum_f += tf[i];
   }
   for (i = 0; i < N; i++) {
-    double t0 = now_ms (), c0 = cpu_ms ();
+    double t0 = sr_bench_now_ms (), c0 = sr_bench_thread_cpu_ms ();
     baseline (z, fw, fh, 1.0, Kb, Rb);
-    tb[i] = now_ms () - t0;
-    cb[i] = cpu_ms () - c0;
+    tb[i] = sr_bench_now_ms () - t0;
+    cb[i] = sr_bench_thread_cpu_ms () - c0;
     sum_b += tb[i];
   }
   for (i = 0; i < N; i++) {
-    double t0 = now_ms (), c0 = cpu_ms ();
+    double t0 = sr_bench_now_ms (), c0 = sr_bench_thread_cpu_ms ();
     sr_annotate_background (rgb, (size_t) W * 3, W, H);
     sr_annotate (an, rgb, (size_t) W * 3, Rf, &st, &ap, NULL, NULL);
-    ta[i] = now_ms () - t0;
-    ca[i] = cpu_ms () - c0;
+    ta[i] = sr_bench_now_ms () - t0;
+    ca[i] = sr_bench_thread_cpu_ms () - c0;
   }
   {
     double md = 0;

@@ -6,12 +6,32 @@
 #include <string.h>
 #include <time.h>
 
+static double clock_ms (clockid_t id);
+
 double
 sr_bench_now_ms (void)
 {
+  return clock_ms (CLOCK_MONOTONIC);
+}
+
+static double
+clock_ms (clockid_t id)
+{
   struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
+  clock_gettime (id, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double
+sr_bench_thread_cpu_ms (void)
+{
+  return clock_ms (CLOCK_THREAD_CPUTIME_ID);
+}
+
+double
+sr_bench_process_cpu_ms (void)
+{
+  return clock_ms (CLOCK_PROCESS_CPUTIME_ID);
 }
 
 int

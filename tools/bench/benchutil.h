@@ -8,6 +8,12 @@
 /* CLOCK_MONOTONIC in milliseconds. */
 double sr_bench_now_ms (void);
 
+/* CPU time of the calling thread, and of the whole process (all its
+ * threads), in milliseconds: what work costs when other processes share
+ * the cores. */
+double sr_bench_thread_cpu_ms (void);
+double sr_bench_process_cpu_ms (void);
+
 /* qsort comparator for doubles (ascending). */
 int sr_bench_cmp_double (const void *a, const void *b);
 
