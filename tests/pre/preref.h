@@ -21,7 +21,9 @@ ref_photo_path (void)
   return p && *p ? p : REF_PHOTO_DEFAULT;
 }
 
-/* Reflect-101 by walking: bounce off either edge until inside. */
+/* Reflect-101 by walking: bounce off either edge until inside. Kept apart
+ * from sr_reflect101 (common/grid.h) on purpose: the reference must not
+ * share code with what it checks. */
 static inline int
 ref_mirror (int i, int n)
 {

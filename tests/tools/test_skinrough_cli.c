@@ -67,6 +67,9 @@ mean_of (const float *v, size_t n, size_t * count)
   return c ? s / c : NAN;
 }
 
+/* Reflect-101 as the mirror walk, written here on purpose rather than
+ * taken from common/grid.h (sr_reflect101, a modulo formula): the test's
+ * reference must not share code with what it checks. */
 static int
 reflect101 (int i, int n)
 {
