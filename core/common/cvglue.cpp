@@ -13,11 +13,22 @@
 
 namespace {
 
-// The status of an OpenCV exception: its allocation failure, or a failure
-// inside the library.
-SrStatus cv_status (const cv::Exception &e)
+// Runs f (which returns an SrStatus) and turns any exception into a
+// status: OpenCV's allocation failure is SR_ERR_NOMEM, any other failure
+// inside the library SR_ERR_NUMERIC. With err, the sentence names the
+// image file (path) and says what OpenCV said.
+template <class F>
+SrStatus guarded (F f, SrError *err = nullptr, const char *path = nullptr)
 {
-  return e.code == cv::Error::StsNoMem ? SR_ERR_NOMEM : SR_ERR_NUMERIC;
+  try {
+    return f ();
+  } catch (const cv::Exception &e) {
+    return sr_error_set (err, e.code == cv::Error::StsNoMem ? SR_ERR_NOMEM
+        : SR_ERR_NUMERIC, "image '%s': %s", path ? path : "", e.what ());
+  } catch (...) {
+    return sr_error_set (err, SR_ERR_NUMERIC, "image '%s': OpenCV failed",
+        path ? path : "");
+  }
 }
 
 // Wraps caller memory without copying; OpenCV never owns it.
@@ -35,7 +46,7 @@ sr_cv_bilateral_f32 (const float *src, size_t src_stride, float *dst,
 {
   if (!src || !dst || width <= 0 || height <= 0 || radius < 0 || src == dst)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     cv::Mat d = wrap (dst, width, height, CV_32FC1, dst_stride);
     if (radius == 0) {
@@ -44,12 +55,8 @@ sr_cv_bilateral_f32 (const float *src, size_t src_stride, float *dst,
     }
     cv::bilateralFilter (s, d, 2 * radius + 1, sigma_range, sigma_space,
         cv::BORDER_REFLECT_101);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -58,18 +65,14 @@ sr_cv_sobel_f32 (const float *src, size_t src_stride, float *gx, float *gy,
 {
   if (!src || !gx || !gy || width <= 0 || height <= 0)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     cv::Mat dx = wrap (gx, width, height, CV_32FC1, dst_stride);
     cv::Mat dy = wrap (gy, width, height, CV_32FC1, dst_stride);
     cv::Sobel (s, dx, CV_32F, 1, 0, 3, scale, 0.0, cv::BORDER_REFLECT_101);
     cv::Sobel (s, dy, CV_32F, 0, 1, 3, scale, 0.0, cv::BORDER_REFLECT_101);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -81,7 +84,7 @@ sr_cv_imread (const char *path, int channels, uint8_t **pixels, int *width,
         path ? path : "(null)");
   }
   *pixels = nullptr;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat m = cv::imread (path, channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
     if (m.empty ()) {
       return sr_error_set (err, SR_ERR_IO, "cannot read image '%s' (missing, "
@@ -100,13 +103,8 @@ sr_cv_imread (const char *path, int channels, uint8_t **pixels, int *width,
     *pixels = out;
     *width = m.cols;
     *height = m.rows;
-  } catch (const cv::Exception &e) {
-    return sr_error_set (err, cv_status (e), "image '%s': %s", path, e.what ());
-  } catch (...) {
-    return sr_error_set (err, SR_ERR_NUMERIC, "image '%s': OpenCV failed",
-        path);
-  }
-  return SR_OK;
+    return SR_OK;
+  }, err, path);
 }
 
 extern "C" SrStatus
@@ -117,7 +115,7 @@ sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
     return sr_error_set (err, SR_ERR_ARG, "image '%s': invalid arguments",
         path ? path : "(null)");
   }
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat m = wrap (pixels, width, height, channels == 1 ? CV_8UC1 : CV_8UC3, stride);
     cv::Mat bgr;
     if (channels == 3)
@@ -127,13 +125,8 @@ sr_cv_imwrite (const char *path, const uint8_t *pixels, size_t stride,
     if (!cv::imwrite (path, bgr)) {
       return sr_error_set (err, SR_ERR_IO, "cannot write image '%s'", path);
     }
-  } catch (const cv::Exception &e) {
-    return sr_error_set (err, cv_status (e), "image '%s': %s", path, e.what ());
-  } catch (...) {
-    return sr_error_set (err, SR_ERR_NUMERIC, "image '%s': OpenCV failed",
-        path);
-  }
-  return SR_OK;
+    return SR_OK;
+  }, err, path);
 }
 
 extern "C" SrStatus
@@ -147,7 +140,7 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
   if (!src || !rgb || width <= 0 || height <= 0 || out_w <= 0 || out_h <= 0 ||
       (int) map < 0 || (size_t) map >= sizeof maps / sizeof maps[0])
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
     // OpenCV's vectorised comparisons do not flag NaN, so mark it by hand.
     cv::Mat nanmask (height, width, CV_8UC1);
@@ -180,12 +173,8 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     cv::cvtColor (bgr, out, cv::COLOR_BGR2RGB);
     if (nan_rgb)
       out.setTo (cv::Scalar (nan_rgb[0], nan_rgb[1], nan_rgb[2]), nanr);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -194,16 +183,12 @@ sr_cv_blend_rgb (uint8_t *dst, size_t dst_stride, const uint8_t *src,
 {
   if (!dst || !src || width <= 0 || height <= 0)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat d = wrap (dst, width, height, CV_8UC3, dst_stride);
     cv::Mat s = wrap (src, width, height, CV_8UC3, src_stride);
     cv::addWeighted (s, alpha, d, 1.0 - alpha, 0.0, d);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -213,7 +198,7 @@ sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
 {
   if (!rgb || !text || width <= 0 || height <= 0)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
     int thick = font_scale >= 1.0 ? 2 : 1;
     int base = 0;
@@ -226,12 +211,8 @@ sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
         cv::Scalar (0, 0, 0), thick + 2, cv::LINE_AA);
     cv::putText (m, text, cv::Point (x, y), cv::FONT_HERSHEY_SIMPLEX, font_scale,
         cv::Scalar (col[0], col[1], col[2]), thick, cv::LINE_AA);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -240,16 +221,12 @@ sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
 {
   if (!rgb || width <= 0 || height <= 0)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
     cv::rectangle (m, cv::Rect (x, y, w, h), cv::Scalar (col[0], col[1], col[2]),
         thickness, cv::LINE_8);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" SrStatus
@@ -258,16 +235,12 @@ sr_cv_resize_f32 (const float *src, size_t src_stride, int sw, int sh,
 {
   if (!src || !dst || sw <= 0 || sh <= 0 || dw <= 0 || dh <= 0)
     return SR_ERR_ARG;
-  try {
+  return guarded ([&] () -> SrStatus {
     cv::Mat s = wrap (src, sw, sh, CV_32FC1, src_stride);
     cv::Mat d = wrap (dst, dw, dh, CV_32FC1, dst_stride);
     cv::resize (s, d, cv::Size (dw, dh), 0, 0, cv::INTER_LINEAR);
-  } catch (const cv::Exception &e) {
-    return cv_status (e);
-  } catch (...) {
-    return SR_ERR_NUMERIC;
-  }
-  return SR_OK;
+    return SR_OK;
+  });
 }
 
 extern "C" int

@@ -279,3 +279,25 @@ sr_mesh_validate_io (const SrMesh * m, char *err, size_t errlen)
     return SR_IO_OK;
   return sr_io_fail (err, errlen, SR_IO_ERR_FORMAT, "%s", e.msg);
 }
+
+typedef struct {
+  SrMeshParseFunc parse;
+  SrMesh *m;
+} MeshParse;
+
+static int
+parse_mesh (const uint8_t * buf, size_t len, void *out, char *err,
+    size_t errlen)
+{
+  MeshParse *mp = out;
+  return mp->parse (buf, len, mp->m, err, errlen);
+}
+
+int
+sr_mesh_read (const char *path, SrMeshParseFunc parse, SrMesh * m,
+    char *err, size_t errlen)
+{
+  MeshParse mp = { parse, m };
+  sr_mesh_init (m);
+  return sr_io_read_parse (path, parse_mesh, &mp, err, errlen);
+}

@@ -21,6 +21,15 @@ typedef struct {
                           NULL otherwise */
 } SrMesh;
 
+/* A mesh file parser (sr_ply_parse, sr_obj_parse). */
+typedef int (*SrMeshParseFunc) (const uint8_t * buf, size_t len, SrMesh * m,
+    char *err, size_t errlen);
+
+/* Reads a mesh file with parse (sr_io_read_parse: the path prefixes the
+ * parser's message); m is initialised here and empty on error. */
+int sr_mesh_read (const char *path, SrMeshParseFunc parse, SrMesh * m,
+    char *err, size_t errlen);
+
 /* Largest vertex count (indices are int32). */
 #define SR_MESH_MAX_VERTICES ((size_t) INT32_MAX)
 

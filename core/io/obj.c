@@ -189,16 +189,8 @@ sr_obj_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
   return rc;
 }
 
-static int
-parse_into (const uint8_t * buf, size_t len, void *out, char *err,
-    size_t errlen)
-{
-  return sr_obj_parse (buf, len, out, err, errlen);
-}
-
 int
 sr_obj_read (const char *path, SrMesh * m, char *err, size_t errlen)
 {
-  sr_mesh_init (m);
-  return sr_io_read_parse (path, parse_into, m, err, errlen);
+  return sr_mesh_read (path, sr_obj_parse, m, err, errlen);
 }

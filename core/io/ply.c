@@ -630,16 +630,8 @@ sr_ply_parse (const uint8_t * buf, size_t len, SrMesh * m, char *err,
   return rc;
 }
 
-static int
-parse_into (const uint8_t * buf, size_t len, void *out, char *err,
-    size_t errlen)
-{
-  return sr_ply_parse (buf, len, out, err, errlen);
-}
-
 int
 sr_ply_read (const char *path, SrMesh * m, char *err, size_t errlen)
 {
-  sr_mesh_init (m);
-  return sr_io_read_parse (path, parse_into, m, err, errlen);
+  return sr_mesh_read (path, sr_ply_parse, m, err, errlen);
 }

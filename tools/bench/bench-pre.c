@@ -46,6 +46,13 @@ summarise (Timing * tm)
   tm->p95 = sr_bench_quantile (tm->t, (size_t) tm->n, 0.95);
 }
 
+/* One line "  what   a/b" of the medians. */
+static void
+print_ratio (const char *what, const Timing * a, const Timing * b)
+{
+  printf ("  %-34s %.3f\n", what, a->median / b->median);
+}
+
 static void
 print_timing (const Timing * tm)
 {
@@ -238,22 +245,15 @@ main (int argc, char **argv)
   for (int k = 0; k < n_timings; k++)
     print_timing (&tm[k]);
   printf ("ratios (median):\n");
-  printf ("  bilateral / cv::bilateralFilter   %.3f\n",
-      tm[T_BIL].median / tm[T_CVBIL].median);
-  printf ("  sobel / cv::Sobel                 %.3f\n",
-      tm[T_SOBEL].median / tm[T_CVSOBEL].median);
-  printf ("  direct C bilateral / cv           %.3f\n",
-      tm[T_DIRECT].median / tm[T_CVBIL].median);
-  printf ("  stretch / cv::bilateralFilter     %.3f\n",
-      tm[T_STRETCH].median / tm[T_CVBIL].median);
+  print_ratio ("bilateral / cv::bilateralFilter", &tm[T_BIL], &tm[T_CVBIL]);
+  print_ratio ("sobel / cv::Sobel", &tm[T_SOBEL], &tm[T_CVSOBEL]);
+  print_ratio ("direct C bilateral / cv", &tm[T_DIRECT], &tm[T_CVBIL]);
+  print_ratio ("stretch / cv::bilateralFilter", &tm[T_STRETCH], &tm[T_CVBIL]);
 
 #ifdef SR_HAVE_GSTCHECK
-  printf ("  bilateral element / core           %.3f\n",
-      tm[T_E_BIL].median / tm[T_BIL].median);
-  printf ("  sobelgrad element / core           %.3f\n",
-      tm[T_E_SOBEL].median / tm[T_SOBEL].median);
-  printf ("  skinstretch element / core         %.3f\n",
-      tm[T_E_STRETCH].median / tm[T_STRETCH].median);
+  print_ratio ("bilateral element / core", &tm[T_E_BIL], &tm[T_BIL]);
+  print_ratio ("sobelgrad element / core", &tm[T_E_SOBEL], &tm[T_SOBEL]);
+  print_ratio ("skinstretch element / core", &tm[T_E_STRETCH], &tm[T_STRETCH]);
   gst_harness_teardown (h_stretch);
   gst_harness_teardown (h_bil);
   gst_harness_teardown (h_sobel);
