@@ -158,22 +158,14 @@ sr_field_filter_transform_size (GstBaseTransform * trans,
     GstPadDirection direction, GstCaps * caps, gsize size, GstCaps * othercaps,
     gsize * othersize)
 {
-  SrFieldInfo other;
-  if (!sr_field_info_from_caps (&other, othercaps, NULL))
-    return FALSE;
-  *othersize = sr_field_info_size (&other);
-  return TRUE;
+  return sr_caps_buffer_size (othercaps, othersize);
 }
 
 static gboolean
 sr_field_filter_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
     gsize * size)
 {
-  SrFieldInfo info;
-  if (!sr_field_info_from_caps (&info, caps, NULL))
-    return FALSE;
-  *size = sr_field_info_size (&info);
-  return TRUE;
+  return sr_caps_buffer_size (caps, size);
 }
 
 static GstFlowReturn
@@ -207,15 +199,8 @@ sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     gst_buffer_unmap (inbuf, &im);
     return GST_FLOW_ERROR;
   }
-  if (!gst_buffer_map (outbuf, &om, GST_MAP_WRITE)) {
+  if (!sr_buffer_map_output (GST_ELEMENT (self), outbuf, need_out, &om)) {
     gst_buffer_unmap (inbuf, &im);
-    GST_ELEMENT_ERROR (self, RESOURCE, WRITE, ("Cannot map output buffer"), (NULL));
-    return GST_FLOW_ERROR;
-  }
-  if (om.size < need_out) {
-    gst_buffer_unmap (outbuf, &om);
-    gst_buffer_unmap (inbuf, &im);
-    GST_ELEMENT_ERROR (self, CORE, FAILED, ("Output buffer too small"), (NULL));
     return GST_FLOW_ERROR;
   }
   ret = klass->process (self, (const gfloat *) im.data, (gfloat *) om.data,

@@ -170,39 +170,21 @@ sr_skin_stretch_set_caps (GstBaseTransform * trans, GstCaps * incaps,
   return TRUE;
 }
 
+/* The other side is video on the sink pad and the intensity field on the
+ * source pad; sr_caps_buffer_size knows both. */
 static gboolean
 sr_skin_stretch_transform_size (GstBaseTransform * trans,
     GstPadDirection direction, GstCaps * caps, gsize size, GstCaps * othercaps,
     gsize * othersize)
 {
-  if (direction == GST_PAD_SINK) {
-    SrFieldInfo fi;
-    if (!sr_field_info_from_caps (&fi, othercaps, NULL))
-      return FALSE;
-    *othersize = sr_field_info_size (&fi);
-  } else {
-    GstVideoInfo vi;
-    if (!gst_video_info_from_caps (&vi, othercaps))
-      return FALSE;
-    *othersize = GST_VIDEO_INFO_SIZE (&vi);
-  }
-  return TRUE;
+  return sr_caps_buffer_size (othercaps, othersize);
 }
 
 static gboolean
 sr_skin_stretch_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
     gsize * size)
 {
-  GstVideoInfo vi;
-  SrFieldInfo fi;
-  if (sr_field_info_from_caps (&fi, caps, NULL)) {
-    *size = sr_field_info_size (&fi);
-    return TRUE;
-  }
-  if (!gst_video_info_from_caps (&vi, caps))
-    return FALSE;
-  *size = GST_VIDEO_INFO_SIZE (&vi);
-  return TRUE;
+  return sr_caps_buffer_size (caps, size);
 }
 
 static GstFlowReturn
@@ -239,19 +221,8 @@ sr_skin_stretch_transform (GstBaseTransform * trans, GstBuffer * inbuf,
             GST_VIDEO_INFO_NAME (vi), vi->width, vi->height), (NULL));
     return GST_FLOW_ERROR;
   }
-  if (!gst_buffer_map (outbuf, &om, GST_MAP_WRITE)) {
+  if (!sr_buffer_map_output (GST_ELEMENT (self), outbuf, need_out, &om)) {
     gst_video_frame_unmap (&frame);
-    GST_ELEMENT_ERROR (self, RESOURCE, WRITE,
-        ("skinstretch cannot map its output buffer"), (NULL));
-    return GST_FLOW_ERROR;
-  }
-  if (om.size < need_out) {
-    gst_buffer_unmap (outbuf, &om);
-    gst_video_frame_unmap (&frame);
-    GST_ELEMENT_ERROR (self, CORE, FAILED,
-        ("skinstretch output buffer holds %" G_GSIZE_FORMAT " bytes, an "
-            "intensity field of %dx%d needs %" G_GSIZE_FORMAT, om.size,
-            vi->width, vi->height, need_out), (NULL));
     return GST_FLOW_ERROR;
   }
   /* Luma comes from plane 0 in every accepted format (RGB, grey or Y). */
@@ -265,7 +236,8 @@ sr_skin_stretch_transform (GstBaseTransform * trans, GstBuffer * inbuf,
   gst_video_frame_unmap (&frame);
   if (rc != 0) {
     GST_ELEMENT_ERROR (self, CORE, FAILED,
-        ("skinstretch grey conversion failed (code %d)", rc), (NULL));
+        ("skinstretch grey conversion failed: %s",
+            sr_status_name ((SrStatus) rc)), (NULL));
     return GST_FLOW_ERROR;
   }
   return GST_FLOW_OK;

@@ -1,6 +1,8 @@
 /* skinfield.c: parsing and building application/x-skinfield caps. */
 #include "skinfield.h"
 
+#include <gst/video/video.h>
+
 static const gchar *const kind_names[SR_FIELD_N_KINDS] = {
   "intensity", "gradient", "height", "surface"
 };
@@ -107,4 +109,38 @@ gsize
 sr_field_info_size (const SrFieldInfo * info)
 {
   return sr_field_info_plane_size (info) * sr_field_kind_planes (info->kind);
+}
+
+gboolean
+sr_caps_buffer_size (const GstCaps * caps, gsize * size)
+{
+  SrFieldInfo fi;
+  GstVideoInfo vi;
+  if (sr_field_info_from_caps (&fi, caps, NULL)) {
+    *size = sr_field_info_size (&fi);
+    return TRUE;
+  }
+  if (!gst_video_info_from_caps (&vi, caps))
+    return FALSE;
+  *size = GST_VIDEO_INFO_SIZE (&vi);
+  return TRUE;
+}
+
+gboolean
+sr_buffer_map_output (GstElement * el, GstBuffer * outbuf, gsize need,
+    GstMapInfo * om)
+{
+  if (!gst_buffer_map (outbuf, om, GST_MAP_WRITE)) {
+    GST_ELEMENT_ERROR (el, RESOURCE, WRITE, ("Cannot map the output buffer"),
+        (NULL));
+    return FALSE;
+  }
+  if (om->size < need) {
+    GST_ELEMENT_ERROR (el, CORE, FAILED, ("Output buffer holds %"
+            G_GSIZE_FORMAT " bytes, but the output field needs %"
+            G_GSIZE_FORMAT, om->size, need), (NULL));
+    gst_buffer_unmap (outbuf, om);
+    return FALSE;
+  }
+  return TRUE;
 }

@@ -53,5 +53,16 @@ void sr_field_info_init (SrFieldInfo * info, SrFieldKind kind, gint width,
 gsize sr_field_info_plane_size (const SrFieldInfo * info);
 gsize sr_field_info_size (const SrFieldInfo * info);
 
+/* Bytes of one buffer of fixed caps, field or raw video: what
+ * GstBaseTransform's transform_size and get_unit_size ask. FALSE for caps
+ * that are neither. */
+gboolean sr_caps_buffer_size (const GstCaps * caps, gsize * size);
+
+/* Maps outbuf for writing and checks that it holds need bytes. On failure
+ * posts an element error on el saying which, and returns FALSE with
+ * nothing mapped. */
+gboolean sr_buffer_map_output (GstElement * el, GstBuffer * outbuf,
+    gsize need, GstMapInfo * om);
+
 G_END_DECLS
 #endif
