@@ -153,16 +153,16 @@ sr_field_filter_set_caps (GstBaseTransform * trans, GstCaps * incaps,
   return TRUE;
 }
 
-static gboolean
-sr_field_filter_transform_size (GstBaseTransform * trans,
+gboolean
+sr_field_transform_size (GstBaseTransform * trans,
     GstPadDirection direction, GstCaps * caps, gsize size, GstCaps * othercaps,
     gsize * othersize)
 {
   return sr_caps_buffer_size (othercaps, othersize);
 }
 
-static gboolean
-sr_field_filter_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
+gboolean
+sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
     gsize * size)
 {
   return sr_caps_buffer_size (caps, size);
@@ -242,8 +242,8 @@ sr_field_filter_class_init (SrFieldFilterClass * klass)
   GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
   bt->transform_caps = sr_field_filter_transform_caps;
   bt->set_caps = sr_field_filter_set_caps;
-  bt->transform_size = sr_field_filter_transform_size;
-  bt->get_unit_size = sr_field_filter_get_unit_size;
+  bt->transform_size = sr_field_transform_size;
+  bt->get_unit_size = sr_field_get_unit_size;
   bt->transform = sr_field_filter_transform;
   bt->transform_meta = sr_field_filter_transform_meta;
   bt->stop = sr_field_filter_stop;

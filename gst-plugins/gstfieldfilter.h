@@ -36,6 +36,15 @@ struct _SrFieldFilterClass {
 void sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
     SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow);
 
+/* transform_size and get_unit_size for any GstBaseTransform whose pads
+ * carry fields or raw video (the field filters, skinstretch): the size of
+ * one buffer of the caps asked about (sr_caps_buffer_size). */
+gboolean sr_field_transform_size (GstBaseTransform * trans,
+    GstPadDirection direction, GstCaps * caps, gsize size,
+    GstCaps * othercaps, gsize * othersize);
+gboolean sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
+    gsize * size);
+
 /* The negotiated formats (valid after setup). */
 const SrFieldInfo *sr_field_filter_get_in_info (SrFieldFilter * filter);
 const SrFieldInfo *sr_field_filter_get_out_info (SrFieldFilter * filter);

@@ -10,6 +10,7 @@
 #include "skinmeta.h"
 #include "pre/stretch.h"
 #include "fieldpool.h"
+#include "gstfieldfilter.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_skin_stretch_debug);
 #define GST_CAT_DEFAULT sr_skin_stretch_debug
@@ -170,23 +171,6 @@ sr_skin_stretch_set_caps (GstBaseTransform * trans, GstCaps * incaps,
   return TRUE;
 }
 
-/* The other side is video on the sink pad and the intensity field on the
- * source pad; sr_caps_buffer_size knows both. */
-static gboolean
-sr_skin_stretch_transform_size (GstBaseTransform * trans,
-    GstPadDirection direction, GstCaps * caps, gsize size, GstCaps * othercaps,
-    gsize * othersize)
-{
-  return sr_caps_buffer_size (othercaps, othersize);
-}
-
-static gboolean
-sr_skin_stretch_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
-    gsize * size)
-{
-  return sr_caps_buffer_size (caps, size);
-}
-
 static GstFlowReturn
 sr_skin_stretch_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     GstBuffer * outbuf)
@@ -305,8 +289,8 @@ sr_skin_stretch_class_init (SrSkinStretchClass * klass)
 
   bt->transform_caps = sr_skin_stretch_transform_caps;
   bt->set_caps = sr_skin_stretch_set_caps;
-  bt->transform_size = sr_skin_stretch_transform_size;
-  bt->get_unit_size = sr_skin_stretch_get_unit_size;
+  bt->transform_size = sr_field_transform_size;   /* video in, field out */
+  bt->get_unit_size = sr_field_get_unit_size;
   bt->transform = sr_skin_stretch_transform;
   bt->transform_meta = sr_skin_stretch_transform_meta;
   bt->stop = sr_skin_stretch_stop;
