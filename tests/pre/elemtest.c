@@ -153,3 +153,33 @@ check_inspect_blurbs (const char *element)
   g_free (ps);
   gst_object_unref (el);
 }
+
+void
+expect_size_error (GstHarness * hs, GstBus * bus, gsize bytes,
+    const char *needle)
+{
+  fail_unless_equals_int (gst_harness_push (hs, gst_buffer_new_allocate (NULL,
+              bytes, NULL)), GST_FLOW_ERROR);
+  expect_error (bus, needle);
+}
+
+void
+expect_not_negotiated (const char *element, GstCaps * caps, gsize bytes)
+{
+  GstHarness *hs = gst_harness_new (element);
+  gst_harness_set_src_caps (hs, caps);
+  fail_unless (gst_harness_push (hs, gst_buffer_new_allocate (NULL, bytes,
+              NULL)) == GST_FLOW_NOT_NEGOTIATED);
+  gst_harness_teardown (hs);
+}
+
+Suite *
+elem_suite (const char *name, int timeout, TCase ** tc)
+{
+  Suite *s = suite_create (name);
+  *tc = tcase_create (name);
+  if (timeout > 0)
+    tcase_set_timeout (*tc, timeout);
+  suite_add_tcase (s, *tc);
+  return s;
+}

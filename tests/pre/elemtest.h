@@ -56,6 +56,19 @@ GstBus *harness_bus (GstHarness * hs);
 /* Pops the error message on the bus, which must mention `needle`. */
 void expect_error (GstBus * bus, const char *needle);
 
+/* Pushes a buffer of `bytes` bytes into hs, which must answer
+ * GST_FLOW_ERROR with an error message on bus mentioning needle. */
+void expect_size_error (GstHarness * hs, GstBus * bus, gsize bytes,
+    const char *needle);
+
+/* A fresh harness of element with src caps: its first buffer (bytes long)
+ * must be refused with GST_FLOW_NOT_NEGOTIATED. Takes caps. */
+void expect_not_negotiated (const char *element, GstCaps * caps, gsize bytes);
+
+/* A suite holding one test case, both called name; timeout in seconds, 0
+ * for Check's default. The case comes back through tc. */
+Suite *elem_suite (const char *name, int timeout, TCase ** tc);
+
 /* Every property the element declares itself states its default (and the
  * unit where it has one) and is mutable in PLAYING. */
 void check_inspect_blurbs (const char *element);

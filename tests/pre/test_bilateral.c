@@ -161,18 +161,13 @@ GST_START_TEST (test_bilateral_nan_and_errors)
   fail_unless (max_diff_buffer (out, ref, 54) <= 1e-5);
   gst_buffer_unref (out);
 
-  fail_unless_equals_int (gst_harness_push (hs, gst_buffer_new_allocate (NULL,
-              12, NULL)), GST_FLOW_ERROR);
-  expect_error (bus, "holds 12 bytes");
+  expect_size_error (hs, bus, 12, "holds 12 bytes");
   gst_harness_teardown (hs);
   gst_object_unref (bus);
 
   /* Gradient caps into bilateral: refused. */
-  hs = gst_harness_new ("bilateral");
-  gst_harness_set_src_caps (hs, field_caps ("gradient", w, h));
-  fail_unless (gst_harness_push (hs, gst_buffer_new_allocate (NULL,
-              2 * 4 * 54, NULL)) == GST_FLOW_NOT_NEGOTIATED);
-  gst_harness_teardown (hs);
+  expect_not_negotiated ("bilateral", field_caps ("gradient", w, h),
+      2 * 4 * 54);
 }
 GST_END_TEST;
 
@@ -185,14 +180,12 @@ GST_END_TEST;
 static Suite *
 bilateral_suite (void)
 {
-  Suite *s = suite_create ("bilateral");
-  TCase *tc = tcase_create ("bilateral");
-  tcase_set_timeout (tc, 120);
+  TCase *tc;
+  Suite *s = elem_suite ("bilateral", 120, &tc);
   tcase_add_test (tc, test_bilateral_sizes_and_live_properties);
   tcase_add_test (tc, test_bilateral_nan_and_errors);
   tcase_add_test (tc, test_bilateral_properties_from_other_thread);
   tcase_add_test (tc, test_bilateral_inspect_blurbs);
-  suite_add_tcase (s, tc);
   return s;
 }
 

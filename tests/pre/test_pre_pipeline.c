@@ -211,14 +211,11 @@ GST_END_TEST;
 static Suite *
 pre_pipeline_suite (void)
 {
-  Suite *s = suite_create ("pre_pipeline");
-  TCase *tc = tcase_create ("photo");
-  tcase_set_timeout (tc, 120);
+  TCase *tc, *chain = tcase_create ("chain");
+  Suite *s = elem_suite ("pre_pipeline", 120, &tc);
   tcase_add_loop_test (tc, test_photo_chain, 0, G_N_ELEMENTS (cases));
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("chain");
-  tcase_add_test (tc, test_chain_rgb);
-  suite_add_tcase (s, tc);
+  tcase_add_test (chain, test_chain_rgb);
+  suite_add_tcase (s, chain);
   return s;
 }
 

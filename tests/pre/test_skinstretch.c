@@ -155,32 +155,24 @@ GST_START_TEST (test_stretch_bad_input)
   GstHarness *hs = gst_harness_new ("skinstretch");
   GstBus *bus = harness_bus (hs);
   gst_harness_set_src_caps (hs, video_caps ("RGB", 8, 8));
-  fail_unless_equals_int (gst_harness_push (hs, gst_buffer_new_allocate (NULL,
-              100, NULL)), GST_FLOW_ERROR);
-  expect_error (bus, "Input buffer holds 100 bytes");
+  expect_size_error (hs, bus, 100, "Input buffer holds 100 bytes");
   gst_harness_teardown (hs);
   gst_object_unref (bus);
 
   /* A format outside the template is refused at negotiation. */
-  hs = gst_harness_new ("skinstretch");
-  gst_harness_set_src_caps (hs, video_caps ("RGB16", 8, 8));
-  fail_unless (gst_harness_push (hs, gst_buffer_new_allocate (NULL, 128,
-              NULL)) == GST_FLOW_NOT_NEGOTIATED);
-  gst_harness_teardown (hs);
+  expect_not_negotiated ("skinstretch", video_caps ("RGB16", 8, 8), 128);
 }
 GST_END_TEST;
 
 static Suite *
 skinstretch_suite (void)
 {
-  Suite *s = suite_create ("skinstretch");
-  TCase *tc = tcase_create ("skinstretch");
-  tcase_set_timeout (tc, 120);
+  TCase *tc;
+  Suite *s = elem_suite ("skinstretch", 120, &tc);
   tcase_add_test (tc, test_stretch_formats_sizes);
   tcase_add_test (tc, test_stretch_video_meta_strides_and_roi);
   tcase_add_test (tc, test_stretch_bad_input);
   tcase_add_test (tc, test_renegotiation);
-  suite_add_tcase (s, tc);
   return s;
 }
 

@@ -130,12 +130,11 @@ GST_END_TEST;
 static Suite *
 sobelgrad_suite (void)
 {
-  Suite *s = suite_create ("sobelgrad");
-  TCase *tc = tcase_create ("sobelgrad");
+  TCase *tc;
+  Suite *s = elem_suite ("sobelgrad", 0, &tc);
   tcase_add_test (tc, test_sobel_ramp_quadratic_stencil);
   tcase_add_test (tc, test_sobel_sizes_and_saturation);
   tcase_add_test (tc, test_sobelgrad_inspect_blurbs);
-  suite_add_tcase (s, tc);
   return s;
 }
 
