@@ -137,8 +137,13 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
   static const int maps[] = { cv::COLORMAP_VIRIDIS, cv::COLORMAP_INFERNO,
     cv::COLORMAP_MAGMA, cv::COLORMAP_PLASMA, cv::COLORMAP_TURBO,
     cv::COLORMAP_CIVIDIS };
+  // A C caller may pass any int as the map, which need not be a valid value
+  // of the C++ enum: read its bits, never load it as an SrColormap.
+  int mi;
+  static_assert (sizeof mi == sizeof map, "SrColormap is an int");
+  std::memcpy (&mi, &map, sizeof mi);
   if (!src || !rgb || width <= 0 || height <= 0 || out_w <= 0 || out_h <= 0 ||
-      (int) map < 0 || (size_t) map >= sizeof maps / sizeof maps[0])
+      mi < 0 || (size_t) mi >= sizeof maps / sizeof maps[0])
     return SR_ERR_ARG;
   return guarded ([&] () -> SrStatus {
     cv::Mat s = wrap (src, width, height, CV_32FC1, src_stride);
@@ -168,7 +173,7 @@ sr_cv_colormap_f32 (const float *src, size_t src_stride, int width, int height,
     cv::Mat u8;
     resized.convertTo (u8, CV_8UC1, a, -a * lo);   // saturating
     cv::Mat bgr;
-    cv::applyColorMap (u8, bgr, maps[map]);
+    cv::applyColorMap (u8, bgr, maps[mi]);
     cv::Mat out = wrap (rgb, out_w, out_h, CV_8UC3, rgb_stride);
     cv::cvtColor (bgr, out, cv::COLOR_BGR2RGB);
     if (nan_rgb)
