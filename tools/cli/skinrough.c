@@ -730,16 +730,10 @@ write_frame_files (const Run * r, const Frame * f, const char *dir,
       return rc;
   }
   if (want & OUT_MESH) {
-    SrMesh mesh;
-    sr_mesh_init (&mesh);
-    rc = sr_mesh_from_grid (&mesh, f->surface, f->surface + 2 * np, f->sw,
+    path = g_build_filename (dir, "mesh.ply", NULL);
+    rc = sr_ply_write_grid (path, f->surface, f->surface + 2 * np, f->sw,
         f->sh, o->pixel_size, err, errlen);
-    if (!rc) {
-      path = g_build_filename (dir, "mesh.ply", NULL);
-      rc = sr_ply_write (path, &mesh, err, errlen);
-      g_free (path);
-    }
-    sr_mesh_clear (&mesh);
+    g_free (path);
     if (rc)
       return rc;
   }
@@ -975,17 +969,17 @@ still_load (const char *path, Still * s, gchar ** msg)
 {
   void *px = NULL;
   int w, h, ch, bits, y, x, rc;
-  char err[512] = "";
+  SrError err = { SR_OK, "" };
   GstVideoFormat fmt;
   GstVideoInfo info;
   GstVideoFrame vf;
 
   memset (s, 0, sizeof *s);
-  rc = sr_cv_imread_raw (path, &px, &w, &h, &ch, &bits, err, sizeof err);
-  if (rc == -2)
+  rc = sr_cv_imread_raw (path, &px, &w, &h, &ch, &bits, &err);
+  if (rc == SR_ERR_IO || rc == SR_ERR_NUMERIC)
     return 1;
-  if (rc != 0) {
-    *msg = g_strdup (err);
+  if (rc != SR_OK) {
+    *msg = g_strdup (err.msg);
     return -1;
   }
   if (bits == 8)
