@@ -16,6 +16,10 @@ Environment (both ends):
                              uses the larger of the two ends' values
   SKINROUGH_TELE_LATENCY_CSV (station) one row per frame that reached the
                              haptic sink: seq,capture_ns,arrive_ns,force_ns
+                             (CLOCK_MONOTONIC ns: left the bedside's source,
+                             reached the station's parser, reached the
+                             haptic sink), force_t (the last in the time
+                             base of the haptic log, s)
   SKINROUGH_TELE_LOOP=0      (bedside, --file) play the file once, then end
   SKINROUGH_TELE_SIZE=WxH    (bedside) scale the video to this size first
   SKINROUGH_TELE_FPS=N       (bedside) frame rate to send (default 30)
@@ -41,6 +45,27 @@ from gi.repository import Gio, GLib, Gst, GstVideo  # noqa: E402,F401  (Gio: the
 SEI_UUID = bytes.fromhex("736b696e726f7567682d74656c653031")  # "skinrough-tele01"
 SRT_KEY_BYTES = 32  # AES-256
 PASS_MIN, PASS_MAX = 10, 79  # what SRT accepts
+
+
+# How the H.264 access units travel in the SRT stream (docs/tele.md).
+SENDER_MUX = {
+    "ts": "mpegtsmux alignment=7 latency=0",
+    "rtp": "rtph264pay mtu=1316 pt=96 config-interval=-1 aggregate-mode=none",
+    "gdp": "gdppay",
+}
+RECEIVER_DEMUX = {
+    "ts": "tsdemux name=demux latency=0",
+    "rtp": "capsfilter name=demux caps=\"application/x-rtp,media=video,clock-rate=90000,"
+           "encoding-name=H264,payload=96\" ! rtph264depay",
+    "gdp": "gdpdepay name=demux",
+}
+
+
+WIRE_NAMES = {"ts": "in MPEG-TS", "rtp": "in RTP packets", "gdp": "in GDP"}
+
+
+def wire_format():
+    return os.environ.get("SKINROUGH_TELE_WIRE", "rtp")
 
 
 class UsageError(Exception):
@@ -219,6 +244,8 @@ class SrtLogWatch:
             reason = "badsecret"
         elif "NOSECRET" in text or "UNSECURE" in text or "Password required or unexpected" in text:
             reason = "nosecret"
+        elif "ROGUE HS" in text:
+            reason = "rogue"
         elif "rsp(REJECT)" in text or "REJECT reported" in text:
             reason = "rejected"
         if reason is None:
@@ -362,10 +389,23 @@ class Bedside:
         bus = self.capture.get_bus()
         bus.add_signal_watch()
         bus.connect("message", self.on_capture_msg)
+        # A file loops without a gap by segment seeks: the running time (and
+        # the encoder's timestamps) go on across the file's end. clocksync
+        # makes the pipeline live (no preroll), so the first segment seek
+        # waits for the first frame.
+        self.loop_armed = not (self.opts["file"] is not None and self.loop_file)
         if self.capture.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             self.fail_capture("the video source would not start")
 
+    def arm_loop(self):
+        if self.capture is not None and not self.quitting:
+            self.capture.seek_simple(Gst.Format.TIME, Gst.SeekFlags.FLUSH | Gst.SeekFlags.SEGMENT, 0)
+        return False
+
     def on_captured(self, pad, info):
+        if not self.loop_armed:
+            self.loop_armed = True
+            GLib.idle_add(self.arm_loop)
         buf = info.get_buffer()
         if buf.pts != Gst.CLOCK_TIME_NONE:
             self.stamps[buf.pts] = now_ns()
@@ -411,18 +451,11 @@ class Bedside:
 
     def on_capture_msg(self, bus, msg):
         t = msg.type
-        if t == Gst.MessageType.EOS:
-            if self.opts["file"] is not None and self.loop_file and not self.quitting:
-                # Start the file again: a new capture pipeline, so pacing and
-                # timestamps start afresh; the station sees one stream.
-                self.capture.set_state(Gst.State.NULL)
-                self.capture.get_bus().remove_signal_watch()
-                self.stamps.clear()
-                self.start_capture()
-                self.request_key()
-            else:
-                say(self.PROG, "the video source ended")
-                self.stop(0)
+        if t == Gst.MessageType.SEGMENT_DONE:
+            self.capture.seek_simple(Gst.Format.TIME, Gst.SeekFlags.SEGMENT, 0)
+        elif t == Gst.MessageType.EOS:
+            say(self.PROG, "the video source ended")
+            self.stop(0)
         elif t == Gst.MessageType.ERROR:
             err, dbg = msg.parse_error()
             self.fail_capture("%s (%s)" % (err.message, msg.src.get_name()))
@@ -446,7 +479,7 @@ class Bedside:
         desc = ("appsrc name=src is-live=true format=time do-timestamp=true block=false"
                 " max-bytes=4000000 leaky-type=downstream"
                 " caps=video/x-h264,stream-format=byte-stream,alignment=au"
-                " ! h264parse config-interval=-1 ! mpegtsmux alignment=7 latency=0"
+                " ! h264parse config-interval=-1 ! " + SENDER_MUX[wire_format()] +
                 " ! srtsink name=srt mode=caller wait-for-connection=true sync=false")
         self.sender = Gst.parse_launch(desc)
         srt = self.sender.get_by_name("srt")
@@ -604,12 +637,16 @@ class Station:
         self.bytes = 0
         self.stat_t0 = time.monotonic()
         self.rejections = 0
+        self.last_reject = None
         self.bad_input = 0
+        self.conn_bytes = 0     # bytes on this connection
+        self.conn_first = 0.0   # when its first bytes came
+        self.conn_frames = 0    # frames decoded from it
         self.lat_csv = None
         path = os.environ.get("SKINROUGH_TELE_LATENCY_CSV")
         if path:
             self.lat_csv = open(path, "w", buffering=1)
-            self.lat_csv.write("seq,capture_ns,arrive_ns,force_ns\n")
+            self.lat_csv.write("seq,capture_ns,arrive_ns,force_ns,force_t\n")
         SrtLogWatch(self.PROG, self.on_reject)
 
     # receiver -----------------------------------------------------------
@@ -623,7 +660,8 @@ class Station:
         else:
             scale = " ! video/x-raw,format=I420"
         return ("srtsrc name=srt mode=listener wait-for-connection=true keep-listening=false"
-                " ! tsdemux name=demux latency=0 ! h264parse name=parse ! avdec_h264 name=dec"
+                " ! " + RECEIVER_DEMUX[wire_format()] +
+                " ! h264parse name=parse ! avdec_h264 name=dec"
                 " ! videoconvert" + scale +
                 " ! appsink name=frames sync=false max-buffers=2 drop=true emit-signals=true")
 
@@ -648,9 +686,18 @@ class Station:
         bus.add_signal_watch()
         bus.connect("message", self.on_receiver_msg)
         self.au_stamps.clear()
+        self.conn_bytes = 0
+        self.conn_frames = 0
         if self.receiver.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             say(self.PROG, "error: cannot listen on port %d (is it in use?)" % self.port)
             self.stop(1)
+        elif not self.announced:
+            # the socket is bound once srtsrc has started
+            self.announced = True
+            say(self.PROG, "listening on port %d (SRT latency %d ms, %s), haptic device %s"
+                % (self.port, self.latency,
+                   "AES-%d" % (SRT_KEY_BYTES * 8) if self.passphrase else "unencrypted",
+                   self.opts["haptic"]))
         return False
 
     def on_caller_added(self, el, sock, addr):
@@ -665,7 +712,11 @@ class Station:
         return False
 
     def on_ts_bytes(self, pad, info):
-        self.bytes += info.get_buffer().get_size()
+        n = info.get_buffer().get_size()
+        self.bytes += n
+        if self.conn_bytes == 0:
+            self.conn_first = time.monotonic()
+        self.conn_bytes += n
         return Gst.PadProbeReturn.OK
 
     def on_au(self, pad, info):
@@ -696,6 +747,7 @@ class Station:
         if self.quitting:
             return False
         self.last_frame = time.monotonic()
+        self.conn_frames += 1
         if self.state != "streaming":
             if self.state == "stalled" or (self.state == "listening" and self.proc is not None):
                 say(self.PROG, "video from the bedside again; palpation resumes")
@@ -737,25 +789,33 @@ class Station:
             name = msg.src.get_name()
             if name in ("demux", "parse", "dec") or "typefind" in name:
                 self.bad_input += 1
-                say(self.PROG, "error: the data on port %d is not the bedside's H.264 in MPEG-TS "
-                    "(%s: %s); dropping the connection" % (self.port, name, err.message))
+                say(self.PROG, "error: the data on port %d is not the bedside's H.264 (%s: %s); "
+                    "dropping the connection" % (self.port, name, err.message))
+                self.conn_bytes = 0
                 self.link_lost(None)
             else:
                 self.link_lost("%s: %s" % (name, err.message))
 
     def on_reject(self, reason, text):
         self.rejections += 1
-        if self.rejections == 1 or self.rejections % 30 == 0:
-            say(self.PROG, "error: a bedside tried to connect and was refused: " +
-                {"badsecret": "wrong passphrase (the two ends' SRT passphrases differ)",
-                 "nosecret": "one end encrypts and the other does not",
-                 }.get(reason, "the SRT handshake was rejected") +
-                "; still listening on port %d" % self.port)
+        if reason != self.last_reject or self.rejections % 30 == 0:
+            if reason == "rogue":
+                say(self.PROG, "error: a datagram on port %d looked like an SRT handshake but is "
+                    "not a valid one; ignored it, still listening" % self.port)
+            else:
+                say(self.PROG, "error: a bedside tried to connect and was refused: " +
+                    {"badsecret": "wrong passphrase (the two ends' SRT passphrases differ)",
+                     "nosecret": "one end encrypts and the other does not",
+                     }.get(reason, "the SRT handshake was rejected") +
+                    "; still listening on port %d" % self.port)
+        self.last_reject = reason
         return False
 
     def link_lost(self, why):
         old = self.receiver
         self.receiver = None
+        if old is not None and not self.quitting:
+            self.report_bad_data()
         if old is not None:
             old.get_bus().remove_signal_watch()
             old.set_state(Gst.State.NULL)
@@ -779,13 +839,28 @@ class Station:
                     "(haptic watchdog %d ms)" % (quiet, self.watchdog_ms))
             if quiet > self.link_timeout:
                 self.link_lost("no video for %.1f s" % quiet)
+        elif (self.receiver is not None and self.conn_bytes > 0 and self.conn_frames == 0
+              and time.monotonic() - self.conn_first > max(self.link_timeout, 1.0)):
+            self.link_lost(None)
         return True
+
+    def report_bad_data(self):
+        """A connection that brought bytes but not one frame."""
+        if self.conn_bytes > 0 and self.conn_frames == 0:
+            self.bad_input += 1
+            say(self.PROG, "error: %d bytes came over SRT on port %d but no video frame: the data "
+                "is not the bedside's H.264 (%s); dropped the connection, listening again"
+                % (self.conn_bytes, self.port, WIRE_NAMES[wire_format()]))
+        self.conn_bytes = 0
 
     # processing ---------------------------------------------------------
     def start_processing(self):
         w, h = self.size
-        haptic = ("hapticsink name=haptic device=%s sync=false watchdog=%d"
-                  % (self.opts["haptic"], self.watchdog_ms))
+        # Set explicitly, whatever the element's defaults: no clock sync (a
+        # frame is palpated the moment it is ready), the 100 ms watchdog and
+        # the 20 ms ramp to zero force that docs/tele.md promises.
+        haptic = ("hapticsink name=haptic device=%s sync=false watchdog=%d ramp-time=%d"
+                  % (self.opts["haptic"], self.watchdog_ms, self.ramp_ms))
         branches = [("queue leaky=downstream max-size-buffers=2 max-size-bytes=0 max-size-time=0 ! "
                      + haptic)]
         if not self.opts["headless"]:
@@ -816,6 +891,10 @@ class Station:
         bus = self.proc.get_bus()
         bus.add_signal_watch()
         bus.connect("message", self.on_proc_msg)
+        # hapticsink's log counts seconds from its start(), which runs
+        # within this state change: the moment before it is the time base
+        # that the latency CSV's force_t refers to (a few ms early at most).
+        self.haptic_t0 = now_ns()
         if self.proc.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             say(self.PROG, "error: the processing pipeline would not start (haptic device '%s'?)"
                 % self.opts["haptic"])
@@ -828,7 +907,8 @@ class Station:
             t = now_ns()
             self.latencies.append((t - stamp[0]) / 1e6)
             if self.lat_csv is not None:
-                self.lat_csv.write("%d,%d,%d,%d\n" % (stamp[1], stamp[0], stamp[2], t))
+                self.lat_csv.write("%d,%d,%d,%d,%.6f\n" % (stamp[1], stamp[0], stamp[2], t,
+                                                           (t - self.haptic_t0) * 1e-9))
         return Gst.PadProbeReturn.OK
 
     def on_proc_msg(self, bus, msg):
@@ -867,7 +947,10 @@ class Station:
 
     # life ---------------------------------------------------------------
     watchdog_ms = 100
+    ramp_ms = 20
+    announced = False
     eos_wait = False
+    haptic_t0 = 0
 
     def stop(self, code):
         """Ends the session: the receiver at once, then EOS through the
@@ -912,10 +995,6 @@ class Station:
         return False
 
     def run(self):
-        say(self.PROG, "listening on port %d (SRT latency %d ms, %s), haptic device %s"
-            % (self.port, self.latency,
-               "AES-%d" % (SRT_KEY_BYTES * 8) if self.passphrase else "unencrypted",
-               self.opts["haptic"]))
         for sig in (signal.SIGINT, signal.SIGTERM):
             GLib.unix_signal_add(GLib.PRIORITY_HIGH, sig, self.on_signal)
         GLib.timeout_add(100, self.watch_link)

@@ -25,7 +25,7 @@ script_tests = []   # [name, script, [args]]
 # robustness tests and the fuzz targets. A folder listed here that is
 # missing fails the build.
 foreach d : ['common', 'pre', 'sfg', 'rough', 'annotate', 'haptics', 'io',
-             'eval', 'synth', 'tools', 'robust', 'fuzz']
+             'eval', 'synth', 'tools', 'robust', 'fuzz', 'tele']
   subdir(d)
 endforeach
 
