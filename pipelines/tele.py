@@ -633,6 +633,11 @@ class Station:
         self.au_stamps = {}    # receiver PTS -> (capture_ns, seq, arrive_ns)
         self.proc_stamps = {}  # processing PTS -> (capture_ns, seq, arrive_ns)
         self.latencies = []    # capture to force, ms, since the last report
+        self.all_latencies = []
+        self.total_frames = 0
+        self.total_bytes = 0
+        self.srt_lost = 0      # SRT packets lost and not recovered in time, all links
+        self.srt_dropped = 0
         self.frames = 0
         self.bytes = 0
         self.stat_t0 = time.monotonic()
@@ -714,6 +719,7 @@ class Station:
     def on_ts_bytes(self, pad, info):
         n = info.get_buffer().get_size()
         self.bytes += n
+        self.total_bytes += n
         if self.conn_bytes == 0:
             self.conn_first = time.monotonic()
         self.conn_bytes += n
@@ -775,6 +781,7 @@ class Station:
                 for k in sorted(self.proc_stamps)[:128]:
                     del self.proc_stamps[k]
         self.frames += 1
+        self.total_frames += 1
         self.appsrc.emit("push-buffer", buf)
         return False
 
@@ -811,9 +818,23 @@ class Station:
         self.last_reject = reason
         return False
 
+    def srt_counts(self, receiver):
+        """(lost, dropped, retransmitted) packets of the receiver's link."""
+        st = receiver.get_by_name("srt").get_property("stats") if receiver else None
+        out = []
+        for k in ("packets-received-lost", "packets-received-dropped",
+                  "packets-received-retransmitted"):
+            ok, v = st.get_int64(k) if st is not None else (False, 0)
+            out.append(v if ok else 0)
+        return out
+
     def link_lost(self, why):
         old = self.receiver
         self.receiver = None
+        if old is not None:
+            lost, dropped, rexmit = self.srt_counts(old)
+            self.srt_lost += lost
+            self.srt_dropped += dropped
         if old is not None and not self.quitting:
             self.report_bad_data()
         if old is not None:
@@ -906,6 +927,7 @@ class Station:
         if stamp is not None:
             t = now_ns()
             self.latencies.append((t - stamp[0]) / 1e6)
+            self.all_latencies.append((t - stamp[0]) / 1e6)
             if self.lat_csv is not None:
                 self.lat_csv.write("%d,%d,%d,%d,%.6f\n" % (stamp[1], stamp[0], stamp[2], t,
                                                            (t - self.haptic_t0) * 1e-9))
@@ -932,12 +954,8 @@ class Station:
                 line += ", capture to force %.0f ms median, %.0f ms p95" % (
                     quantile(lat, 0.5), quantile(lat, 0.95))
             if self.receiver is not None:
-                st = self.receiver.get_by_name("srt").get_property("stats")
-                if st is not None:
-                    ok, lost = st.get_int64("packets-received-lost")
-                    ok2, drop = st.get_int64("packets-received-dropped")
-                    if ok and ok2:
-                        line += ", SRT lost %d dropped %d packets" % (lost, drop)
+                lost, drop, rexmit = self.srt_counts(self.receiver)
+                line += ", SRT lost %d dropped %d retransmitted %d packets" % (lost, drop, rexmit)
             say(self.PROG, line)
         self.frames = 0
         self.bytes = 0
@@ -960,9 +978,13 @@ class Station:
         self.quitting = True
         self.exit_code = max(self.exit_code, code)
         if self.receiver is not None:
+            lost, dropped, rexmit = self.srt_counts(self.receiver)
+            self.srt_lost += lost
+            self.srt_dropped += dropped
             self.receiver.get_bus().remove_signal_watch()
             self.receiver.set_state(Gst.State.NULL)
             self.receiver = None
+        self.summary()
         if self.proc is not None and code == 0:
             self.eos_wait = True
             self.appsrc.emit("end-of-stream")
@@ -976,6 +998,17 @@ class Station:
             say(self.PROG, "warning: the pipeline did not drain in 10 s; the recording may be cut")
             self.finish()
         return False
+
+    def summary(self):
+        lat = sorted(self.all_latencies)
+        dt = time.monotonic() - self.t_start
+        line = "session: %d frames, %.0f kbit/s received" % (
+            self.total_frames, self.total_bytes * 8 / dt / 1000 if dt > 0 else 0)
+        if lat:
+            line += ", capture to force %.1f ms median, %.1f ms p95 (%d frames)" % (
+                quantile(lat, 0.5), quantile(lat, 0.95), len(lat))
+        line += ", SRT packets lost %d, dropped (too late) %d" % (self.srt_lost, self.srt_dropped)
+        say(self.PROG, line)
 
     def finish(self):
         self.eos_wait = False
@@ -998,6 +1031,7 @@ class Station:
         for sig in (signal.SIGINT, signal.SIGTERM):
             GLib.unix_signal_add(GLib.PRIORITY_HIGH, sig, self.on_signal)
         GLib.timeout_add(100, self.watch_link)
+        self.t_start = time.monotonic()
         if os.environ.get("SKINROUGH_TELE_REPORT", "1") != "0":
             GLib.timeout_add_seconds(5, self.report)
         self.start_receiver()

@@ -1,6 +1,10 @@
 #!/bin/sh
 # Installs the Debian 12 packages skinrough needs to build, test and run.
 # Only packages that are missing are installed; safe to run repeatedly.
+# Tele-palpation (pipelines/tele-*.sh): the srt, rtp and x264 elements come
+# with plugins-bad, -good and -ugly; python3-gi and the GStreamer
+# introspection data run pipelines/tele.py; iproute2 gives tc and ip for
+# the loss and delay measurements in a network namespace (docs/tele.md).
 set -eu
 PKGS="build-essential g++ meson ninja-build pkg-config
 libgstreamer1.0-dev libgstreamer-plugins-base1.0-dev
@@ -9,7 +13,8 @@ gstreamer1.0-plugins-bad gstreamer1.0-plugins-ugly gstreamer1.0-libav
 libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
 libsuitesparse-dev libopenblas-dev libfftw3-dev
 libgpiod-dev libhidapi-dev check
-opencv-doc"
+opencv-doc
+python3-gi gir1.2-gstreamer-1.0 gir1.2-gst-plugins-base-1.0 iproute2"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
