@@ -509,15 +509,16 @@ class Bedside:
                 GLib.timeout_add(300, self.check_connected)
 
     def check_connected(self):
+        """Polled until the first frames went out on this sender."""
         if self.sender is None or self.connected:
             return False
-        stats = self.sender.get_by_name("srt").get_property("stats")
-        if stats is not None and self.sent_frames > 0:
-            self.connected = True
-            self.warned_wait = False
-            say(self.PROG, "connected to the station at %s:%d (SRT latency %d ms, %s)"
-                % (self.host, self.port, self.latency,
-                   "AES-%d" % (SRT_KEY_BYTES * 8) if self.passphrase else "unencrypted"))
+        if self.sent_frames == 0:
+            return True
+        self.connected = True
+        self.warned_wait = False
+        say(self.PROG, "connected to the station at %s:%d (SRT latency %d ms, %s)"
+            % (self.host, self.port, self.latency,
+               "AES-%d" % (SRT_KEY_BYTES * 8) if self.passphrase else "unencrypted"))
         return False
 
     def on_reject(self, reason, text):
@@ -638,6 +639,8 @@ class Station:
         self.total_bytes = 0
         self.srt_lost = 0      # SRT packets lost and not recovered in time, all links
         self.srt_dropped = 0
+        self.srt_rexmit = 0
+        self.conn_srt = [0, 0, 0]  # last counters seen on this connection
         self.frames = 0
         self.bytes = 0
         self.stat_t0 = time.monotonic()
@@ -819,22 +822,44 @@ class Station:
         return False
 
     def srt_counts(self, receiver):
-        """(lost, dropped, retransmitted) packets of the receiver's link."""
+        """(lost, dropped, retransmitted) packets received on the link. A
+        listener's statistics hold one structure per caller in 'callers';
+        the counters are gint there."""
         st = receiver.get_by_name("srt").get_property("stats") if receiver else None
-        out = []
-        for k in ("packets-received-lost", "packets-received-dropped",
-                  "packets-received-retransmitted"):
-            ok, v = st.get_int64(k) if st is not None else (False, 0)
-            out.append(v if ok else 0)
+        if st is None:
+            return [0, 0, 0]
+        parts = [st]
+        if st.has_field("callers"):
+            callers = st.get_value("callers")
+            parts = list(callers) if callers is not None else []
+        out = [0, 0, 0]
+        for part in parts:
+            if not isinstance(part, Gst.Structure):
+                continue
+            for i, k in enumerate(("packets-received-lost", "packets-received-dropped",
+                                   "packets-received-retransmitted")):
+                if part.has_field(k):
+                    out[i] += int(part.get_value(k))
         return out
+
+    def sample_srt_counts(self):
+        # The counters vanish with the caller's socket: keep the last seen.
+        if self.receiver is not None:
+            c = self.srt_counts(self.receiver)
+            if sum(c) >= sum(self.conn_srt):
+                self.conn_srt = c
+
+    def close_srt_counts(self):
+        self.srt_lost += self.conn_srt[0]
+        self.srt_dropped += self.conn_srt[1]
+        self.srt_rexmit += self.conn_srt[2]
+        self.conn_srt = [0, 0, 0]
 
     def link_lost(self, why):
         old = self.receiver
         self.receiver = None
         if old is not None:
-            lost, dropped, rexmit = self.srt_counts(old)
-            self.srt_lost += lost
-            self.srt_dropped += dropped
+            self.close_srt_counts()
         if old is not None and not self.quitting:
             self.report_bad_data()
         if old is not None:
@@ -852,6 +877,9 @@ class Station:
     def watch_link(self):
         if self.quitting:
             return False
+        self.ticks_seen = getattr(self, "ticks_seen", 0) + 1
+        if self.ticks_seen % 5 == 0:
+            self.sample_srt_counts()
         if self.state in ("streaming", "stalled"):
             quiet = time.monotonic() - self.last_frame
             if self.state == "streaming" and quiet > 0.5:
@@ -955,7 +983,7 @@ class Station:
                     quantile(lat, 0.5), quantile(lat, 0.95))
             if self.receiver is not None:
                 lost, drop, rexmit = self.srt_counts(self.receiver)
-                line += ", SRT lost %d dropped %d retransmitted %d packets" % (lost, drop, rexmit)
+                line += ", SRT lost %d retransmitted %d dropped %d packets" % (lost, rexmit, drop)
             say(self.PROG, line)
         self.frames = 0
         self.bytes = 0
@@ -978,9 +1006,8 @@ class Station:
         self.quitting = True
         self.exit_code = max(self.exit_code, code)
         if self.receiver is not None:
-            lost, dropped, rexmit = self.srt_counts(self.receiver)
-            self.srt_lost += lost
-            self.srt_dropped += dropped
+            self.sample_srt_counts()
+            self.close_srt_counts()
             self.receiver.get_bus().remove_signal_watch()
             self.receiver.set_state(Gst.State.NULL)
             self.receiver = None
@@ -1007,7 +1034,8 @@ class Station:
         if lat:
             line += ", capture to force %.1f ms median, %.1f ms p95 (%d frames)" % (
                 quantile(lat, 0.5), quantile(lat, 0.95), len(lat))
-        line += ", SRT packets lost %d, dropped (too late) %d" % (self.srt_lost, self.srt_dropped)
+        line += ", SRT packets lost %d, retransmitted %d, dropped (too late) %d" % (
+            self.srt_lost, self.srt_rexmit, self.srt_dropped)
         say(self.PROG, line)
 
     def finish(self):
