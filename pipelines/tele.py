@@ -64,6 +64,11 @@ RECEIVER_DEMUX = {
 WIRE_NAMES = {"ts": "in MPEG-TS", "rtp": "in RTP packets", "gdp": "in GDP"}
 
 
+# Between the stages: a short blocking queue, so that the two cores work on
+# consecutive frames without a backlog (appsrc drops the oldest frame).
+STAGE_QUEUE = "queue max-size-buffers=1 max-size-bytes=0 max-size-time=0"
+
+
 def wire_format():
     return os.environ.get("SKINROUGH_TELE_WIRE", "rtp")
 
@@ -141,6 +146,10 @@ def parse_args(role, argv):
         opts["target"] = parse_port(target)
         if opts["haptic"] not in ("sim", "hid"):
             raise UsageError("--haptic '%s': expected sim or hid" % opts["haptic"])
+        if (not opts["headless"] and not os.environ.get("DISPLAY")
+                and not os.environ.get("WAYLAND_DISPLAY")):
+            raise UsageError("no display (neither DISPLAY nor WAYLAND_DISPLAY is set): "
+                             "give --headless to run without a window")
         if opts["record"] is not None and not opts["record"].lower().endswith(".mp4"):
             raise UsageError("--record '%s': the recording is MP4, name it FILE.mp4" % opts["record"])
     return opts
@@ -744,48 +753,55 @@ class Station:
         return Gst.PadProbeReturn.OK
 
     def on_frame(self, sink):
+        """On the receiver's streaming thread: hand the frame straight to
+        the processing pipeline (appsrc is thread-safe). Going through the
+        main loop instead would let frames queue up behind Python work."""
         sample = sink.emit("pull-sample")
         if sample is None:
             return Gst.FlowReturn.EOS
         buf = sample.get_buffer()
         stamp = self.au_stamps.pop(buf.pts, None)
-        GLib.idle_add(self.frame_arrived, sample, stamp)
-        return Gst.FlowReturn.OK
-
-    def frame_arrived(self, sample, stamp):
-        if self.quitting:
-            return False
         self.last_frame = time.monotonic()
         self.conn_frames += 1
+        if self.state != "streaming" and not self.state_pending:
+            self.state_pending = True
+            GLib.idle_add(self.mark_streaming, sample.get_caps())
+        appsrc = self.appsrc
+        proc = self.proc
+        if appsrc is None or proc is None or self.quitting:
+            return Gst.FlowReturn.OK
+        clock = proc.get_clock()
+        if clock is None:
+            return Gst.FlowReturn.OK
+        out = buf.copy_deep()
+        pts = clock.get_time() - proc.get_base_time()
+        out.pts = pts
+        out.dts = Gst.CLOCK_TIME_NONE
+        out.duration = Gst.CLOCK_TIME_NONE
+        if stamp is not None:
+            self.proc_stamps[pts] = stamp
+            if len(self.proc_stamps) > 256:
+                for k in sorted(self.proc_stamps)[:128]:
+                    self.proc_stamps.pop(k, None)
+        self.frames += 1
+        self.total_frames += 1
+        appsrc.emit("push-buffer", out)
+        return Gst.FlowReturn.OK
+
+    def mark_streaming(self, caps):
+        """Main loop: the first frame of a connection (or after a stall)."""
+        self.state_pending = False
+        if self.quitting:
+            return False
         if self.state != "streaming":
             if self.state == "stalled" or (self.state == "listening" and self.proc is not None):
                 say(self.PROG, "video from the bedside again; palpation resumes")
             self.state = "streaming"
         if self.proc is None:
-            caps = sample.get_caps()
             s = caps.get_structure(0)
             self.size = (s.get_value("width"), s.get_value("height"))
             self.start_processing()
             say(self.PROG, "receiving %dx%d video; palpating" % self.size)
-        if self.appsrc is None:
-            return False
-        src = sample.get_buffer()
-        buf = src.copy_deep()
-        clock = self.proc.get_clock()
-        if clock is None:
-            return False
-        pts = clock.get_time() - self.proc.get_base_time()
-        buf.pts = pts
-        buf.dts = Gst.CLOCK_TIME_NONE
-        buf.duration = Gst.CLOCK_TIME_NONE
-        if stamp is not None:
-            self.proc_stamps[pts] = stamp
-            if len(self.proc_stamps) > 256:
-                for k in sorted(self.proc_stamps)[:128]:
-                    del self.proc_stamps[k]
-        self.frames += 1
-        self.total_frames += 1
-        self.appsrc.emit("push-buffer", buf)
         return False
 
     def on_receiver_msg(self, bus, msg):
@@ -923,8 +939,9 @@ class Station:
         desc = ("appsrc name=src is-live=true format=time do-timestamp=false block=false"
                 " max-bytes=0 max-buffers=2 leaky-type=downstream"
                 " caps=video/x-raw,format=I420,width=%d,height=%d,framerate=0/1"
-                " ! skinstretch ! bilateral ! sobelgrad ! sfgblend ! roughness name=rough"
-                " ! tee name=t" % (w, h))
+                " ! skinstretch ! %s ! bilateral ! %s ! sobelgrad ! %s ! sfgblend ! %s"
+                " ! roughness name=rough"
+                " ! tee name=t" % ((w, h) + (STAGE_QUEUE,) * 4))
         for b in branches:
             desc += " t. ! " + b
         self.proc = Gst.parse_launch(desc)
@@ -994,6 +1011,7 @@ class Station:
     # life ---------------------------------------------------------------
     watchdog_ms = 100
     ramp_ms = 20
+    state_pending = False
     announced = False
     eos_wait = False
     haptic_t0 = 0

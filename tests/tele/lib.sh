@@ -1,3 +1,4 @@
+# shellcheck shell=bash disable=SC2034
 # Shared by the tele-palpation script tests (sourced, bash). Everything runs
 # on 127.0.0.1, on a free port of its own, and every process it starts is
 # bounded by a timeout and killed by its PID on exit.

@@ -8,7 +8,8 @@
 # figures come from `unshare -n` + `tc qdisc add dev lo root netem`, see
 # docs/tele.md).
 #   usage: measure.sh [SECONDS] [WxH]     (defaults 20, 640x480)
-#   environment: SR_SOURCE_ROOT, SR_BUILD_ROOT (default: this checkout, build/)
+#   environment: SR_SOURCE_ROOT, SR_BUILD_ROOT (default: this checkout, build/),
+#   SR_TELE_VIDEO (a video to send instead of making one from skintestsrc)
 here=$(cd "$(dirname "$0")" && pwd)
 export SR_SOURCE_ROOT=${SR_SOURCE_ROOT:-$here/../..}
 export SR_BUILD_ROOT=${SR_BUILD_ROOT:-$SR_SOURCE_ROOT/build}
@@ -18,7 +19,8 @@ size=${2:-640x480}
 export SKINROUGH_TELE_FPS=30
 export SKINROUGH_SRT_PASSPHRASE="measurement passphrase"
 w=${size%x*} h=${size#*x}
-gst-launch-1.0 -q skintestsrc num-buffers=300 motion=handheld seed=3 ! \
+video=${SR_TELE_VIDEO:-$work/skin.mp4}
+[ -n "${SR_TELE_VIDEO:-}" ] || gst-launch-1.0 -q skintestsrc num-buffers=300 motion=handheld seed=3 ! \
   video/x-raw,width=$w,height=$h,framerate=30/1 ! videoconvert ! \
   x264enc speed-preset=ultrafast key-int-max=30 ! mp4mux ! \
   filesink location="$work/skin.mp4" || exit 1
@@ -36,7 +38,7 @@ run() { # run LABEL SRT_LATENCY LOSS DELAY_MS BITRATE
     spawn $((secs + 30)) "$work/relay.txt" $PY "$here/lossy_relay.py" "$bport" "$sport" \
       "$loss" "$delay" $((secs + 8))
   fi
-  spawn $((secs + 30)) "$work/bs.txt" "$BEDSIDE" --file "$work/skin.mp4" --bitrate "$rate" \
+  spawn $((secs + 30)) "$work/bs.txt" "$BEDSIDE" --file "$video" --bitrate "$rate" \
     "127.0.0.1:$bport"
   local bs=$spawned
   wait_for "$work/st.txt" "palpating" 20

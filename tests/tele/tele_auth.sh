@@ -24,16 +24,18 @@ printf 'short\n' > "$work/short"; chmod 600 "$work/short"
 refuse "a passphrase SRT cannot take" "has 5 characters; SRT needs 10 to 79" \
   "$BEDSIDE" --file "$video" --passphrase-file "$work/short" "127.0.0.1:$port"
 refuse "a missing passphrase file" "cannot read the passphrase file '$work/none'" \
-  "$STATION" --passphrase-file "$work/none" "$port"
+  "$STATION" --headless --passphrase-file "$work/none" "$port"
 refuse "--insecure with a passphrase file" "exclude each other" \
   "$STATION" --insecure --passphrase-file "$work/short" "$port"
 refuse "an unknown option" "unknown option '--bogus'" "$STATION" --insecure --bogus "$port"
 refuse "a bad port" "port 70000 is outside 1..65535" "$STATION" --insecure 70000
 refuse "a bad target" "'localhost' is not HOST:PORT" "$BEDSIDE" --insecure localhost
 refuse "a bad --haptic" "--haptic 'joystick': expected sim or hid" \
-  "$STATION" --insecure --haptic joystick "$port"
+  "$STATION" --headless --insecure --haptic joystick "$port"
 refuse "a record name that is not MP4" "name it FILE.mp4" \
-  "$STATION" --insecure --record out.mkv "$port"
+  "$STATION" --headless --insecure --record out.mkv "$port"
+DISPLAY='' WAYLAND_DISPLAY='' refuse "a window without a display" "give --headless" \
+  "$STATION" --insecure "$port"
 refuse "an unreadable video" "cannot read the video file" \
   "$BEDSIDE" --insecure --file "$work/none.mp4" "127.0.0.1:$port"
 
