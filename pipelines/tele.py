@@ -66,7 +66,9 @@ WIRE_NAMES = {"ts": "in MPEG-TS", "rtp": "in RTP packets", "gdp": "in GDP"}
 
 # Between the stages: a short blocking queue, so that the two cores work on
 # consecutive frames without a backlog (appsrc drops the oldest frame).
-STAGE_QUEUE = "queue max-size-buffers=1 max-size-bytes=0 max-size-time=0"
+# SKINROUGH_TELE_STAGE_QUEUES=0 runs the chain in one thread instead.
+STAGE_QUEUE = ("queue max-size-buffers=1 max-size-bytes=0 max-size-time=0"
+               if os.environ.get("SKINROUGH_TELE_STAGE_QUEUES", "1") != "0" else "identity")
 
 
 def wire_format():
@@ -404,7 +406,9 @@ class Bedside:
         # waits for the first frame.
         self.loop_armed = not (self.opts["file"] is not None and self.loop_file)
         if self.capture.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
-            self.fail_capture("the video source would not start")
+            msg = self.capture.get_bus().pop_filtered(Gst.MessageType.ERROR)
+            self.fail_capture(msg.parse_error()[0].message if msg is not None
+                              else "it would not start")
 
     def arm_loop(self):
         if self.capture is not None and not self.quitting:
@@ -647,9 +651,10 @@ class Station:
         self.total_frames = 0
         self.total_bytes = 0
         self.srt_lost = 0      # SRT packets lost and not recovered in time, all links
-        self.srt_dropped = 0
-        self.srt_rexmit = 0
-        self.conn_srt = [0, 0, 0]  # last counters seen on this connection
+        self.srt_rtt = 0
+        self.conn_srt = [0, 0]     # last counters seen on this connection
+        self.rtp_next = None       # next RTP sequence number expected
+        self.rtp_missing = 0       # RTP packets that never came: SRT gave up
         self.frames = 0
         self.bytes = 0
         self.stat_t0 = time.monotonic()
@@ -705,6 +710,8 @@ class Station:
         self.au_stamps.clear()
         self.conn_bytes = 0
         self.conn_frames = 0
+        self.rtp_next = None
+        self.rtp_wire = wire_format() == "rtp"
         if self.receiver.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             say(self.PROG, "error: cannot listen on port %d (is it in use?)" % self.port)
             self.stop(1)
@@ -729,7 +736,18 @@ class Station:
         return False
 
     def on_ts_bytes(self, pad, info):
-        n = info.get_buffer().get_size()
+        buf = info.get_buffer()
+        n = buf.get_size()
+        if self.rtp_wire and n >= 12:
+            # One RTP packet per SRT message: a sequence gap is a packet
+            # that SRT did not recover within its latency.
+            head = buf.extract_dup(0, 4)
+            seq = (head[2] << 8) | head[3]
+            if self.rtp_next is not None and seq != self.rtp_next:
+                gap = (seq - self.rtp_next) & 0xFFFF
+                if gap < 1000:
+                    self.rtp_missing += gap
+            self.rtp_next = (seq + 1) & 0xFFFF
         self.bytes += n
         self.total_bytes += n
         if self.conn_bytes == 0:
@@ -838,38 +856,36 @@ class Station:
         return False
 
     def srt_counts(self, receiver):
-        """(lost, dropped, retransmitted) packets received on the link. A
-        listener's statistics hold one structure per caller in 'callers';
-        the counters are gint there."""
+        """(lost, rtt_ms) of the receiver's link: the packets SRT saw missing
+        (recovered or not) and the round trip. A listener's statistics hold
+        one structure per caller in 'callers'."""
         st = receiver.get_by_name("srt").get_property("stats") if receiver else None
         if st is None:
-            return [0, 0, 0]
+            return [0, 0]
         parts = [st]
         if st.has_field("callers"):
             callers = st.get_value("callers")
             parts = list(callers) if callers is not None else []
-        out = [0, 0, 0]
+        out = [0, 0]
         for part in parts:
-            if not isinstance(part, Gst.Structure):
-                continue
-            for i, k in enumerate(("packets-received-lost", "packets-received-dropped",
-                                   "packets-received-retransmitted")):
-                if part.has_field(k):
-                    out[i] += int(part.get_value(k))
+            if isinstance(part, Gst.Structure):
+                if part.has_field("packets-received-lost"):
+                    out[0] += int(part.get_value("packets-received-lost"))
+                if part.has_field("rtt-ms"):
+                    out[1] = max(out[1], int(round(part.get_value("rtt-ms"))))
         return out
 
     def sample_srt_counts(self):
         # The counters vanish with the caller's socket: keep the last seen.
         if self.receiver is not None:
             c = self.srt_counts(self.receiver)
-            if sum(c) >= sum(self.conn_srt):
+            if c[0] >= self.conn_srt[0]:
                 self.conn_srt = c
 
     def close_srt_counts(self):
         self.srt_lost += self.conn_srt[0]
-        self.srt_dropped += self.conn_srt[1]
-        self.srt_rexmit += self.conn_srt[2]
-        self.conn_srt = [0, 0, 0]
+        self.srt_rtt = max(self.srt_rtt, self.conn_srt[1])
+        self.conn_srt = [0, 0]
 
     def link_lost(self, why):
         old = self.receiver
@@ -991,6 +1007,8 @@ class Station:
             self.finish()
 
     def report(self):
+        if self.quitting:
+            return False
         dt = time.monotonic() - self.stat_t0
         if self.frames and dt > 0:
             lat = sorted(self.latencies)
@@ -999,8 +1017,8 @@ class Station:
                 line += ", capture to force %.0f ms median, %.0f ms p95" % (
                     quantile(lat, 0.5), quantile(lat, 0.95))
             if self.receiver is not None:
-                lost, drop, rexmit = self.srt_counts(self.receiver)
-                line += ", SRT lost %d retransmitted %d dropped %d packets" % (lost, rexmit, drop)
+                lost, rtt = self.srt_counts(self.receiver)
+                line += ", SRT lost %d packets, RTT %d ms" % (lost, rtt)
             say(self.PROG, line)
         self.frames = 0
         self.bytes = 0
@@ -1012,6 +1030,7 @@ class Station:
     watchdog_ms = 100
     ramp_ms = 20
     state_pending = False
+    rtp_wire = False
     announced = False
     eos_wait = False
     haptic_t0 = 0
@@ -1052,8 +1071,10 @@ class Station:
         if lat:
             line += ", capture to force %.1f ms median, %.1f ms p95 (%d frames)" % (
                 quantile(lat, 0.5), quantile(lat, 0.95), len(lat))
-        line += ", SRT packets lost %d, retransmitted %d, dropped (too late) %d" % (
-            self.srt_lost, self.srt_rexmit, self.srt_dropped)
+        line += ", SRT packets lost %d (recovered or not), RTT %d ms" % (
+            self.srt_lost, self.srt_rtt)
+        if wire_format() == "rtp":
+            line += ", RTP packets missing after SRT %d" % self.rtp_missing
         say(self.PROG, line)
 
     def finish(self):

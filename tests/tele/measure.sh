@@ -29,6 +29,7 @@ run() { # run LABEL SRT_LATENCY LOSS DELAY_MS BITRATE
   local label=$1 lat=$2 loss=$3 delay=$4 rate=$5 sport bport
   sport=$(free_port)
   export SKINROUGH_SRT_LATENCY=$lat
+  export SKINROUGH_TELE_LATENCY_CSV=$work/lat.csv
   spawn $((secs + 30)) "$work/st.txt" "$STATION" --headless "$sport"
   local st=$spawned
   wait_for "$work/st.txt" "listening on port" 20
@@ -46,14 +47,28 @@ run() { # run LABEL SRT_LATENCY LOSS DELAY_MS BITRATE
   sleep "$secs"
   kill -INT "$bs"; wait "$bs"
   kill -INT "$st"; wait "$st"
-  printf '%-34s %s\n' "$label" "$(grep 'session:' "$work/st.txt" | sed 's/tele-station: session: //')"
+  printf '%-36s %s; %s\n' "$label" "$($PY - "$work/lat.csv" <<'PYEOF'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+if not rows:
+    print("no frame reached the haptic sink"); sys.exit()
+t0 = int(rows[0]["force_ns"]) + 3e9      # the first 3 s (start-up) left out
+t1 = int(rows[-1]["force_ns"])
+lat = sorted((int(r["force_ns"]) - int(r["capture_ns"])) / 1e6 for r in rows
+             if int(r["force_ns"]) >= t0)
+q = lambda p: lat[min(len(lat) - 1, int(round(p * (len(lat) - 1))))]
+span = max(1e-9, (t1 - t0) / 1e9)
+print("capture to force %.0f ms median, %.0f ms p95, %.0f ms max; %.1f frames/s palpated"
+      % (q(0.5), q(0.95), lat[-1], len(lat) / span))
+PYEOF
+)" "$(grep 'session:' "$work/st.txt" | sed 's/.*frames, \([0-9]* kbit\/s\) received.*SRT packets \(.*\)/\1, SRT \2/')"
 }
 echo "size $size, 30 fps, $secs s a condition; $(date -u +%F)"
 run "loopback, SRT latency 120 ms" 120 0 0 2000
 run "loopback, SRT latency 40 ms" 40 0 0 2000
 run "loopback, 120 ms, 1000 kbit/s" 120 0 0 1000
 for lat in 40 120 300; do
-  for loss in 0.01 0.05; do
+  for loss in 0.02 0.10; do
     run "20 ms each way, loss $loss, lat $lat" $lat $loss 20 2000
   done
 done
