@@ -28,6 +28,7 @@ spawn() {
   pids="$pids $spawned"
   ( sleep "$limit"; kill -KILL "$spawned" 2>/dev/null ) > /dev/null 2>&1 &
   guards="$guards $!"
+  disown $! 2>/dev/null || true
 }
 
 cleanup() {
