@@ -5,9 +5,9 @@
 #                        [--passphrase-file F | --insecure] HOST:PORT
 #   Sends the camera (v4l2src, default /dev/video0) or a video file (looped;
 #   SKINROUGH_TELE_LOOP=0 plays it once) as low-latency H.264 (x264
-#   zerolatency, one keyframe a second, default 2000 kbit/s) in MPEG-TS over
-#   SRT in caller mode to the station at HOST:PORT. Retries every second
-#   until the station listens; Ctrl-C ends it.
+#   zerolatency, one keyframe a second, default 2000 kbit/s) in RTP packets
+#   over SRT in caller mode to the station at HOST:PORT. Retries every
+#   second until the station listens; Ctrl-C ends it.
 # Encryption: AES-256 with the passphrase from --passphrase-file F (its
 #   first line) or SKINROUGH_SRT_PASSPHRASE; without one it refuses to start
 #   unless --insecure is given.

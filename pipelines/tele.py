@@ -18,13 +18,17 @@ Environment (both ends):
                              haptic sink: seq,capture_ns,arrive_ns,force_ns
                              (CLOCK_MONOTONIC ns: left the bedside's source,
                              reached the station's parser, reached the
-                             haptic sink), force_t (the last in the time
-                             base of the haptic log, s)
+                             haptic sink; -1 where the frame's stamp was not
+                             read), force_t (the last in the time base of
+                             the haptic log, s)
   SKINROUGH_TELE_LOOP=0      (bedside, --file) play the file once, then end
   SKINROUGH_TELE_SIZE=WxH    (bedside) scale the video to this size first
   SKINROUGH_TELE_FPS=N       (bedside) frame rate to send (default 30)
   SKINROUGH_TELE_LINK_TIMEOUT seconds without video after which the station
                              drops the link and listens again (default 2)
+  SKINROUGH_TELE_WIRE=ts     H.264 in MPEG-TS instead of RTP (both ends)
+  SKINROUGH_TELE_STAGE_QUEUES=0 (station) the chain in one thread
+  SKINROUGH_TELE_REPORT=0    no status line every 5 s
 """
 
 import os
@@ -51,17 +55,15 @@ PASS_MIN, PASS_MAX = 10, 79  # what SRT accepts
 SENDER_MUX = {
     "ts": "mpegtsmux alignment=7 latency=0",
     "rtp": "rtph264pay mtu=1316 pt=96 config-interval=-1 aggregate-mode=none",
-    "gdp": "gdppay",
 }
 RECEIVER_DEMUX = {
     "ts": "tsdemux name=demux latency=0",
     "rtp": "capsfilter name=demux caps=\"application/x-rtp,media=video,clock-rate=90000,"
            "encoding-name=H264,payload=96\" ! rtph264depay",
-    "gdp": "gdpdepay name=demux",
 }
 
 
-WIRE_NAMES = {"ts": "in MPEG-TS", "rtp": "in RTP packets", "gdp": "in GDP"}
+WIRE_NAMES = {"ts": "in MPEG-TS", "rtp": "in RTP packets"}
 
 
 # Between the stages: a short blocking queue, so that the two cores work on
@@ -72,7 +74,10 @@ STAGE_QUEUE = ("queue max-size-buffers=1 max-size-bytes=0 max-size-time=0"
 
 
 def wire_format():
-    return os.environ.get("SKINROUGH_TELE_WIRE", "rtp")
+    w = os.environ.get("SKINROUGH_TELE_WIRE", "rtp")
+    if w not in SENDER_MUX:
+        raise UsageError("SKINROUGH_TELE_WIRE '%s': expected rtp or ts" % w)
+    return w
 
 
 class UsageError(Exception):
@@ -333,7 +338,7 @@ def read_capture_sei(data):
 
 class Bedside:
     """Two pipelines: the capture (source, pacing, H.264 encoder, appsink)
-    runs for the whole session; the sender (appsrc, MPEG-TS, srtsink in
+    runs for the whole session; the sender (appsrc, RTP or MPEG-TS, srtsink in
     caller mode) is rebuilt whenever the connection fails, every second
     until the station listens."""
 
@@ -619,7 +624,7 @@ def quantile(sorted_values, q):
 
 
 class Station:
-    """Two pipelines: the receiver (srtsrc listener, MPEG-TS, H.264 decoder,
+    """Two pipelines: the receiver (srtsrc listener, RTP or MPEG-TS, H.264 decoder,
     appsink) is rebuilt for every bedside connection; the processing
     pipeline (appsrc, the skinrough chain, hapticsink, display, recording)
     lives for the whole session, so the haptic sink, the window and the MP4
@@ -796,11 +801,12 @@ class Station:
         out.pts = pts
         out.dts = Gst.CLOCK_TIME_NONE
         out.duration = Gst.CLOCK_TIME_NONE
-        if stamp is not None:
-            self.proc_stamps[pts] = stamp
-            if len(self.proc_stamps) > 256:
-                for k in sorted(self.proc_stamps)[:128]:
-                    self.proc_stamps.pop(k, None)
+        # every frame is noted, with (-1, -1, -1) when its SEI was not read,
+        # so that the CSV lists every frame that reached the haptic sink
+        self.proc_stamps[pts] = stamp if stamp is not None else (-1, -1, -1)
+        if len(self.proc_stamps) > 256:
+            for k in sorted(self.proc_stamps)[:128]:
+                self.proc_stamps.pop(k, None)
         self.frames += 1
         self.total_frames += 1
         appsrc.emit("push-buffer", out)
@@ -987,8 +993,9 @@ class Station:
         stamp = self.proc_stamps.pop(buf.pts, None)
         if stamp is not None:
             t = now_ns()
-            self.latencies.append((t - stamp[0]) / 1e6)
-            self.all_latencies.append((t - stamp[0]) / 1e6)
+            if stamp[0] >= 0:
+                self.latencies.append((t - stamp[0]) / 1e6)
+                self.all_latencies.append((t - stamp[0]) / 1e6)
             if self.lat_csv is not None:
                 self.lat_csv.write("%d,%d,%d,%d,%.6f\n" % (stamp[1], stamp[0], stamp[2], t,
                                                            (t - self.haptic_t0) * 1e-9))
@@ -1126,6 +1133,7 @@ def main(argv):
     try:
         opts = parse_args(role, argv[2:])
         passphrase = read_passphrase(prog, opts)
+        wire_format()  # checked here, used later
         Gst.init(None)
         for el in ("srtsrc", "srtsink", "mpegtsmux", "tsdemux", "h264parse", "x264enc"):
             if Gst.ElementFactory.find(el) is None:

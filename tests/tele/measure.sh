@@ -54,12 +54,13 @@ if not rows:
     print("no frame reached the haptic sink"); sys.exit()
 t0 = int(rows[0]["force_ns"]) + 3e9      # the first 3 s (start-up) left out
 t1 = int(rows[-1]["force_ns"])
-lat = sorted((int(r["force_ns"]) - int(r["capture_ns"])) / 1e6 for r in rows
-             if int(r["force_ns"]) >= t0)
+late = [r for r in rows if int(r["force_ns"]) >= t0]
+lat = sorted((int(r["force_ns"]) - int(r["capture_ns"])) / 1e6 for r in late
+             if int(r["capture_ns"]) >= 0)
 q = lambda p: lat[min(len(lat) - 1, int(round(p * (len(lat) - 1))))]
 span = max(1e-9, (t1 - t0) / 1e9)
 print("capture to force %.0f ms median, %.0f ms p95, %.0f ms max; %.1f frames/s palpated"
-      % (q(0.5), q(0.95), lat[-1], len(lat) / span))
+      % (q(0.5), q(0.95), lat[-1], len(late) / span))
 PYEOF
 )" "$(grep 'session:' "$work/st.txt" | sed 's/.*frames, \([0-9]* kbit\/s\) received.*SRT packets \(.*\)/\1, SRT \2/')"
 }

@@ -33,6 +33,7 @@ check "a warning says the link was lost" \
 check "the station is alive after the bedside was killed" alive "$station"
 sleep 1
 
+b2_ns=$($PY -c 'import time; print(time.monotonic_ns())')
 spawn 60 "$work/bedside2.txt" "$BEDSIDE" --file "$video" \
   --passphrase-file "$work/pass" "127.0.0.1:$port"
 b2=$spawned
@@ -47,25 +48,28 @@ check "the bedside said it connected with AES" \
   grep -q "connected to the station at 127.0.0.1:$port (SRT latency [0-9]* ms, AES-256)" \
   "$work/bedside2.txt"
 
-# The haptic log against the frames' arrival times in its own time base:
+# The haptic log against the frames' arrival times in its own time base
+# (the latency CSV lists every frame that reached the sink):
 # between the last frame of the first bedside + watchdog (0.1 s) + ramp
 # (0.02 s) + 30 ms of scheduling slack and 20 ms before the first frame of
 # the second (force_t is taken up to a few ms late, see docs/tele.md),
 # every commanded force is exactly zero; before and after, some is not.
-$PY - "$work/haptic.csv" "$work/lat.csv" <<'PYEOF' || fail "haptic log against the frames"
+$PY - "$work/haptic.csv" "$work/lat.csv" "$b2_ns" <<'PYEOF' || fail "haptic log against the frames"
 import csv, sys
 rows = [list(map(float, r)) for r in list(csv.reader(open(sys.argv[1])))[1:]]
 lat = list(csv.DictReader(open(sys.argv[2])))
-ft = [float(r["force_t"]) for r in lat]
-gaps = [(ft[i], ft[i + 1]) for i in range(len(ft) - 1) if ft[i + 1] - ft[i] > 1.0]
+b2_ns = int(sys.argv[3])  # CLOCK_MONOTONIC when the second bedside started
+first = [float(r["force_t"]) for r in lat if int(r["force_ns"]) < b2_ns]
+second = [float(r["force_t"]) for r in lat if int(r["force_ns"]) >= b2_ns]
 bad = 0
 def check(ok, text):
     global bad
     print(("ok: " if ok else "FAIL: ") + text)
     bad += not ok
-check(len(gaps) == 1, "one gap in the frames reaching the haptic sink (%d)" % len(gaps))
-if gaps:
-    t1, t2 = gaps[0]
+check(first and second and second[0] - first[-1] > 1.0,
+      "frames from both bedsides reached the haptic sink, apart by more than 1 s")
+if first and second:
+    t1, t2 = first[-1], second[0]
     before = [r for r in rows if r[0] < t1]
     quiet = [r for r in rows if t1 + 0.15 < r[0] < t2 - 0.02]
     after = [r for r in rows if r[0] > t2]
@@ -79,9 +83,10 @@ if gaps:
           % (nz(after), len(after)))
 peak = max((r[4] ** 2 + r[5] ** 2 + r[6] ** 2) ** 0.5 for r in rows)
 check(peak <= 3.3 + 1e-9, "force within max-force 3.3 N (peak %.3f N)" % peak)
-order = all(int(r["capture_ns"]) < int(r["arrive_ns"]) < int(r["force_ns"]) for r in lat)
-check(order and len(lat) > 20, "%d frames stamped at capture, arrival and haptic sink, in order"
-      % len(lat))
+stamped = [r for r in lat if int(r["capture_ns"]) >= 0]
+order = all(int(r["capture_ns"]) < int(r["arrive_ns"]) < int(r["force_ns"]) for r in stamped)
+check(order and len(stamped) > 20, "%d of %d frames at the haptic sink stamped at capture, "
+      "arrival and sink, in order" % (len(stamped), len(lat)))
 sys.exit(1 if bad else 0)
 PYEOF
 
