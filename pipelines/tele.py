@@ -979,11 +979,18 @@ class Station:
         bus = self.proc.get_bus()
         bus.add_signal_watch()
         bus.connect("message", self.on_proc_msg)
-        # hapticsink's log counts seconds from its start(), which runs
-        # within this state change: the moment before it is the time base
-        # that the latency CSV's force_t refers to (a few ms early at most).
-        self.haptic_t0 = now_ns()
-        if self.proc.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
+        # hapticsink's log counts seconds from its start(), which GstBaseSink
+        # calls on NULL -> READY: bracket that moment by taking the sink to
+        # READY alone, so the latency CSV's force_t is in the log's time
+        # base, late by at most the bracket.
+        t_a = now_ns()
+        ok = hs.set_state(Gst.State.READY) != Gst.StateChangeReturn.FAILURE
+        t_b = now_ns()
+        self.haptic_t0 = t_a
+        if t_b - t_a > 10e6:
+            say(self.PROG, "note: the haptic sink took %.0f ms to start; force_t in the latency "
+                "CSV may be late by as much" % ((t_b - t_a) / 1e6))
+        if not ok or self.proc.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             say(self.PROG, "error: the processing pipeline would not start (haptic device '%s'?)"
                 % self.opts["haptic"])
             self.stop(1)

@@ -69,7 +69,16 @@ wait_after() {
   done
   return 1
 }
-lines() { wc -l < "$1"; }
+lines() { if [ -f "$1" ]; then wc -l < "$1"; else echo 0; fi; }
+# wait_rows FILE N SECONDS: until FILE has at least N lines.
+wait_rows() {
+  local i=0 n=$(( $3 * 10 ))
+  while [ $i -lt $n ]; do
+    [ "$(lines "$1")" -ge "$2" ] && return 0
+    sleep 0.1; i=$((i + 1))
+  done
+  return 1
+}
 
 alive() { kill -0 "$1" 2>/dev/null; }
 

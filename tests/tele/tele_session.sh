@@ -13,17 +13,19 @@ chmod 600 "$work/pass"
 export SKINROUGH_TELE_LATENCY_CSV=$work/lat.csv
 
 SKINROUGH_SRT_PASSPHRASE="a passphrase for the loopback test" \
-  spawn 120 "$work/station.txt" "$STATION" --headless --haptic sim \
+  spawn 300 "$work/station.txt" "$STATION" --headless --haptic sim \
   --log "$work/haptic.csv" --record "$work/rec.mp4" "$port"
 station=$spawned
 wait_for "$work/station.txt" "listening on port $port" 20 || fail "the station did not listen"
 
-spawn 60 "$work/bedside1.txt" "$BEDSIDE" --file "$video" \
+spawn 150 "$work/bedside1.txt" "$BEDSIDE" --file "$video" \
   --passphrase-file "$work/pass" "127.0.0.1:$port"
 b1=$spawned
 check "the station palpates the first bedside's video" \
   wait_for "$work/station.txt" "receiving 320x240 video; palpating" 30
-sleep 3
+# on a busy machine the chain's first frame can take seconds: go on once
+# 20 frames have reached the haptic sink (one row each in the CSV)
+check "frames reach the haptic sink" wait_rows "$work/lat.csv" 21 90
 at=$(lines "$work/station.txt")
 kill -KILL "$b1"; wait "$b1" 2>/dev/null
 check "a warning says the video stopped" \
@@ -34,12 +36,14 @@ check "the station is alive after the bedside was killed" alive "$station"
 sleep 1
 
 b2_ns=$($PY -c 'import time; print(time.monotonic_ns())')
-spawn 60 "$work/bedside2.txt" "$BEDSIDE" --file "$video" \
+spawn 150 "$work/bedside2.txt" "$BEDSIDE" --file "$video" \
   --passphrase-file "$work/pass" "127.0.0.1:$port"
 b2=$spawned
 check "a second bedside is palpated again" \
   wait_after "$work/station.txt" "$at" "video from the bedside again; palpation resumes" 30
-sleep 3
+n1=$(lines "$work/lat.csv")
+check "frames of the second bedside reach the haptic sink" \
+  wait_rows "$work/lat.csv" $((n1 + 20)) 90
 kill -INT "$station"; wait "$station"; rc=$?
 check "Ctrl-C on the station exits 0 (rc $rc)" [ "$rc" -eq 0 ]
 kill -INT "$b2"; wait "$b2"; rc=$?
@@ -85,7 +89,7 @@ peak = max((r[4] ** 2 + r[5] ** 2 + r[6] ** 2) ** 0.5 for r in rows)
 check(peak <= 3.3 + 1e-9, "force within max-force 3.3 N (peak %.3f N)" % peak)
 stamped = [r for r in lat if int(r["capture_ns"]) >= 0]
 order = all(int(r["capture_ns"]) < int(r["arrive_ns"]) < int(r["force_ns"]) for r in stamped)
-check(order and len(stamped) > 20, "%d of %d frames at the haptic sink stamped at capture, "
+check(order and len(stamped) >= 40, "%d of %d frames at the haptic sink stamped at capture, "
       "arrival and sink, in order" % (len(stamped), len(lat)))
 sys.exit(1 if bad else 0)
 PYEOF
@@ -108,7 +112,7 @@ p.set_state(Gst.State.PLAYING)
 msg = p.get_bus().timed_pop_filtered(30 * Gst.SECOND, Gst.MessageType.EOS | Gst.MessageType.ERROR)
 p.set_state(Gst.State.NULL)
 ok = (len(v) == 1 and v[0].get_width() == 320 and v[0].get_height() == 240 and dur > 5
-      and msg is not None and msg.type == Gst.MessageType.EOS and n[0] > 30)
+      and msg is not None and msg.type == Gst.MessageType.EOS and n[0] >= 40)
 print("%s: recording %d x %d, %.1f s, %d frames decoded" % ("ok" if ok else "FAIL",
       v[0].get_width() if v else 0, v[0].get_height() if v else 0, dur, n[0]))
 sys.exit(0 if ok else 1)
