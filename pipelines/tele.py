@@ -20,7 +20,8 @@ Environment (both ends):
                              reached the station's parser, reached the
                              haptic sink; -1 where the frame's stamp was not
                              read), force_t (the last in the time base of
-                             the haptic log, s)
+                             the haptic log, s), force_t_err (force_t may
+                             be late by up to this, s)
   SKINROUGH_TELE_LOOP=0      (bedside, --file) play the file once, then end
   SKINROUGH_TELE_SIZE=WxH    (bedside) scale the video to this size first
   SKINROUGH_TELE_FPS=N       (bedside) frame rate to send (default 30)
@@ -673,7 +674,7 @@ class Station:
         path = os.environ.get("SKINROUGH_TELE_LATENCY_CSV")
         if path:
             self.lat_csv = open(path, "w", buffering=1)
-            self.lat_csv.write("seq,capture_ns,arrive_ns,force_ns,force_t\n")
+            self.lat_csv.write("seq,capture_ns,arrive_ns,force_ns,force_t,force_t_err\n")
         SrtLogWatch(self.PROG, self.on_reject)
 
     # receiver -----------------------------------------------------------
@@ -987,9 +988,7 @@ class Station:
         ok = hs.set_state(Gst.State.READY) != Gst.StateChangeReturn.FAILURE
         t_b = now_ns()
         self.haptic_t0 = t_a
-        if t_b - t_a > 10e6:
-            say(self.PROG, "note: the haptic sink took %.0f ms to start; force_t in the latency "
-                "CSV may be late by as much" % ((t_b - t_a) / 1e6))
+        self.haptic_t0_err = t_b - t_a
         if not ok or self.proc.set_state(Gst.State.PLAYING) == Gst.StateChangeReturn.FAILURE:
             say(self.PROG, "error: the processing pipeline would not start (haptic device '%s'?)"
                 % self.opts["haptic"])
@@ -1004,8 +1003,9 @@ class Station:
                 self.latencies.append((t - stamp[0]) / 1e6)
                 self.all_latencies.append((t - stamp[0]) / 1e6)
             if self.lat_csv is not None:
-                self.lat_csv.write("%d,%d,%d,%d,%.6f\n" % (stamp[1], stamp[0], stamp[2], t,
-                                                           (t - self.haptic_t0) * 1e-9))
+                self.lat_csv.write("%d,%d,%d,%d,%.6f,%.6f\n" % (
+                    stamp[1], stamp[0], stamp[2], t, (t - self.haptic_t0) * 1e-9,
+                    self.haptic_t0_err * 1e-9))
         return Gst.PadProbeReturn.OK
 
     def on_proc_msg(self, bus, msg):
@@ -1048,6 +1048,7 @@ class Station:
     announced = False
     eos_wait = False
     haptic_t0 = 0
+    haptic_t0_err = 0
 
     def stop(self, code):
         """Ends the session: the receiver at once, then EOS through the

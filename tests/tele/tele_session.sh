@@ -55,8 +55,8 @@ check "the bedside said it connected with AES" \
 # The haptic log against the frames' arrival times in its own time base
 # (the latency CSV lists every frame that reached the sink):
 # between the last frame of the first bedside + watchdog (0.1 s) + ramp
-# (0.02 s) + 30 ms of scheduling slack and 20 ms before the first frame of
-# the second (force_t is taken up to a few ms late, see docs/tele.md),
+# (0.02 s) + 30 ms of scheduling slack and 20 ms (or force_t_err, how late
+# force_t may be, if more) before the first frame of the second,
 # every commanded force is exactly zero; before and after, some is not.
 $PY - "$work/haptic.csv" "$work/lat.csv" "$b2_ns" <<'PYEOF' || fail "haptic log against the frames"
 import csv, sys
@@ -75,14 +75,16 @@ check(first and second and second[0] - first[-1] > 1.0,
 if first and second:
     t1, t2 = first[-1], second[0]
     before = [r for r in rows if r[0] < t1]
-    quiet = [r for r in rows if t1 + 0.15 < r[0] < t2 - 0.02]
+    err = max(float(r["force_t_err"]) for r in lat)
+    quiet = [r for r in rows if t1 + 0.15 < r[0] < t2 - max(0.02, err)]
     after = [r for r in rows if r[0] > t2]
     nz = lambda rs: sum(1 for r in rs if r[4] or r[5] or r[6])
     check(nz(before) > 0, "force while the first bedside sends (%d nonzero ticks of %d)"
           % (nz(before), len(before)))
     check(len(quiet) > 500 and nz(quiet) == 0,
           "force exactly zero from %.3f s (last frame %.3f s + 150 ms) to the next frame at %.3f s"
-          " - 20 ms (%d ticks, %d nonzero)" % (t1 + 0.15, t1, t2, len(quiet), nz(quiet)))
+          " - %.0f ms (%d ticks, %d nonzero)" % (t1 + 0.15, t1, t2, 1e3 * max(0.02, err), len(quiet),
+                                             nz(quiet)))
     check(nz(after) > 0, "force again with the second bedside (%d nonzero ticks of %d)"
           % (nz(after), len(after)))
 peak = max((r[4] ** 2 + r[5] ** 2 + r[6] ** 2) ** 0.5 for r in rows)
