@@ -180,6 +180,45 @@ draw_text (SrAnnotator * a, uint8_t * rgb, size_t stride,
   }
 }
 
+void
+sr_annotate_range (const float *R, size_t n, const SrSurfStats * st,
+    const SrAnnotateParams * p, double *lo, double *hi)
+{
+  if (p->auto_scale) {
+    auto_range (R, n, st, lo, hi);
+  } else {
+    *lo = p->scale_min;
+    *hi = p->scale_max;
+  }
+}
+
+void
+sr_annotate_decorate (SrAnnotator * a, uint8_t * rgb, size_t stride,
+    const SrSurfStats * st, const SrAnnotateParams * p, double lo, double hi)
+{
+  if (p->draw_bar)
+    draw_bar (a, rgb, stride, lo, hi, p->cmap);
+  if (p->draw_text && st)
+    draw_text (a, rgb, stride, st);
+}
+
+void
+sr_annotator_free_rect (const SrAnnotator * a, int rect[4])
+{
+  int top = 8 + 4 * a->line_h + 8;
+  int right = a->bar_x - 8;
+  rect[0] = 0;
+  rect[1] = 0;
+  rect[2] = a->w;
+  rect[3] = a->h;
+  if (a->h >= 24 && a->w >= 64 && a->h - top >= a->h / 2) {
+    rect[1] = top;
+    rect[3] = a->h - top - 4;
+  }
+  if (a->bar_x >= 0 && a->bar_h >= 16 && a->w >= 64 && right > a->w / 2)
+    rect[2] = right;
+}
+
 int
 sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     const SrSurfStats * st, const SrAnnotateParams * p, double *lo_out,
@@ -188,12 +227,7 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
   double lo, hi, alpha;
   if (!a || !rgb || !R || !p || stride < (size_t) a->w * 3)
     return -1;
-  if (p->auto_scale) {
-    auto_range (R, (size_t) a->fw * a->fh, st, &lo, &hi);
-  } else {
-    lo = p->scale_min;
-    hi = p->scale_max;
-  }
+  sr_annotate_range (R, (size_t) a->fw * a->fh, st, p, &lo, &hi);
   if (lo_out)
     *lo_out = lo;
   if (hi_out)
@@ -236,9 +270,6 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     sr_cv_rect_rgb (rgb, stride, a->w, a->h, st->roi.x, st->roi.y,
         st->roi.width, st->roi.height, white, t);
   }
-  if (p->draw_bar)
-    draw_bar (a, rgb, stride, lo, hi, p->cmap);
-  if (p->draw_text && st)
-    draw_text (a, rgb, stride, st);
+  sr_annotate_decorate (a, rgb, stride, st, p, lo, hi);
   return 0;
 }

@@ -45,6 +45,20 @@ int sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride,
     const float *R, const SrSurfStats * st, const SrAnnotateParams * p,
     double *lo, double *hi);
 
+/* The range of R the colour map spans for these parameters (auto or
+ * fixed), as sr_annotate uses it. */
+void sr_annotate_range (const float *R, size_t n, const SrSurfStats * st,
+    const SrAnnotateParams * p, double *lo, double *hi);
+
+/* Only the colour bar (range lo .. hi) and the statistics text (st may be
+ * NULL), as p asks, over a picture drawn by someone else. */
+void sr_annotate_decorate (SrAnnotator * a, uint8_t * rgb, size_t stride,
+    const SrSurfStats * st, const SrAnnotateParams * p, double lo, double hi);
+
+/* The rectangle the bar (on the right) and the four text lines (top) leave
+ * free: x, y, w, h. The whole frame when it is too small for either. */
+void sr_annotator_free_rect (const SrAnnotator * a, int rect[4]);
+
 /* Fills an RGB frame with the neutral background (mid grey). */
 void sr_annotate_background (uint8_t * rgb, size_t stride, int w, int h);
 

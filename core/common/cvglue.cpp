@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace {
 
@@ -234,6 +235,31 @@ sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
     cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
     cv::rectangle (m, cv::Rect (x, y, w, h), cv::Scalar (col[0], col[1], col[2]),
         thickness, cv::LINE_8);
+  } catch (const cv::Exception &) {
+    return -2;
+  }
+  return 0;
+}
+
+extern "C" int
+sr_cv_polyline_rgb (uint8_t *rgb, size_t stride, int width, int height,
+    const double *xy, int n, const uint8_t col[3], int thickness)
+{
+  if (!rgb || !xy || n < 1 || width <= 0 || height <= 0 || thickness < 1)
+    return -1;
+  try {
+    cv::Mat m = wrap (rgb, width, height, CV_8UC3, stride);
+    const int shift = 4;        // 1/16 pixel
+    std::vector<cv::Point> pts (n);
+    for (int i = 0; i < n; i++)
+      pts[i] = cv::Point ((int) std::lround (xy[2 * i] * (1 << shift)),
+          (int) std::lround (xy[2 * i + 1] * (1 << shift)));
+    if (n == 1)
+      cv::circle (m, pts[0], (thickness + 1) << shift,
+          cv::Scalar (col[0], col[1], col[2]), -1, cv::LINE_AA, shift);
+    else
+      cv::polylines (m, pts, false, cv::Scalar (col[0], col[1], col[2]),
+          thickness, cv::LINE_AA, shift);
   } catch (const cv::Exception &) {
     return -2;
   }

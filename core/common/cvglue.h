@@ -67,6 +67,11 @@ int sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height,
 int sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height,
     int x, int y, int w, int h, const uint8_t col[3], int thickness);
 
+/* Draws an open polyline through n points (xy: x0, y0, x1, y1, ...; pixel
+ * coordinates, fractions kept) on an 8-bit RGB image, antialiased. */
+int sr_cv_polyline_rgb (uint8_t *rgb, size_t stride, int width, int height,
+    const double *xy, int n, const uint8_t col[3], int thickness);
+
 /* Resizes a float32 plane bilinearly (cv::resize INTER_LINEAR). */
 int sr_cv_resize_f32 (const float *src, size_t src_stride, int sw, int sh,
     float *dst, size_t dst_stride, int dw, int dh);

@@ -26,6 +26,7 @@
 #include "io/npy.h"
 #include "io/ply.h"
 #include "skinmeta.h"
+#include "skinplots.h"
 #include "toolio.h"
 
 static const char help_text[] =
@@ -51,7 +52,8 @@ static const char help_text[] =
     "    For one image (an input that yields a single frame) the files go\n"
     "    straight into DIR. For a video or a folder, frame N (counting\n"
     "    from 0) goes into DIR/frame-NNNNNN/, and DIR/stats.csv and\n"
-    "    DIR/stats.jsonl hold one line of statistics per frame. Each frame\n"
+    "    DIR/stats.jsonl hold one line of statistics per frame (stats.png\n"
+    "    plots mean R, ROI mean R and Sa against time). Each frame\n"
     "    folder holds, for a W x H input:\n"
     "\n"
     "      intensity.npy   (H, W)      grey level after the contrast stretch\n"
@@ -64,6 +66,7 @@ static const char help_text[] =
     "                      quality = R, triangle faces; (W+1)(H+1) vertices\n"
     "                      and 2WH triangles when nothing is missing\n"
     "      roughness.png   the annotated roughness map from roughness\n"
+    "      relief.png      shaded 3D view of the mesh coloured by R (W x H)\n"
     "      stats.json      width, height, method, mean, variance, sa, sq,\n"
     "                      ssk, sku, sz; roi, roi_mean, roi_variance when a\n"
     "                      region was given; also source, frame, timestamp,\n"
@@ -440,7 +443,10 @@ static int
 commit_frame (Run * r, Frame * f, const char *dir)
 {
   char err[512];
-  if (write_frame_files (f, dir, r->o->pixel_size, err, sizeof err)) {
+  if (write_frame_files (f, dir, r->o->pixel_size, err, sizeof err)
+      || sr_plot_relief_png (dir, f->surface, f->surface + 2 * (size_t) f->sw
+          * f->sh, f->sw, f->sh, r->o->pixel_size, (int) r->o->form_degree,
+          r->o->has_roi ? r->o->roi : NULL, err, sizeof err)) {
     run_fail (r, "%s", err);
     return -1;
   }
@@ -1019,6 +1025,7 @@ main (int argc, char **argv)
         "roi_mean,roi_variance\n");
     GString *jsonl = g_string_new (NULL);
     int multi = folder || r.frame_dirs->len > 1;
+    SrStatsSeries *series = sr_stats_series_new ();
     for (i = 0; i < r.frame_dirs->len; i++) {
       const Stats *st = &g_array_index (r.stats, Stats, i);
       GstClockTime pts = g_array_index (r.frame_pts, GstClockTime, i);
@@ -1033,6 +1040,9 @@ main (int argc, char **argv)
             "outside the %dx%d image; roi_mean and roi_variance are null\n",
             o.roi[0], o.roi[1], o.roi[2], o.roi[3], W, H);
       stats_json (j, &o, st, W, H, src, (int) i, pts);
+      sr_stats_series_add (series, GST_CLOCK_TIME_IS_VALID (pts) ? (double)
+          pts / GST_SECOND : NAN, st->mean, st->has_roi ? st->roi_mean : NAN,
+          st->sa);
       g_string_append_c (j, '\n');
       if (sr_io_write_file (p, j->str, j->len, err, sizeof err)) {
         fprintf (stderr, "skinrough: %s\n", err);
@@ -1077,7 +1087,14 @@ main (int argc, char **argv)
         failures++;
       }
       g_free (p);
+      p = g_build_filename (o.out, "stats.png", NULL);
+      if (sr_stats_series_write_png (series, p, err, sizeof err)) {
+        fprintf (stderr, "skinrough: %s\n", err);
+        failures++;
+      }
+      g_free (p);
     }
+    sr_stats_series_free (series);
     g_string_free (csv, TRUE);
     g_string_free (jsonl, TRUE);
   }
