@@ -1,11 +1,14 @@
 /* gstroughness.c: roughness element, kind=height -> annotated video/x-raw or
  * kind=surface (z, K, R), and the per-frame 'roughness' bus message.
  *
- * Per size (set_caps): the surface work (core/rough/surface.h), the annotator,
- * the RGB -> output format converter and a pool for the surface buffers
- * that ride on the video as SrSurfaceMeta. Per source format: the converter
- * of the SrSourceFrameMeta frame to RGB, made when a new format or size
- * arrives. A frame allocates no per-vertex memory.
+ * Per size (set_caps, built aside, the old state kept when it refuses): the
+ * surface work (core/rough/surface.h), the views (core/annotate/view.h), the
+ * RGB -> output converter, a pool for the surface buffers that ride on the
+ * video as SrSurfaceMeta, and the per-frame path (video or surface), as
+ * gstgamma.c picks it in set_info. Per source format and view: the converter
+ * of the SrSourceFrameMeta frame into the view's source rectangle. A frame
+ * allocates no per-vertex memory; the view (same frame size for all) and
+ * its angles change while playing.
  *
  * Region of interest: a GstVideoRegionOfInterestMeta on the input buffer
  * (upstream knows the frame best, e.g. a detector) wins over the roi-*
@@ -16,7 +19,7 @@
 #include "skinmeta.h"
 #include "fieldpool.h"
 #include "rough/surface.h"
-#include "annotate/annotate.h"
+#include "annotate/view.h"
 
 #include <math.h>
 #include <string.h>
@@ -32,51 +35,59 @@ GST_DEBUG_CATEGORY_STATIC (sr_roughness_debug);
 #define DEFAULT_SCALE_MAX 0.005
 #define DEFAULT_COLORMAP SR_CMAP_VIRIDIS
 #define DEFAULT_ALPHA 0.6
+#define DEFAULT_VIEW SR_VIEW_MAP
 
 enum {
-  PROP_0,
-  PROP_PIXEL_SIZE,
-  PROP_FORM_DEGREE,
-  PROP_ROI_X,
-  PROP_ROI_Y,
-  PROP_ROI_WIDTH,
-  PROP_ROI_HEIGHT,
-  PROP_MESSAGE,
-  PROP_SCALE_MODE,
-  PROP_SCALE_MIN,
-  PROP_SCALE_MAX,
-  PROP_COLORMAP,
-  PROP_ALPHA
+  PROP_0, PROP_PIXEL_SIZE, PROP_FORM_DEGREE, PROP_ROI_X, PROP_ROI_Y,
+  PROP_ROI_WIDTH, PROP_ROI_HEIGHT, PROP_MESSAGE, PROP_SCALE_MODE,
+  PROP_SCALE_MIN, PROP_SCALE_MAX, PROP_COLORMAP, PROP_ALPHA, PROP_VIEW,
+  PROP_ELEVATION, PROP_AZIMUTH, PROP_EXAGGERATION, PROP_LIGHT_ELEVATION,
+  PROP_LIGHT_AZIMUTH
 };
 
-struct _SrRoughness {
-  GstBaseTransform parent;
-
-  /* properties, under the object lock */
-  gdouble pixel_size;
-  gint form_degree;
-  gint roi_x, roi_y, roi_w, roi_h;
-  gboolean message;
-  SrRoughnessScaleMode scale_mode;
-  gdouble scale_min, scale_max;
-  SrColormap colormap;
-  gdouble alpha;
-
-  /* per size, streaming thread only */
+/* What one negotiated size needs; built aside by set_caps. */
+typedef struct {
   SrFieldInfo in_info;
   gboolean video_out;
   GstVideoInfo out_info;        /* video mode */
   GstVideoInfo rgb_info;        /* RGB at the output size */
   SrSurface *surface;
-  SrAnnotator *annotator;
+  SrViewer *viewer;
   GstVideoConverter *out_conv;  /* RGB -> output format, NULL for RGB */
   GstBuffer *rgb_scratch;       /* RGB frame when the output is not RGB */
   GstBufferPool *surface_pool;  /* surface buffers for SrSurfaceMeta */
   GstCaps *surface_caps;
-  gboolean configured;          /* the last set_caps succeeded */
-  /* per source format */
+  /* per source format and view */
   GstVideoConverter *src_conv;
   GstVideoInfo src_info;
+  gint src_rect[4];
+} SizeState;
+
+/* The properties one frame uses, copied under the object lock. */
+typedef struct {
+  gdouble p;
+  SrRoi roi;
+  SrAnnotateParams ap;
+  SrView view;
+  SrReliefParams rp;
+} FrameParams;
+
+typedef GstFlowReturn (*ProcessFunc) (SrRoughness * self, GstBuffer * inbuf,
+    GstMapInfo * in, GstBuffer * outbuf, const FrameParams * fp,
+    SrSurfStats * st);
+
+struct _SrRoughness {
+  GstBaseTransform parent;
+
+  /* properties, under the object lock */
+  FrameParams props;            /* pixel size, region, colours, view */
+  gint form_degree;
+  gboolean message;
+  SrRoughnessScaleMode scale_mode;
+
+  /* per size, streaming thread only */
+  SizeState st;
+  ProcessFunc process;          /* chosen by set_caps */
 };
 
 G_DEFINE_TYPE (SrRoughness, sr_roughness, GST_TYPE_BASE_TRANSFORM);
@@ -98,6 +109,16 @@ static GstStaticPadTemplate src_template = GST_STATIC_PAD_TEMPLATE ("src",
     GST_STATIC_CAPS (GST_VIDEO_CAPS_MAKE (VIDEO_FORMATS) "; "
         SR_FIELD_CAPS ("surface")));
 
+static GType
+enum_type (gsize * id, const gchar * name, const GEnumValue * values)
+{
+  if (g_once_init_enter (id)) {
+    GType t = g_enum_register_static (name, values);
+    g_once_init_leave (id, t);
+  }
+  return (GType) * id;
+}
+
 GType
 sr_roughness_scale_mode_get_type (void)
 {
@@ -109,11 +130,7 @@ sr_roughness_scale_mode_get_type (void)
           "colours for recordings)", "fixed"},
     {0, NULL, NULL}
   };
-  if (g_once_init_enter (&id)) {
-    GType t = g_enum_register_static ("SrRoughnessScaleMode", values);
-    g_once_init_leave (&id, t);
-  }
-  return (GType) id;
+  return enum_type (&id, "SrRoughnessScaleMode", values);
 }
 
 GType
@@ -130,11 +147,22 @@ sr_roughness_colormap_get_type (void)
         "cividis"},
     {0, NULL, NULL}
   };
-  if (g_once_init_enter (&id)) {
-    GType t = g_enum_register_static ("SrRoughnessColormap", values);
-    g_once_init_leave (&id, t);
-  }
-  return (GType) id;
+  return enum_type (&id, "SrRoughnessColormap", values);
+}
+
+GType
+sr_roughness_view_get_type (void)
+{
+  static gsize id = 0;
+  static const GEnumValue values[] = {
+    {SR_VIEW_MAP, "The roughness map over the camera frame", "map"},
+    {SR_VIEW_RELIEF, "Shaded perspective relief of the mesh coloured by R",
+        "relief"},
+    {SR_VIEW_SPLIT, "The map (left half) beside the relief (right half)",
+        "split"},
+    {0, NULL, NULL}
+  };
+  return enum_type (&id, "SrRoughnessView", values);
 }
 
 /* ------------------------------------------------------------------ caps */
@@ -253,109 +281,107 @@ sr_roughness_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
 }
 
 static void
-free_size_state (SrRoughness * self)
+size_state_clear (SizeState * z)
 {
-  g_clear_pointer (&self->surface, sr_surface_free);
-  g_clear_pointer (&self->annotator, sr_annotator_free);
-  g_clear_pointer (&self->out_conv, gst_video_converter_free);
-  g_clear_pointer (&self->src_conv, gst_video_converter_free);
-  gst_clear_buffer (&self->rgb_scratch);
-  gst_clear_caps (&self->surface_caps);
-  if (self->surface_pool) {
-    gst_buffer_pool_set_active (self->surface_pool, FALSE);
-    gst_clear_object (&self->surface_pool);
+  g_clear_pointer (&z->surface, sr_surface_free);
+  g_clear_pointer (&z->viewer, sr_viewer_free);
+  g_clear_pointer (&z->out_conv, gst_video_converter_free);
+  g_clear_pointer (&z->src_conv, gst_video_converter_free);
+  gst_clear_buffer (&z->rgb_scratch);
+  gst_clear_caps (&z->surface_caps);
+  if (z->surface_pool) {
+    gst_buffer_pool_set_active (z->surface_pool, FALSE);
+    gst_clear_object (&z->surface_pool);
   }
 }
 
+/* Builds the state of one size into z; FALSE (with an element error) when
+ * the caps cannot be served. */
 static gboolean
-sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
+size_state_build (SrRoughness * self, SizeState * z, GstCaps * incaps,
     GstCaps * outcaps)
 {
-  SrRoughness *self = SR_ROUGHNESS (trans);
   gchar *why = NULL;
   gint degree;
   SrFieldInfo sinfo;
 
-  free_size_state (self);
-  self->configured = FALSE;
-  if (!sr_field_info_from_caps (&self->in_info, incaps, &why) ||
-      self->in_info.kind != SR_FIELD_HEIGHT) {
+  if (!sr_field_info_from_caps (&z->in_info, incaps, &why) ||
+      z->in_info.kind != SR_FIELD_HEIGHT) {
     GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
         ("roughness takes a kind=height field: %s", why ? why :
             "the input caps are not a height field"));
     g_free (why);
     return FALSE;
   }
-  self->video_out = gst_structure_has_name (gst_caps_get_structure (outcaps,
+  z->video_out = gst_structure_has_name (gst_caps_get_structure (outcaps,
           0), "video/x-raw");
   GST_OBJECT_LOCK (self);
   degree = self->form_degree;
   GST_OBJECT_UNLOCK (self);
 
-  self->surface = sr_surface_new (self->in_info.width, self->in_info.height,
+  z->surface = sr_surface_new (z->in_info.width, z->in_info.height,
       degree);
-  if (!self->surface) {
+  if (!z->surface) {
     GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, (NULL),
         ("cannot allocate the surface work for a %dx%d field",
-            self->in_info.width, self->in_info.height));
+            z->in_info.width, z->in_info.height));
     return FALSE;
   }
 
-  if (self->video_out) {
+  if (z->video_out) {
     gint vw, vh;
-    if (self->in_info.width < 2 || self->in_info.height < 2) {
+    if (z->in_info.width < 2 || z->in_info.height < 2) {
       GST_ELEMENT_ERROR (self, STREAM, FORMAT,
           ("A %dx%d height field has no facets, so there is no frame to "
-              "annotate.", self->in_info.width, self->in_info.height),
+              "annotate.", z->in_info.width, z->in_info.height),
           ("the annotated video is (W-1)x(H-1) pixels; feed at least 2x2 "
               "vertices or ask for kind=surface"));
       return FALSE;
     }
-    if (!gst_video_info_from_caps (&self->out_info, outcaps))
+    if (!gst_video_info_from_caps (&z->out_info, outcaps))
       return FALSE;
-    vw = GST_VIDEO_INFO_WIDTH (&self->out_info);
-    vh = GST_VIDEO_INFO_HEIGHT (&self->out_info);
-    if (vw != self->in_info.width - 1 || vh != self->in_info.height - 1) {
+    vw = GST_VIDEO_INFO_WIDTH (&z->out_info);
+    vh = GST_VIDEO_INFO_HEIGHT (&z->out_info);
+    if (vw != z->in_info.width - 1 || vh != z->in_info.height - 1) {
       GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
           ("video %dx%d does not match the %dx%d field (expected %dx%d)", vw,
-              vh, self->in_info.width, self->in_info.height,
-              self->in_info.width - 1, self->in_info.height - 1));
+              vh, z->in_info.width, z->in_info.height,
+              z->in_info.width - 1, z->in_info.height - 1));
       return FALSE;
     }
-    gst_video_info_set_format (&self->rgb_info, GST_VIDEO_FORMAT_RGB, vw, vh);
+    gst_video_info_set_format (&z->rgb_info, GST_VIDEO_FORMAT_RGB, vw, vh);
     /* GstVideoConverter converts neither rate nor interlacing */
-    GST_VIDEO_INFO_FPS_N (&self->rgb_info) = GST_VIDEO_INFO_FPS_N (&self->out_info);
-    GST_VIDEO_INFO_FPS_D (&self->rgb_info) = GST_VIDEO_INFO_FPS_D (&self->out_info);
-    GST_VIDEO_INFO_INTERLACE_MODE (&self->rgb_info) =
-        GST_VIDEO_INFO_INTERLACE_MODE (&self->out_info);
-    self->annotator = sr_annotator_new (vw, vh, self->in_info.width,
-        self->in_info.height);
-    if (!self->annotator)
+    GST_VIDEO_INFO_FPS_N (&z->rgb_info) = GST_VIDEO_INFO_FPS_N (&z->out_info);
+    GST_VIDEO_INFO_FPS_D (&z->rgb_info) = GST_VIDEO_INFO_FPS_D (&z->out_info);
+    GST_VIDEO_INFO_INTERLACE_MODE (&z->rgb_info) =
+        GST_VIDEO_INFO_INTERLACE_MODE (&z->out_info);
+    z->viewer = sr_viewer_new (vw, vh, z->in_info.width, z->in_info.height);
+    if (!z->viewer)
       return FALSE;
-    if (GST_VIDEO_INFO_FORMAT (&self->out_info) != GST_VIDEO_FORMAT_RGB) {
-      self->out_conv = gst_video_converter_new (&self->rgb_info,
-          &self->out_info, NULL);
-      self->rgb_scratch = gst_buffer_new_allocate (NULL,
-          GST_VIDEO_INFO_SIZE (&self->rgb_info), NULL);
-      if (!self->out_conv || !self->rgb_scratch) {
+    if (GST_VIDEO_INFO_FORMAT (&z->out_info) != GST_VIDEO_FORMAT_RGB) {
+      z->out_conv = gst_video_converter_new (&z->rgb_info,
+          &z->out_info, NULL);
+      z->rgb_scratch = gst_buffer_new_allocate (NULL,
+          GST_VIDEO_INFO_SIZE (&z->rgb_info), NULL);
+      if (!z->out_conv || !z->rgb_scratch) {
         GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
             ("cannot convert RGB to %s",
                 gst_video_format_to_string (GST_VIDEO_INFO_FORMAT
-                    (&self->out_info))));
+                    (&z->out_info))));
         return FALSE;
       }
     }
     /* surface buffers that travel as SrSurfaceMeta */
-    sr_field_info_init (&sinfo, SR_FIELD_SURFACE, self->in_info.width,
-        self->in_info.height, self->in_info.fps_n, self->in_info.fps_d);
-    self->surface_caps = sr_field_info_to_caps (&sinfo);
-    self->surface_pool = gst_buffer_pool_new ();
+    sr_field_info_init (&sinfo, SR_FIELD_SURFACE, z->in_info.width,
+        z->in_info.height, z->in_info.fps_n, z->in_info.fps_d);
+    z->surface_caps = sr_field_info_to_caps (&sinfo);
+    z->surface_pool = gst_buffer_pool_new ();
     {
-      GstStructure *config = gst_buffer_pool_get_config (self->surface_pool);
-      gst_buffer_pool_config_set_params (config, self->surface_caps,
+      GstStructure *config = gst_buffer_pool_get_config (z->surface_pool);
+      gst_buffer_pool_config_set_params (config, z->surface_caps,
           (guint) sr_field_info_size (&sinfo), 2, 0);
-      if (!gst_buffer_pool_set_config (self->surface_pool, config) ||
-          !gst_buffer_pool_set_active (self->surface_pool, TRUE)) {
+      if (!gst_buffer_pool_set_config (z->surface_pool, config) ||
+          !gst_buffer_pool_set_active (z->surface_pool, TRUE)) {
         GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT, (NULL),
             ("cannot set up the surface buffer pool"));
         return FALSE;
@@ -365,8 +391,8 @@ sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
     SrFieldInfo out;
     gchar *w2 = NULL;
     if (!sr_field_info_from_caps (&out, outcaps, &w2) ||
-        out.kind != SR_FIELD_SURFACE || out.width != self->in_info.width ||
-        out.height != self->in_info.height) {
+        out.kind != SR_FIELD_SURFACE || out.width != z->in_info.width ||
+        out.height != z->in_info.height) {
       GST_ELEMENT_ERROR (self, CORE, NEGOTIATION, (NULL),
           ("output must be a kind=surface field of the input's size: %s",
               w2 ? w2 : "size or kind differs"));
@@ -374,11 +400,10 @@ sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
       return FALSE;
     }
   }
-  GST_INFO_OBJECT (self, "%dx%d field -> %s", self->in_info.width,
-      self->in_info.height, self->video_out ?
-      gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&self->out_info)) :
+  GST_INFO_OBJECT (self, "%dx%d field -> %s", z->in_info.width,
+      z->in_info.height, z->video_out ?
+      gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&z->out_info)) :
       "surface field");
-  self->configured = TRUE;
   return TRUE;
 }
 
@@ -404,43 +429,56 @@ sr_roughness_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
 
 /* ------------------------------------------------------------- per frame */
 
-/* Draws the camera frame (or the neutral background) into rgb. */
+/* Draws the camera frame (or the neutral background) into the view's
+ * source rectangle of rgb; nothing for a view without one. */
 static void
-draw_source (SrRoughness * self, GstBuffer * inbuf, GstVideoFrame * rgb)
+draw_source (SrRoughness * self, GstBuffer * inbuf, GstVideoFrame * rgb,
+    SrView view)
 {
   SrSourceFrameMeta *m = sr_buffer_get_source_frame_meta (inbuf);
   GstVideoFrame sf;
+  gint rc[4];
+  gsize stride = GST_VIDEO_FRAME_PLANE_STRIDE (rgb, 0);
 
+  if (!sr_viewer_source_rect (self->st.viewer, view, rc))
+    return;
   if (m && m->frame && GST_VIDEO_INFO_FORMAT (&m->info) !=
       GST_VIDEO_FORMAT_UNKNOWN) {
-    if (!self->src_conv || !gst_video_info_is_equal (&self->src_info,
-            &m->info)) {
-      GstVideoInfo to = self->rgb_info;
-      g_clear_pointer (&self->src_conv, gst_video_converter_free);
-      self->src_info = m->info;
+    if (!self->st.src_conv || !gst_video_info_is_equal (&self->st.src_info,
+            &m->info) || memcmp (rc, self->st.src_rect, sizeof rc)) {
+      GstVideoInfo to = self->st.rgb_info;
+      g_clear_pointer (&self->st.src_conv, gst_video_converter_free);
+      self->st.src_info = m->info;
+      memcpy (self->st.src_rect, rc, sizeof rc);
       /* same rate and interlacing as the source: a converter changes
        * neither */
       GST_VIDEO_INFO_FPS_N (&to) = GST_VIDEO_INFO_FPS_N (&m->info);
       GST_VIDEO_INFO_FPS_D (&to) = GST_VIDEO_INFO_FPS_D (&m->info);
       GST_VIDEO_INFO_INTERLACE_MODE (&to) =
           GST_VIDEO_INFO_INTERLACE_MODE (&m->info);
-      self->src_conv = gst_video_converter_new (&self->src_info, &to, NULL);
-      if (!self->src_conv)
+      self->st.src_conv = gst_video_converter_new (&self->st.src_info, &to,
+          gst_structure_new ("GstVideoConverter",
+              GST_VIDEO_CONVERTER_OPT_DEST_X, G_TYPE_INT, rc[0],
+              GST_VIDEO_CONVERTER_OPT_DEST_Y, G_TYPE_INT, rc[1],
+              GST_VIDEO_CONVERTER_OPT_DEST_WIDTH, G_TYPE_INT, rc[2],
+              GST_VIDEO_CONVERTER_OPT_DEST_HEIGHT, G_TYPE_INT, rc[3],
+              GST_VIDEO_CONVERTER_OPT_FILL_BORDER, G_TYPE_BOOLEAN, FALSE,
+              NULL));
+      if (!self->st.src_conv)
         GST_WARNING_OBJECT (self, "cannot convert the source frame (%s "
             "%dx%d) to RGB; drawing on grey",
             gst_video_format_to_string (GST_VIDEO_INFO_FORMAT (&m->info)),
             GST_VIDEO_INFO_WIDTH (&m->info), GST_VIDEO_INFO_HEIGHT (&m->info));
     }
-    if (self->src_conv && gst_video_frame_map (&sf, &self->src_info,
+    if (self->st.src_conv && gst_video_frame_map (&sf, &self->st.src_info,
             m->frame, GST_MAP_READ)) {
-      gst_video_converter_frame (self->src_conv, &sf, rgb);
+      gst_video_converter_frame (self->st.src_conv, &sf, rgb);
       gst_video_frame_unmap (&sf);
       return;
     }
   }
-  sr_annotate_background (GST_VIDEO_FRAME_PLANE_DATA (rgb, 0),
-      GST_VIDEO_FRAME_PLANE_STRIDE (rgb, 0), GST_VIDEO_FRAME_WIDTH (rgb),
-      GST_VIDEO_FRAME_HEIGHT (rgb));
+  sr_annotate_background ((guint8 *) GST_VIDEO_FRAME_PLANE_DATA (rgb, 0) +
+      rc[1] * stride + rc[0] * 3, stride, rc[2], rc[3]);
 }
 
 static void
@@ -478,149 +516,159 @@ post_message (SrRoughness * self, GstBuffer * inbuf, const SrSurfStats * st)
       gst_message_new_element (GST_OBJECT (self), s));
 }
 
+/* kind=surface: z copied, K and R computed into the output buffer. */
+static GstFlowReturn
+process_surface (SrRoughness * self, GstBuffer * inbuf, GstMapInfo * in,
+    GstBuffer * outbuf, const FrameParams * fp, SrSurfStats * st)
+{
+  gsize plane = sr_field_info_plane_size (&self->st.in_info);
+  gsize n = plane / sizeof (gfloat);
+  GstMapInfo out;
+
+  if (!gst_buffer_map (outbuf, &out, GST_MAP_WRITE))
+    return GST_FLOW_ERROR;
+  memcpy (out.data, in->data, plane);
+  sr_surface_compute (self->st.surface, (const gfloat *) in->data,
+      self->st.in_info.width, fp->p, &fp->roi, (gfloat *) out.data + n,
+      (gfloat *) out.data + 2 * n, st);
+  gst_buffer_unmap (outbuf, &out);
+  return GST_FLOW_OK;
+}
+
+/* Video: the surface into a pooled buffer (it rides on the frame as
+ * SrSurfaceMeta), the view drawn in RGB, converted once to the output. */
+static GstFlowReturn
+process_video (SrRoughness * self, GstBuffer * inbuf, GstMapInfo * in,
+    GstBuffer * outbuf, const FrameParams * fp, SrSurfStats * st)
+{
+  SizeState *z = &self->st;
+  gsize plane = sr_field_info_plane_size (&z->in_info);
+  gsize n = plane / sizeof (gfloat);
+  GstVideoFrame of, rgb;
+  GstMapInfo sm;
+  GstBuffer *surf = NULL;
+  gboolean rgb_out = z->out_conv == NULL;
+  const gfloat *zs;
+
+  if (gst_buffer_pool_acquire_buffer (z->surface_pool, &surf,
+          NULL) != GST_FLOW_OK || !gst_buffer_map (surf, &sm, GST_MAP_WRITE)) {
+    gst_clear_buffer (&surf);
+    return GST_FLOW_ERROR;
+  }
+  memcpy (sm.data, in->data, plane);
+  zs = (const gfloat *) sm.data;
+  sr_surface_compute (z->surface, zs, z->in_info.width, fp->p, &fp->roi,
+      (gfloat *) sm.data + n, (gfloat *) sm.data + 2 * n, st);
+
+  if (!gst_video_frame_map (&of, &z->out_info, outbuf, GST_MAP_WRITE)) {
+    gst_buffer_unmap (surf, &sm);
+    gst_buffer_unref (surf);
+    return GST_FLOW_ERROR;
+  }
+  if (rgb_out)
+    rgb = of;
+  else if (!gst_video_frame_map (&rgb, &z->rgb_info, z->rgb_scratch,
+          GST_MAP_READWRITE)) {
+    gst_video_frame_unmap (&of);
+    gst_buffer_unmap (surf, &sm);
+    gst_buffer_unref (surf);
+    return GST_FLOW_ERROR;
+  }
+  draw_source (self, inbuf, &rgb, fp->view);
+  sr_viewer_draw (z->viewer, fp->view, GST_VIDEO_FRAME_PLANE_DATA (&rgb, 0),
+      GST_VIDEO_FRAME_PLANE_STRIDE (&rgb, 0), zs, zs + 2 * n, st, &fp->ap,
+      &fp->rp);
+  if (!rgb_out) {
+    gst_video_converter_frame (z->out_conv, &rgb, &of);
+    gst_video_frame_unmap (&rgb);
+  }
+  gst_video_frame_unmap (&of);
+  gst_buffer_unmap (surf, &sm);
+
+  GST_BUFFER_PTS (surf) = GST_BUFFER_PTS (inbuf);
+  GST_BUFFER_DTS (surf) = GST_BUFFER_DTS (inbuf);
+  GST_BUFFER_DURATION (surf) = GST_BUFFER_DURATION (inbuf);
+  sr_buffer_add_surface_meta (outbuf, surf, z->in_info.width,
+      z->in_info.height, fp->p);
+  gst_buffer_unref (surf);
+  return GST_FLOW_OK;
+}
+
+static gboolean
+sr_roughness_set_caps (GstBaseTransform * trans, GstCaps * incaps,
+    GstCaps * outcaps)
+{
+  SrRoughness *self = SR_ROUGHNESS (trans);
+  SizeState z;
+
+  /* A refused renegotiation keeps the state of the caps still in force
+   * (GstBaseTransform does not call set_caps again when they come back). */
+  memset (&z, 0, sizeof z);
+  if (!size_state_build (self, &z, incaps, outcaps)) {
+    size_state_clear (&z);
+    return FALSE;
+  }
+  size_state_clear (&self->st);
+  self->st = z;
+  self->process = z.video_out ? process_video : process_surface;
+  return TRUE;
+}
+
 static GstFlowReturn
 sr_roughness_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     GstBuffer * outbuf)
 {
   SrRoughness *self = SR_ROUGHNESS (trans);
-  gdouble p;
   gint degree;
   gboolean message;
-  SrRoi roi;
-  SrAnnotateParams ap;
+  FrameParams fp;
   SrSurfStats st;
   GstVideoRegionOfInterestMeta *rm;
-  GstMapInfo in, out;
-  GstBuffer *surf = NULL;
-  gsize plane = sr_field_info_plane_size (&self->in_info);
-  gsize n = plane / sizeof (gfloat);
-  GstFlowReturn ret = GST_FLOW_OK;
+  GstMapInfo in;
+  gsize plane;
+  GstFlowReturn ret;
 
+  if (!self->process || !self->st.surface)
+    return GST_FLOW_NOT_NEGOTIATED;
   /* properties, copied under the lock */
-  sr_annotate_params_init (&ap);
   GST_OBJECT_LOCK (self);
-  p = self->pixel_size;
+  fp = self->props;
   degree = self->form_degree;
   message = self->message;
-  roi.x = self->roi_x;
-  roi.y = self->roi_y;
-  roi.width = self->roi_w;
-  roi.height = self->roi_h;
-  ap.cmap = self->colormap;
-  ap.alpha = self->alpha;
-  ap.auto_scale = self->scale_mode == SR_ROUGHNESS_SCALE_AUTO;
-  ap.scale_min = self->scale_min;
-  ap.scale_max = self->scale_max;
+  fp.ap.auto_scale = self->scale_mode == SR_ROUGHNESS_SCALE_AUTO;
   GST_OBJECT_UNLOCK (self);
+  fp.rp.pixel_size = fp.p;
 
-  /* A refused renegotiation dropped the per-size state, and
-   * GstBaseTransform does not call set_caps again when the caps come back
-   * equal to the last accepted ones: rebuild it from the pads' caps. */
-  if (!self->configured) {
-    GstCaps *ic = gst_pad_get_current_caps (GST_BASE_TRANSFORM_SINK_PAD (trans));
-    GstCaps *oc = gst_pad_get_current_caps (GST_BASE_TRANSFORM_SRC_PAD (trans));
-    gboolean ok = ic && oc && sr_roughness_set_caps (trans, ic, oc);
-    gst_clear_caps (&ic);
-    gst_clear_caps (&oc);
-    if (!ok)
-      return GST_FLOW_NOT_NEGOTIATED;
-    plane = sr_field_info_plane_size (&self->in_info);
-    n = plane / sizeof (gfloat);
-  }
-
-  if (!self->surface)
-    return GST_FLOW_NOT_NEGOTIATED;
-  if (degree != sr_surface_form_degree (self->surface)) {
-    SrSurface *s = sr_surface_new (self->in_info.width, self->in_info.height,
-        degree);
+  if (degree != sr_surface_form_degree (self->st.surface)) {
+    SrSurface *s = sr_surface_new (self->st.in_info.width,
+        self->st.in_info.height, degree);
     if (!s)
       return GST_FLOW_ERROR;
-    sr_surface_free (self->surface);
-    self->surface = s;
+    sr_surface_free (self->st.surface);
+    self->st.surface = s;
   }
   rm = gst_buffer_get_video_region_of_interest_meta (inbuf);
   if (rm) {
-    roi.x = (gint) rm->x;
-    roi.y = (gint) rm->y;
-    roi.width = (gint) rm->w;
-    roi.height = (gint) rm->h;
+    fp.roi.x = (gint) rm->x;
+    fp.roi.y = (gint) rm->y;
+    fp.roi.width = (gint) rm->w;
+    fp.roi.height = (gint) rm->h;
   }
 
+  plane = sr_field_info_plane_size (&self->st.in_info);
   if (!gst_buffer_map (inbuf, &in, GST_MAP_READ))
     return GST_FLOW_ERROR;
   if (in.size < plane) {
     GST_ELEMENT_ERROR (self, STREAM, FORMAT,
         ("height buffer of %" G_GSIZE_FORMAT " bytes, a %dx%d field needs %"
-            G_GSIZE_FORMAT, in.size, self->in_info.width,
-            self->in_info.height, plane), (NULL));
+            G_GSIZE_FORMAT, in.size, self->st.in_info.width,
+            self->st.in_info.height, plane), (NULL));
     gst_buffer_unmap (inbuf, &in);
     return GST_FLOW_ERROR;
   }
-
-  if (!self->video_out) {
-    if (!gst_buffer_map (outbuf, &out, GST_MAP_WRITE)) {
-      gst_buffer_unmap (inbuf, &in);
-      return GST_FLOW_ERROR;
-    }
-    memcpy (out.data, in.data, plane);
-    sr_surface_compute (self->surface, (const gfloat *) in.data,
-        self->in_info.width, p, &roi, (gfloat *) out.data + n,
-        (gfloat *) out.data + 2 * n, &st);
-    gst_buffer_unmap (outbuf, &out);
-    gst_buffer_unmap (inbuf, &in);
-  } else {
-    GstVideoFrame of, rgb;
-    GstMapInfo sm;
-    gboolean rgb_out = self->out_conv == NULL;
-    const gfloat *R;
-
-    if (gst_buffer_pool_acquire_buffer (self->surface_pool, &surf,
-            NULL) != GST_FLOW_OK || !gst_buffer_map (surf, &sm,
-            GST_MAP_WRITE)) {
-      gst_clear_buffer (&surf);
-      gst_buffer_unmap (inbuf, &in);
-      return GST_FLOW_ERROR;
-    }
-    memcpy (sm.data, in.data, plane);
-    sr_surface_compute (self->surface, (const gfloat *) in.data,
-        self->in_info.width, p, &roi, (gfloat *) sm.data + n,
-        (gfloat *) sm.data + 2 * n, &st);
-    gst_buffer_unmap (inbuf, &in);
-    R = (const gfloat *) sm.data + 2 * n;
-
-    if (!gst_video_frame_map (&of, &self->out_info, outbuf, GST_MAP_WRITE)) {
-      gst_buffer_unmap (surf, &sm);
-      gst_buffer_unref (surf);
-      return GST_FLOW_ERROR;
-    }
-    if (rgb_out)
-      rgb = of;
-    else if (!gst_video_frame_map (&rgb, &self->rgb_info, self->rgb_scratch,
-            GST_MAP_READWRITE)) {
-      gst_video_frame_unmap (&of);
-      gst_buffer_unmap (surf, &sm);
-      gst_buffer_unref (surf);
-      return GST_FLOW_ERROR;
-    }
-    draw_source (self, inbuf, &rgb);
-    sr_annotate (self->annotator, GST_VIDEO_FRAME_PLANE_DATA (&rgb, 0),
-        GST_VIDEO_FRAME_PLANE_STRIDE (&rgb, 0), R, &st, &ap, NULL, NULL);
-    if (!rgb_out) {
-      gst_video_converter_frame (self->out_conv, &rgb, &of);
-      gst_video_frame_unmap (&rgb);
-    }
-    gst_video_frame_unmap (&of);
-    gst_buffer_unmap (surf, &sm);
-
-    GST_BUFFER_PTS (surf) = GST_BUFFER_PTS (inbuf);
-    GST_BUFFER_DTS (surf) = GST_BUFFER_DTS (inbuf);
-    GST_BUFFER_DURATION (surf) = GST_BUFFER_DURATION (inbuf);
-    sr_buffer_add_surface_meta (outbuf, surf, self->in_info.width,
-        self->in_info.height, p);
-    gst_buffer_unref (surf);
-  }
-
-  if (message)
+  ret = self->process (self, inbuf, &in, outbuf, &fp, &st);
+  gst_buffer_unmap (inbuf, &in);
+  if (ret == GST_FLOW_OK && message)
     post_message (self, inbuf, &st);
   return ret;
 }
@@ -628,59 +676,62 @@ sr_roughness_transform (GstBaseTransform * trans, GstBuffer * inbuf,
 static gboolean
 sr_roughness_stop (GstBaseTransform * trans)
 {
-  free_size_state (SR_ROUGHNESS (trans));
+  size_state_clear (&SR_ROUGHNESS (trans)->st);
   return TRUE;
 }
 
 /* ------------------------------------------------------------ properties */
+
+/* Every property is a plain field of the instance: a double, an int, a
+ * boolean or an enum (int-sized), found through this table. */
+static const gsize prop_offset[] = {
+  [PROP_PIXEL_SIZE] = G_STRUCT_OFFSET (SrRoughness, props.p),
+  [PROP_FORM_DEGREE] = G_STRUCT_OFFSET (SrRoughness, form_degree),
+  [PROP_ROI_X] = G_STRUCT_OFFSET (SrRoughness, props.roi.x),
+  [PROP_ROI_Y] = G_STRUCT_OFFSET (SrRoughness, props.roi.y),
+  [PROP_ROI_WIDTH] = G_STRUCT_OFFSET (SrRoughness, props.roi.width),
+  [PROP_ROI_HEIGHT] = G_STRUCT_OFFSET (SrRoughness, props.roi.height),
+  [PROP_MESSAGE] = G_STRUCT_OFFSET (SrRoughness, message),
+  [PROP_SCALE_MODE] = G_STRUCT_OFFSET (SrRoughness, scale_mode),
+  [PROP_SCALE_MIN] = G_STRUCT_OFFSET (SrRoughness, props.ap.scale_min),
+  [PROP_SCALE_MAX] = G_STRUCT_OFFSET (SrRoughness, props.ap.scale_max),
+  [PROP_COLORMAP] = G_STRUCT_OFFSET (SrRoughness, props.ap.cmap),
+  [PROP_ALPHA] = G_STRUCT_OFFSET (SrRoughness, props.ap.alpha),
+  [PROP_VIEW] = G_STRUCT_OFFSET (SrRoughness, props.view),
+  [PROP_ELEVATION] = G_STRUCT_OFFSET (SrRoughness, props.rp.elevation),
+  [PROP_AZIMUTH] = G_STRUCT_OFFSET (SrRoughness, props.rp.azimuth),
+  [PROP_EXAGGERATION] = G_STRUCT_OFFSET (SrRoughness, props.rp.exaggeration),
+  [PROP_LIGHT_ELEVATION] =
+      G_STRUCT_OFFSET (SrRoughness, props.rp.light_elevation),
+  [PROP_LIGHT_AZIMUTH] = G_STRUCT_OFFSET (SrRoughness, props.rp.light_azimuth),
+};
+
+G_STATIC_ASSERT (sizeof (SrRoughnessScaleMode) == sizeof (gint)
+    && sizeof (SrColormap) == sizeof (gint)
+    && sizeof (SrView) == sizeof (gint));
 
 static void
 sr_roughness_set_property (GObject * object, guint prop_id,
     const GValue * value, GParamSpec * pspec)
 {
   SrRoughness *self = SR_ROUGHNESS (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_PIXEL_SIZE:
-      self->pixel_size = g_value_get_double (value);
-      break;
-    case PROP_FORM_DEGREE:
-      self->form_degree = g_value_get_int (value);
-      break;
-    case PROP_ROI_X:
-      self->roi_x = g_value_get_int (value);
-      break;
-    case PROP_ROI_Y:
-      self->roi_y = g_value_get_int (value);
-      break;
-    case PROP_ROI_WIDTH:
-      self->roi_w = g_value_get_int (value);
-      break;
-    case PROP_ROI_HEIGHT:
-      self->roi_h = g_value_get_int (value);
-      break;
-    case PROP_MESSAGE:
-      self->message = g_value_get_boolean (value);
-      break;
-    case PROP_SCALE_MODE:
-      self->scale_mode = g_value_get_enum (value);
-      break;
-    case PROP_SCALE_MIN:
-      self->scale_min = g_value_get_double (value);
-      break;
-    case PROP_SCALE_MAX:
-      self->scale_max = g_value_get_double (value);
-      break;
-    case PROP_COLORMAP:
-      self->colormap = g_value_get_enum (value);
-      break;
-    case PROP_ALPHA:
-      self->alpha = g_value_get_double (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
+  GType t = G_PARAM_SPEC_VALUE_TYPE (pspec);
+  guint8 *f;
+
+  if (prop_id == PROP_0 || prop_id >= G_N_ELEMENTS (prop_offset)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
   }
+  f = (guint8 *) self + prop_offset[prop_id];
+  GST_OBJECT_LOCK (self);
+  if (t == G_TYPE_DOUBLE)
+    *(gdouble *) f = g_value_get_double (value);
+  else if (t == G_TYPE_INT)
+    *(gint *) f = g_value_get_int (value);
+  else if (t == G_TYPE_BOOLEAN)
+    *(gboolean *) f = g_value_get_boolean (value);
+  else
+    *(gint *) f = g_value_get_enum (value);
   GST_OBJECT_UNLOCK (self);
 }
 
@@ -689,55 +740,30 @@ sr_roughness_get_property (GObject * object, guint prop_id, GValue * value,
     GParamSpec * pspec)
 {
   SrRoughness *self = SR_ROUGHNESS (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_PIXEL_SIZE:
-      g_value_set_double (value, self->pixel_size);
-      break;
-    case PROP_FORM_DEGREE:
-      g_value_set_int (value, self->form_degree);
-      break;
-    case PROP_ROI_X:
-      g_value_set_int (value, self->roi_x);
-      break;
-    case PROP_ROI_Y:
-      g_value_set_int (value, self->roi_y);
-      break;
-    case PROP_ROI_WIDTH:
-      g_value_set_int (value, self->roi_w);
-      break;
-    case PROP_ROI_HEIGHT:
-      g_value_set_int (value, self->roi_h);
-      break;
-    case PROP_MESSAGE:
-      g_value_set_boolean (value, self->message);
-      break;
-    case PROP_SCALE_MODE:
-      g_value_set_enum (value, self->scale_mode);
-      break;
-    case PROP_SCALE_MIN:
-      g_value_set_double (value, self->scale_min);
-      break;
-    case PROP_SCALE_MAX:
-      g_value_set_double (value, self->scale_max);
-      break;
-    case PROP_COLORMAP:
-      g_value_set_enum (value, self->colormap);
-      break;
-    case PROP_ALPHA:
-      g_value_set_double (value, self->alpha);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
+  GType t = G_PARAM_SPEC_VALUE_TYPE (pspec);
+  const guint8 *f;
+
+  if (prop_id == PROP_0 || prop_id >= G_N_ELEMENTS (prop_offset)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
   }
+  f = (const guint8 *) self + prop_offset[prop_id];
+  GST_OBJECT_LOCK (self);
+  if (t == G_TYPE_DOUBLE)
+    g_value_set_double (value, *(const gdouble *) f);
+  else if (t == G_TYPE_INT)
+    g_value_set_int (value, *(const gint *) f);
+  else if (t == G_TYPE_BOOLEAN)
+    g_value_set_boolean (value, *(const gboolean *) f);
+  else
+    g_value_set_enum (value, *(const gint *) f);
   GST_OBJECT_UNLOCK (self);
 }
 
 static void
 sr_roughness_finalize (GObject * object)
 {
-  free_size_state (SR_ROUGHNESS (object));
+  size_state_clear (&SR_ROUGHNESS (object)->st);
   G_OBJECT_CLASS (sr_roughness_parent_class)->finalize (object);
 }
 
@@ -749,6 +775,8 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   GstBaseTransformClass *bt_class = GST_BASE_TRANSFORM_CLASS (klass);
   const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
       GST_PARAM_MUTABLE_PLAYING;
+#define INSTALL(id, spec) \
+  g_object_class_install_property (gobject_class, id, spec)
 
   GST_DEBUG_CATEGORY_INIT (sr_roughness_debug, "roughness", 0,
       "skin roughness from the height mesh");
@@ -765,65 +793,80 @@ sr_roughness_class_init (SrRoughnessClass * klass)
       "the height mesh, with ISO 25178 statistics on the bus, as an "
       "annotated video or a surface field (z, K, R)", "skinrough");
 
-  g_object_class_install_property (gobject_class, PROP_PIXEL_SIZE,
-      g_param_spec_double ("pixel-size", "Pixel size",
+  INSTALL (PROP_PIXEL_SIZE, g_param_spec_double ("pixel-size", "Pixel size",
           "Mesh spacing: the length of one pixel on the skin, in the unit "
           "the heights are in (e.g. mm per pixel). Range 1e-12 .. 1e12, "
           "default 1", 1e-12, 1e12, DEFAULT_PIXEL_SIZE, rw));
-  g_object_class_install_property (gobject_class, PROP_FORM_DEGREE,
-      g_param_spec_int ("form-degree", "Form degree",
+  INSTALL (PROP_FORM_DEGREE, g_param_spec_int ("form-degree", "Form degree",
           "Total degree of the least-squares polynomial form removed from "
           "the heights before Sa, Sq, Ssk, Sku, Sz (0 = mean only, 2 = "
           "1, x, y, x^2, xy, y^2). Range 0 .. 4, default 2", 0,
           SR_FORM_DEGREE_MAX, DEFAULT_FORM_DEGREE, rw));
-  g_object_class_install_property (gobject_class, PROP_ROI_X,
-      g_param_spec_int ("roi-x", "ROI x",
+  INSTALL (PROP_ROI_X, g_param_spec_int ("roi-x", "ROI x",
           "Left edge of the region of interest, pixels of the input frame. "
           "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  g_object_class_install_property (gobject_class, PROP_ROI_Y,
-      g_param_spec_int ("roi-y", "ROI y",
+  INSTALL (PROP_ROI_Y, g_param_spec_int ("roi-y", "ROI y",
           "Top edge of the region of interest, pixels of the input frame. "
           "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  g_object_class_install_property (gobject_class, PROP_ROI_WIDTH,
-      g_param_spec_int ("roi-width", "ROI width",
+  INSTALL (PROP_ROI_WIDTH, g_param_spec_int ("roi-width", "ROI width",
           "Width of the region of interest in pixels; it holds the vertices "
           "roi-x .. roi-x + roi-width. 0 = no region. Range 0 .. 32767, "
           "default 0", 0, 32767, 0, rw));
-  g_object_class_install_property (gobject_class, PROP_ROI_HEIGHT,
-      g_param_spec_int ("roi-height", "ROI height",
+  INSTALL (PROP_ROI_HEIGHT, g_param_spec_int ("roi-height", "ROI height",
           "Height of the region of interest in pixels; it holds the "
           "vertices roi-y .. roi-y + roi-height. 0 = no region. Range "
           "0 .. 32767, default 0", 0, 32767, 0, rw));
-  g_object_class_install_property (gobject_class, PROP_MESSAGE,
-      g_param_spec_boolean ("message", "Message",
+  INSTALL (PROP_MESSAGE, g_param_spec_boolean ("message", "Message",
           "Post a 'roughness' element message with the statistics for "
           "every frame. Default true", DEFAULT_MESSAGE, rw));
-  g_object_class_install_property (gobject_class, PROP_SCALE_MODE,
-      g_param_spec_enum ("scale-mode", "Scale mode",
+  INSTALL (PROP_SCALE_MODE, g_param_spec_enum ("scale-mode", "Scale mode",
           "Colour scale of the roughness map: auto (per frame) or fixed "
           "(scale-min .. scale-max, no flicker). Default auto",
           SR_TYPE_ROUGHNESS_SCALE_MODE, DEFAULT_SCALE_MODE, rw));
-  g_object_class_install_property (gobject_class, PROP_SCALE_MIN,
-      g_param_spec_double ("scale-min", "Scale minimum",
+  INSTALL (PROP_SCALE_MIN, g_param_spec_double ("scale-min", "Scale minimum",
           "Roughness R (radians) shown at the bottom of the colour bar in "
           "fixed mode. Default 0", -G_MAXDOUBLE, G_MAXDOUBLE,
           DEFAULT_SCALE_MIN, rw));
-  g_object_class_install_property (gobject_class, PROP_SCALE_MAX,
-      g_param_spec_double ("scale-max", "Scale maximum",
+  INSTALL (PROP_SCALE_MAX, g_param_spec_double ("scale-max", "Scale maximum",
           "Roughness R (radians) shown at the top of the colour bar in "
           "fixed mode. Default 0.005 (suits the uncalibrated chain, pixel-size = "
           "height-scale = 1)", -G_MAXDOUBLE, G_MAXDOUBLE,
           DEFAULT_SCALE_MAX, rw));
-  g_object_class_install_property (gobject_class, PROP_COLORMAP,
-      g_param_spec_enum ("colormap", "Colour map",
+  INSTALL (PROP_COLORMAP, g_param_spec_enum ("colormap", "Colour map",
           "Colour map of the roughness overlay (OpenCV's). Default viridis",
           SR_TYPE_ROUGHNESS_COLORMAP, DEFAULT_COLORMAP, rw));
-  g_object_class_install_property (gobject_class, PROP_ALPHA,
-      g_param_spec_double ("alpha", "Overlay alpha",
+  INSTALL (PROP_ALPHA, g_param_spec_double ("alpha", "Overlay alpha",
           "Weight of the colour map over the source frame: 0 = frame only, "
           "1 = map only. Range 0 .. 1, default 0.6", 0.0, 1.0,
           DEFAULT_ALPHA, rw));
+  INSTALL (PROP_VIEW, g_param_spec_enum ("view", "View",
+          "map (the roughness map over the camera frame), relief (shaded 3D "
+          "view of the mesh coloured by R) or split (both side by side), all "
+          "at the same size. Default map", SR_TYPE_ROUGHNESS_VIEW,
+          DEFAULT_VIEW, rw));
+  INSTALL (PROP_ELEVATION, g_param_spec_double ("elevation", "Relief elevation",
+          "Angle of the relief's line of sight above the skin, degrees (90 = "
+          "from straight above). Range 5 .. 90, default 40", 5, 90, 40, rw));
+  INSTALL (PROP_AZIMUTH, g_param_spec_double ("azimuth", "Relief azimuth",
+          "Where the relief's viewer stands, degrees: 0 beyond the bottom edge "
+          "of the frame, 90 beyond its right edge. Default 0", -360, 360, 0,
+          rw));
+  INSTALL (PROP_EXAGGERATION, g_param_spec_double ("exaggeration",
+          "Height exaggeration",
+          "Relief heights: 0 = automatic per frame (6 standard deviations "
+          "of z span an eighth of the frame), > 0 = that many times the "
+          "true shape (z / pixel-size), steady for recordings. Range "
+          "0 .. 1e6, default 0", 0.0, 1e6, 0.0, rw));
+  INSTALL (PROP_LIGHT_ELEVATION, g_param_spec_double ("light-elevation",
+          "Light elevation",
+          "Height of the relief's light above the skin, degrees. Default 45",
+          0, 90, 45, rw));
+  INSTALL (PROP_LIGHT_AZIMUTH, g_param_spec_double ("light-azimuth",
+          "Light azimuth",
+          "Where the relief's light comes from, degrees as for azimuth, fixed "
+          "to the skin. Default -45 (front left)", -360, 360, -45, rw));
 
+#undef INSTALL
   bt_class->transform_caps = GST_DEBUG_FUNCPTR (sr_roughness_transform_caps);
   bt_class->get_unit_size = GST_DEBUG_FUNCPTR (sr_roughness_get_unit_size);
   bt_class->set_caps = GST_DEBUG_FUNCPTR (sr_roughness_set_caps);
@@ -836,18 +879,21 @@ sr_roughness_class_init (SrRoughnessClass * klass)
 
   gst_type_mark_as_plugin_api (SR_TYPE_ROUGHNESS_SCALE_MODE, 0);
   gst_type_mark_as_plugin_api (SR_TYPE_ROUGHNESS_COLORMAP, 0);
+  gst_type_mark_as_plugin_api (SR_TYPE_ROUGHNESS_VIEW, 0);
 }
 
 static void
 sr_roughness_init (SrRoughness * self)
 {
-  self->pixel_size = DEFAULT_PIXEL_SIZE;
+  sr_annotate_params_init (&self->props.ap);
+  sr_relief_params_init (&self->props.rp);
+  self->props.p = DEFAULT_PIXEL_SIZE;
   self->form_degree = DEFAULT_FORM_DEGREE;
   self->message = DEFAULT_MESSAGE;
   self->scale_mode = DEFAULT_SCALE_MODE;
-  self->scale_min = DEFAULT_SCALE_MIN;
-  self->scale_max = DEFAULT_SCALE_MAX;
-  self->colormap = DEFAULT_COLORMAP;
-  self->alpha = DEFAULT_ALPHA;
-  gst_video_info_init (&self->src_info);
+  self->props.ap.scale_min = DEFAULT_SCALE_MIN;
+  self->props.ap.scale_max = DEFAULT_SCALE_MAX;
+  self->props.ap.cmap = DEFAULT_COLORMAP;
+  self->props.ap.alpha = DEFAULT_ALPHA;
+  self->props.view = DEFAULT_VIEW;
 }

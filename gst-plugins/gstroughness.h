@@ -1,7 +1,8 @@
-/* gstroughness.h: roughness, height field -> annotated video or surface
- * field (z, K, R) with per-frame statistics on the bus. The numerics are
- * core/rough/surface.h (curvature, roughness, statistics) and core/annotate/annotate.h
- * (the drawing); this is caps, properties, metas and messages. */
+/* gstroughness.h: roughness, height field -> annotated video (view=map,
+ * relief or split) or surface field (z, K, R) with per-frame statistics on
+ * the bus. The numerics are core/rough/surface.h (curvature, roughness,
+ * statistics) and core/annotate/view.h (the drawing); this is caps,
+ * properties, metas and messages. */
 #ifndef SR_ROUGHNESS_ELEMENT_H
 #define SR_ROUGHNESS_ELEMENT_H
 
@@ -24,6 +25,8 @@ typedef enum {
 GType sr_roughness_scale_mode_get_type (void);
 #define SR_TYPE_ROUGHNESS_COLORMAP (sr_roughness_colormap_get_type ())
 GType sr_roughness_colormap_get_type (void);
+#define SR_TYPE_ROUGHNESS_VIEW (sr_roughness_view_get_type ())
+GType sr_roughness_view_get_type (void);
 
 G_END_DECLS
 #endif

@@ -78,8 +78,8 @@ sr_relief_new (int grid_w, int grid_h)
   r->iz = malloc (sizeof (float) * n);
   r->col = malloc (sizeof (float) * 3 * n);
   r->proj = malloc (sizeof (double) * 3 * ((size_t) grid_w + grid_h));
-  if (!r->proj || !r->ix || !r->iy || !r->X || !r->Y || !r->Z || !r->Rs || !r->sx
-      || !r->sy || !r->iz || !r->col) {
+  if (!r->proj || !r->ix || !r->iy || !r->X || !r->Y || !r->Z || !r->Rs
+      || !r->sx || !r->sy || !r->iz || !r->col) {
     sr_relief_free (r);
     return NULL;
   }
@@ -141,7 +141,9 @@ fit_camera (SrRelief * r, const Basis * b, double xm, double ym, int fx,
   double umin = HUGE_VAL, umax = -HUGE_VAL, vmin = HUGE_VAL, vmax = -HUGE_VAL;
   int c;
   for (c = 0; c < 8; c++) {
-    double P[3] = { c & 1 ? xm : -xm, c & 2 ? ym : -ym, c & 4 ? BOX_Z : -BOX_Z };
+    double P[3] = { c & 1 ? xm : -xm, c & 2 ? ym : -ym,
+      c & 4 ? BOX_Z : -BOX_Z
+    };
     double t = DIST - (P[0] * b->d[0] + P[1] * b->d[1] + P[2] * b->d[2]);
     double u = (P[0] * b->rt[0] + P[1] * b->rt[1]) / t;
     double v = -(P[0] * b->up[0] + P[1] * b->up[1] + P[2] * b->up[2]) / t;
@@ -187,13 +189,16 @@ sample_grid (SrRelief * r, const float *z, const float *R, double *mean,
   size_t cnt = 0;
   for (b = 0; b < r->nh; b++) {
     int j = r->iy[b];
-    int j0 = j - h0 < 0 ? 0 : j - h0, j1 = j - h0 + k > r->gh ? r->gh : j - h0 + k;
+    int j0 = j - h0 < 0 ? 0 : j - h0;
+    int j1 = j - h0 + k > r->gh ? r->gh : j - h0 + k;
     for (a = 0; a < r->nw; a++) {
       int i = r->ix[a];
       size_t o = (size_t) b * r->nw + a;
-      float zv = z[(size_t) j * r->gw + i], rv = R ? R[(size_t) j * r->gw + i] : 0.0f;
+      float zv = z[(size_t) j * r->gw + i];
+      float rv = R ? R[(size_t) j * r->gw + i] : 0.0f;
       if (k > 1 && !isnan (zv)) {
-        int i0 = i - h0 < 0 ? 0 : i - h0, i1 = i - h0 + k > r->gw ? r->gw : i - h0 + k;
+        int i0 = i - h0 < 0 ? 0 : i - h0;
+        int i1 = i - h0 + k > r->gw ? r->gw : i - h0 + k;
         int ii, jj, nz = 0, nr = 0;
         float sz = 0.0f, sr = 0.0f;
         for (jj = j0; jj < j1; jj++) {
@@ -526,9 +531,10 @@ sr_relief_render (SrRelief * r, uint8_t * rgb, size_t stride, int w, int h,
         int idx = q > 0.0 ? (q < 255.0 ? (int) (q + 0.5) : 255) : 0;
         base = r->lut[idx];
       }
-      c[0] = fminf (255.0f, base[0] * bright + spec);
-      c[1] = fminf (255.0f, base[1] * bright + spec);
-      c[2] = fminf (255.0f, base[2] * bright + spec);
+      for (int ch = 0; ch < 3; ch++) {
+        float cv = base[ch] * bright + spec;
+        c[ch] = cv < 255.0f ? cv : 255.0f;
+      }
     }
   }
 

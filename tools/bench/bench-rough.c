@@ -2,6 +2,11 @@
  * at 640x480 against a straightforward double-loop baseline in the same run,
  * and the annotated frame separately. Prints median and p95 in ms.
  *
+ * Then the roughness element's per-frame work for each view (surface field
+ * + the frame of view=map, relief or split, core/annotate/view.h), the
+ * three views interleaved frame by frame so that the machine's load falls
+ * on all alike, with the ratios of the medians to view=map.
+ *
  *   bench-rough [-w 640] [-h 480] [-n 30]
  */
 #include <math.h>
@@ -11,15 +16,11 @@
 #include <time.h>
 
 #include "annotate/annotate.h"
+#include "annotate/view.h"
+#include "benchutil.h"
 #include "rough/surface.h"
 
-static double
-now_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
+#define now_ms sr_bench_now_ms
 
 /* CPU time of this thread: what the work costs when other processes
  * share the cores (wall time is reported too). */
@@ -31,19 +32,12 @@ cpu_ms (void)
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-static int
-cmp_d (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return (x > y) - (x < y);
-}
-
 static void
 report (const char *what, double *t, double *c, int n)
 {
   int i95 = (int) ceil (0.95 * n) - 1;
-  qsort (t, n, sizeof *t, cmp_d);
-  qsort (c, n, sizeof *c, cmp_d);
+  qsort (t, n, sizeof *t, sr_bench_cmp_double);
+  qsort (c, n, sizeof *c, sr_bench_cmp_double);
   printf ("%-34s median %7.2f ms  p95 %7.2f ms  (cpu median %6.2f ms)\n",
       what, t[n / 2], t[i95], c[n / 2]);
 }
@@ -220,6 +214,52 @@ main (int argc, char **argv)
     printf ("ratio baseline/surface (mean)      %.2fx\n", sum_b / sum_f);
     printf ("max |R - R_baseline|               %.3g (R mean %.4g)\n", md,
         st.mean);
+  }
+  /* the element's frame per view, interleaved */
+  {
+    static const char *vname[3] = { "map", "relief", "split" };
+    double *tv[3], *cv[3], med[3];
+    SrViewer *v = sr_viewer_new (W, H, fw, fh);
+    SrReliefParams rp;
+    if (!v) {
+      fprintf (stderr, "bench-rough: allocation failed\n");
+      return 1;
+    }
+    sr_relief_params_init (&rp);
+    for (int k = 0; k < 3; k++) {
+      tv[k] = malloc (N * sizeof (double));
+      cv[k] = malloc (N * sizeof (double));
+    }
+    for (i = -1; i < N; i++)
+      for (int k = 0; k < 3; k++) {
+        double t0 = now_ms (), c0 = cpu_ms ();
+        int rc[4];
+        sr_surface_compute (s, z, fw, 1.0, &roi, Kf, Rf, &st);
+        if (sr_viewer_source_rect (v, (SrView) k, rc))
+          sr_annotate_background (rgb + ((size_t) rc[1] * W + rc[0]) * 3,
+              (size_t) W * 3, rc[2], rc[3]);
+        sr_viewer_draw (v, (SrView) k, rgb, (size_t) W * 3, z, Rf, &st, &ap,
+            &rp);
+        if (i >= 0) {
+          tv[k][i] = now_ms () - t0;
+          cv[k][i] = cpu_ms () - c0;
+        }
+      }
+    for (int k = 0; k < 3; k++) {
+      char what[64];
+      med[k] = sr_bench_median (cv[k], N);
+      snprintf (what, sizeof what, "surface + view=%s", vname[k]);
+      report (what, tv[k], cv[k], N);
+    }
+    printf ("ratio view=relief / view=map (cpu medians)  %.3f\n",
+        med[1] / med[0]);
+    printf ("ratio view=split / view=map (cpu medians)   %.3f\n",
+        med[2] / med[0]);
+    for (int k = 0; k < 3; k++) {
+      free (tv[k]);
+      free (cv[k]);
+    }
+    sr_viewer_free (v);
   }
   sr_surface_free (s);
   sr_annotator_free (an);
