@@ -854,7 +854,7 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   INSTALL (PROP_EXAGGERATION, g_param_spec_double ("exaggeration",
           "Height exaggeration",
           "Relief heights: 0 = automatic per frame (6 standard deviations "
-          "of z span an eighth of the frame), > 0 = that many times the "
+          "of z span a sixth of the frame), > 0 = that many times the "
           "true shape (z / pixel-size), steady for recordings. Range "
           "0 .. 1e6, default 0", 0.0, 1e6, 0.0, rw));
   INSTALL (PROP_LIGHT_ELEVATION, g_param_spec_double ("light-elevation",

@@ -10,7 +10,7 @@
 
 #define DIST 3.2                /* eye distance, world units */
 #define BOX_Z 0.15              /* half height of the fitted box */
-#define AUTO_SPAN 0.25          /* automatic gain: 6 sd of z -> this */
+#define AUTO_SPAN 0.35          /* automatic gain: 6 sd of z -> this */
 #define AMBIENT 0.25f
 #define DIFFUSE 0.75f
 #define SPECULAR 0.2f           /* white highlight, Blinn-Phong, power 16 */

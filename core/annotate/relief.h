@@ -10,7 +10,8 @@
  * Shown height Z = g z, with g = exaggeration s / pixel_size when
  * exaggeration > 0 (z in the unit of pixel_size, so 1 is the true shape),
  * and, when exaggeration = 0 (automatic), g such that 6 standard deviations
- * of z span 0.25 (an eighth of the larger side), z taken about its mean.
+ * of z span 0.35 (about a sixth of the larger side); z is taken about its
+ * mean in both cases.
  *
  * View: the eye stands at distance 3.2 from the centre in direction
  *   d = (sin az cos el, cos az cos el, sin el)

@@ -72,11 +72,11 @@ sr_viewer_source_rect (const SrViewer * v, SrView view, int rect[4])
   return 1;
 }
 
-/* The relief in the columns x0 .. x0 + pw - 1, fitted into the part the bar
- * and the text leave free. */
+/* The relief in the columns x0 .. x0 + pw - 1, fitted into the part the
+ * text (and, with_bar, the bar) leave free. */
 static int
 draw_relief (SrViewer * v, uint8_t * rgb, size_t stride, int x0, int pw,
-    const float *z, const float *R, SrReliefParams * rp)
+    int with_bar, const float *z, const float *R, SrReliefParams * rp)
 {
   int fr[4], fx, fw;
   if (!v->relief) {
@@ -90,6 +90,8 @@ draw_relief (SrViewer * v, uint8_t * rgb, size_t stride, int x0, int pw,
     return 0;
   }
   sr_annotator_free_rect (v->full, fr);
+  if (!with_bar)
+    fr[2] = v->w - 8 - fr[0];
   fx = x0 > fr[0] ? x0 + 8 : fr[0];
   fw = (fr[0] + fr[2] < x0 + pw ? fr[0] + fr[2] : x0 + pw) - fx;
   if (fw < pw / 2) {
@@ -122,7 +124,7 @@ sr_viewer_draw (SrViewer * v, SrView view, uint8_t * rgb, size_t stride,
   rp.hi = hi;
   rp.cmap = ap->cmap;
   if (view == SR_VIEW_RELIEF) {
-    rc = draw_relief (v, rgb, stride, 0, v->w, z, R, &rp);
+    rc = draw_relief (v, rgb, stride, 0, v->w, 1, z, R, &rp);
   } else {
     const int *m = v->map_rect;
     int wl = m[2];
@@ -139,7 +141,7 @@ sr_viewer_draw (SrViewer * v, SrView view, uint8_t * rgb, size_t stride,
     inner.auto_scale = 0;
     inner.scale_min = lo;
     inner.scale_max = hi;
-    inner.draw_bar = inner.draw_text = inner.draw_roi = 0;
+    inner.draw_text = inner.draw_roi = 0;
     rc = sr_annotate (v->half, rgb + (size_t) m[1] * stride, stride, R, NULL,
         &inner, NULL, NULL);
     if (rc == 0 && ap->draw_roi && st && st->has_roi && v->w > 1) {
@@ -150,10 +152,13 @@ sr_viewer_draw (SrViewer * v, SrView view, uint8_t * rgb, size_t stride,
           white, 1);
     }
     if (rc == 0 && v->w - wl > 0)
-      rc = draw_relief (v, rgb, stride, wl, v->w - wl, z, R, &rp);
+      rc = draw_relief (v, rgb, stride, wl, v->w - wl, 0, z, R, &rp);
   }
   if (rc != 0)
     return rc;
-  sr_annotate_decorate (v->full, rgb, stride, st, ap, lo, hi);
+  /* split: the bar is the map's, at the right of the left half */
+  inner = *ap;
+  inner.draw_bar = ap->draw_bar && view == SR_VIEW_RELIEF;
+  sr_annotate_decorate (v->full, rgb, stride, st, &inner, lo, hi);
   return 0;
 }

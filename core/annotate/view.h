@@ -6,8 +6,8 @@
  *           (relief.h) over a dark background, with the colour bar and the
  *           statistics text;
  *   split   left half: the map fitted into it (aspect kept, centred, dark
- *           bands above and below, ROI box scaled); right half: the relief;
- *           the bar on the right and the text top left, as in the map.
+ *           bands above and below, ROI box scaled, its colour bar at its
+ *           right); right half: the relief; the text top left.
  *
  * The frame size is the same for the three views, so the view can change
  * while the video plays. */

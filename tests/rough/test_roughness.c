@@ -2,7 +2,8 @@
  * output against the hand-computed raised vertex, the bus message (fields,
  * types, timestamps, statistics against direct formulas here), the region
  * of interest (properties and meta), the annotated video (size, formats,
- * SrSurfaceMeta, colours, ROI box, source frame) and bad input. */
+ * SrSurfaceMeta, colours, ROI box, source frame), the three views switched
+ * while playing, and bad input. */
 #include <gst/check/gstcheck.h>
 #include <gst/check/gstharness.h>
 #include <gst/video/video.h>
@@ -559,11 +560,13 @@ START_TEST (test_one_vertex_field)
 }
 END_TEST
 
-/* Tiny frames: nothing to draw the bar or the text on, no crash. */
+/* Tiny frames: nothing to draw the bar or the text on, no crash, in each
+ * view. */
 START_TEST (test_tiny_frames)
 {
   const int sz[][2] = { {2, 2}, {3, 2}, {2, 5}, {66, 3}, {5, 70} };
   const char *fm[] = { "RGB", "I420" };
+  for (int view = 0; view < 3; view++)
   for (size_t i = 0; i < G_N_ELEMENTS (sz); i++)
     for (size_t f = 0; f < G_N_ELEMENTS (fm); f++) {
       int w = sz[i][0], h = sz[i][1];
@@ -575,7 +578,7 @@ START_TEST (test_tiny_frames)
       GstCaps *oc;
       z[0] = 0.5f;
       g_object_set (hh->element, "roi-x", 0, "roi-y", 0, "roi-width", 1,
-          "roi-height", 1, NULL);
+          "roi-height", 1, "view", view, NULL);
       out = gst_harness_push_and_pull (hh, field_buffer (z, w, h, 0));
       ck_assert (out != NULL);
       oc = gst_pad_get_current_caps (hh->sinkpad);
@@ -589,6 +592,100 @@ START_TEST (test_tiny_frames)
       g_free (caps);
       g_free (z);
     }
+}
+END_TEST
+
+/* The views: same caps for all three, switched while frames flow (no
+ * renegotiation); relief shows no camera frame (the background where the
+ * mesh is not), split has the map in the left half with dark bands above
+ * and below; the angles change the picture from one frame to the next. */
+static const guint8 relief_bg[3] = { 34, 38, 46 };
+
+static GstBuffer *
+push_view (GstHarness * hh, const float *z, int w, int h, int n)
+{
+  return gst_harness_push_and_pull (hh, field_buffer (z, w, h,
+          (GstClockTime) n * GST_SECOND / 30));
+}
+
+static gboolean
+same_frame (GstBuffer * a, GstBuffer * b)
+{
+  GstMapInfo ma, mb;
+  gboolean eq;
+  ck_assert (gst_buffer_map (a, &ma, GST_MAP_READ));
+  ck_assert (gst_buffer_map (b, &mb, GST_MAP_READ));
+  eq = ma.size == mb.size && memcmp (ma.data, mb.data, ma.size) == 0;
+  gst_buffer_unmap (a, &ma);
+  gst_buffer_unmap (b, &mb);
+  return eq;
+}
+
+START_TEST (test_views)
+{
+  const int w = 161, h = 121, vw = w - 1, vh = h - 1;
+  float *z = g_new0 (float, w * h);
+  GstHarness *hh = make (w, h, "video/x-raw,format=RGB");
+  GstBuffer *map, *rel, *rel2, *split, *surf;
+  GstVideoInfo vi;
+  GstCaps *c0, *c1;
+  guint8 c[3];
+  gint v = -1;
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      double r2 = (x - 80.0) * (x - 80.0) + (y - 60.0) * (y - 60.0);
+      z[y * w + x] = (float) (20.0 * exp (-r2 / 400.0));
+    }
+  gst_video_info_set_format (&vi, GST_VIDEO_FORMAT_RGB, vw, vh);
+  g_object_get (hh->element, "view", &v, NULL);
+  ck_assert_int_eq (v, 0);      /* map by default */
+  map = push_view (hh, z, w, h, 0);
+  c0 = gst_pad_get_current_caps (hh->sinkpad);
+  g_object_set (hh->element, "view", 1, NULL);
+  rel = push_view (hh, z, w, h, 1);
+  c1 = gst_pad_get_current_caps (hh->sinkpad);
+  ck_assert (gst_caps_is_equal (c0, c1));
+  ck_assert (surface_meta (rel) != NULL);
+  ck_assert (!same_frame (map, rel));
+  /* bottom left corner: the map's colour in map, the background in relief */
+  rgb_at (map, &vi, 0, vh - 1, c);
+  ck_assert (memcmp (c, relief_bg, 3) != 0);
+  rgb_at (rel, &vi, 0, vh - 1, c);
+  ck_assert (memcmp (c, relief_bg, 3) == 0);
+  /* the middle of the free area (left of the bar) shows the dome */
+  rgb_at (rel, &vi, vw / 4, vh / 2, c);
+  ck_assert (memcmp (c, relief_bg, 3) != 0);
+  /* angles while playing */
+  g_object_set (hh->element, "elevation", 70.0, "azimuth", 30.0,
+      "light-azimuth", 90.0, "exaggeration", 0.5, NULL);
+  rel2 = push_view (hh, z, w, h, 2);
+  ck_assert (!same_frame (rel, rel2));
+  g_object_set (hh->element, "view", 2, NULL);
+  split = push_view (hh, z, w, h, 3);
+  gst_caps_unref (c1);
+  c1 = gst_pad_get_current_caps (hh->sinkpad);
+  ck_assert (gst_caps_is_equal (c0, c1));
+  /* left half: the map (on the neutral grey) between dark bands */
+  rgb_at (split, &vi, vw / 4, vh - 3, c);
+  ck_assert (memcmp (c, relief_bg, 3) == 0);
+  rgb_at (split, &vi, vw / 4, vh / 2, c);
+  ck_assert (memcmp (c, relief_bg, 3) != 0);
+  ck_assert (!same_frame (split, rel2));
+  /* the surface output ignores the view */
+  gst_harness_teardown (hh);
+  hh = make (w, h, "application/x-skinfield,kind=surface");
+  g_object_set (hh->element, "view", 1, NULL);
+  surf = push_view (hh, z, w, h, 0);
+  ck_assert_int_eq (gst_buffer_get_size (surf), 3 * sizeof (float) * w * h);
+  gst_buffer_unref (surf);
+  gst_caps_unref (c0);
+  gst_caps_unref (c1);
+  gst_buffer_unref (map);
+  gst_buffer_unref (rel);
+  gst_buffer_unref (rel2);
+  gst_buffer_unref (split);
+  gst_harness_teardown (hh);
+  g_free (z);
 }
 END_TEST
 
@@ -618,6 +715,7 @@ element_suite (void)
   tcase_add_test (tc, test_video_neutral_background);
   tcase_add_test (tc, test_one_vertex_field);
   tcase_add_test (tc, test_tiny_frames);
+  tcase_add_test (tc, test_views);
   tcase_add_test (tc, test_short_buffer);
   suite_add_tcase (s, tc);
   return s;
