@@ -383,11 +383,10 @@ sr_relief_render (SrRelief * r, uint8_t * rgb, size_t stride, int w, int h,
     r->zbuf = zb;
     r->zcap = need;
   }
-  for (y = 0; y < h; y++) {
-    uint8_t *row = rgb + (size_t) y * stride;
-    for (x = 0; x < w; x++)
-      memcpy (row + 3 * x, p->background, 3);
-  }
+  for (x = 0; x < w; x++)
+    memcpy (rgb + 3 * x, p->background, 3);
+  for (y = 1; y < h; y++)
+    memcpy (rgb + (size_t) y * stride, rgb, (size_t) w * 3);
   memset (r->zbuf, 0, need * sizeof (float));
   if (fx < 0) {
     fw += fx;

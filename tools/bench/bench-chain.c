@@ -24,12 +24,13 @@
  *
  *   bench-chain [--sizes WxH,...] [--frames N] [--warmup N] [--paced N]
  *               [--paced-fps F] [--queue N] [--priority P]
- *               [--cv-threads N] [--surface] [--pre N] [--csv]
+ *               [--cv-threads N] [--surface] [--view V] [--pre N] [--csv]
  *
  * --priority gives hapticsink's servo thread SCHED_FIFO (0: leave it);
  * --cv-threads sets OpenCV's thread count for the process (default: keep
  * OpenCV's own choice); --surface has roughness send the surface field
- * instead of the annotated video (a chain that only palpates); --pre N
+ * instead of the annotated video (a chain that only palpates); --view sets
+ * roughness's view (map, relief or split; default map); --pre N
  * first times bilateral and sobel against cv::bilateralFilter and cv::Sobel
  * on the size's first frame, N iterations (bench-pre measures 640x480
  * only).
@@ -65,6 +66,7 @@ typedef struct {
   int w, h, frames, warmup, paced, queue, priority, csv, n_render, cv_threads;
   int surface, pre_iters;
   double paced_fps;
+  const char *view;
 } Config;
 
 /* Per-frame timestamps, indexed by frame number (PTS / duration). Each slot
@@ -529,10 +531,11 @@ run_one (const Config * c)
       "max-buffers=%d caps=video/x-raw,format=RGB,width=%d,height=%d,"
       "framerate=30/1 ! " Q (0) " ! skinstretch name=e0 ! " Q (1)
       " ! bilateral name=e1 ! " Q (2) " ! sobelgrad name=e2 ! " Q (3)
-      " ! sfgblend name=e3 ! " Q (4) " ! roughness name=e4 ! %s tee name=t ! "
+      " ! sfgblend name=e3 ! " Q (4) " ! roughness name=e4 view=%s ! %s "
+      "tee name=t ! "
       Q (5) " ! hapticsink name=hs device=sim sync=false priority=%d t. ! "
       Q (6) " ! fakesink name=fs sync=false", c->queue, c->w, c->h, c->queue,
-      c->queue, c->queue, c->queue, c->queue,
+      c->queue, c->queue, c->queue, c->queue, c->view,
       c->surface ? "application/x-skinfield,kind=surface !" : "", c->queue,
       c->priority, c->queue);
 #undef Q
@@ -766,14 +769,15 @@ usage (const char *argv0)
 {
   fprintf (stderr, "usage: %s [--sizes WxH,...] [--frames N] [--warmup N] "
       "[--paced N] [--paced-fps F] [--queue N] [--priority P] "
-      "[--cv-threads N] [--surface] [--pre N] [--csv]\n",
+      "[--cv-threads N] [--surface] [--view map|relief|split] [--pre N] "
+      "[--csv]\n",
       argv0);
 }
 
 int
 main (int argc, char **argv)
 {
-  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, -1, 0, 0, 30.0 };
+  Config c = { 0, 0, 60, 10, 60, 2, 0, 0, 8, -1, 0, 0, 30.0, "map" };
   const char *sizes = "320x240,640x480,1280x720", *one = NULL;
   int status = 0;
 
@@ -810,6 +814,8 @@ main (int argc, char **argv)
       c.priority = atoi (v);
     else if (!strcmp (a, "--cv-threads"))
       c.cv_threads = atoi (v);
+    else if (!strcmp (a, "--view"))
+      c.view = v;
     else if (!strcmp (a, "--pre"))
       c.pre_iters = atoi (v);
     else {
@@ -868,9 +874,10 @@ main (int argc, char **argv)
       if (pid == 0) {
         char *args[] = { argv[0], "--one", tok, "--frames", fr, "--warmup",
           wu, "--paced", pa, "--paced-fps", pf, "--queue", qu, "--priority",
-          pr, "--cv-threads", ct, "--pre", pi, NULL, NULL, NULL
+          pr, "--cv-threads", ct, "--pre", pi, "--view", (char *) c.view,
+          NULL, NULL, NULL
         };
-        int na = 19;
+        int na = 21;
         if (c.surface)
           args[na++] = "--surface";
         if (c.csv)
