@@ -410,11 +410,11 @@ sr_relief_render (SrRelief * r, uint8_t * rgb, size_t stride, int w, int h,
   ym = 0.5 * (r->gh - 1) * s;
   fit_camera (r, &bs, xm, ym, fx, fy, fw, fh);
 
-  /* a grid step of about a pixel (geometric mean of its width and its
-   * foreshortened depth) or more */
+  /* a grid step of about 1.6 pixels (geometric mean of its width and its
+   * foreshortened depth) or more: finer triangles cost more than they show */
   pxstep = r->cam.f * s / DIST;
   fore = sqrt (sin (el * DEG));
-  r->k = (int) floor (1.0 / (pxstep * fore) + 0.25);
+  r->k = (int) floor (1.6 / (pxstep * fore) + 0.25);
   if (r->k < 1)
     r->k = 1;
   r->cam.step = r->k;

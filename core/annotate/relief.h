@@ -37,8 +37,9 @@
  * the surface behind, shows through). Triangles seen from behind are not
  * drawn either (a height field seen from above shows only its top).
  *
- * Dense grids: when a grid step projects to less than about a pixel, the
- * grid is sampled every k-th vertex (z and R averaged over the k x k block,
+ * Dense grids: when a grid step projects to less than about 1.6 pixels
+ * (geometric mean of its width and foreshortened depth), the grid is
+ * sampled every k-th vertex (z and R averaged over the k x k block,
  * NaN where the sampled vertex is NaN), so the cost follows the picture's
  * size rather than the grid's.
  */
