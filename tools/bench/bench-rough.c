@@ -2,6 +2,11 @@
  * at 640x480 against a straightforward double-loop baseline in the same run,
  * and the annotated frame separately. Prints median and p95 in ms.
  *
+ * Then the roughness element's per-frame work for each view (surface field
+ * + the frame of view=map, relief or split, core/annotate/view.h), the
+ * three views interleaved frame by frame so that the machine's load falls
+ * on all alike, with the ratios of the medians to view=map.
+ *
  *   bench-rough [-w 640] [-h 480] [-n 30]
  */
 #include <math.h>
@@ -11,8 +16,9 @@
 #include <time.h>
 
 #include "annotate/annotate.h"
-#include "rough/surface.h"
+#include "annotate/view.h"
 #include "benchutil.h"
+#include "rough/surface.h"
 
 /* Wall time, and the thread's CPU time: what the work costs when other
  * processes share the cores. */
@@ -196,6 +202,52 @@ main (int argc, char **argv)
     printf ("ratio baseline/surface (mean)      %.2fx\n", sum_b / sum_f);
     printf ("max |R - R_baseline|               %.3g (R mean %.4g)\n", md,
         st.mean);
+  }
+  /* the element's frame per view, interleaved */
+  {
+    static const char *vname[3] = { "map", "relief", "split" };
+    double *tv[3], *cv[3], med[3];
+    SrViewer *v = sr_viewer_new (W, H, fw, fh);
+    SrReliefParams rp;
+    if (!v) {
+      fprintf (stderr, "bench-rough: allocation failed\n");
+      return 1;
+    }
+    sr_relief_params_init (&rp);
+    for (int k = 0; k < 3; k++) {
+      tv[k] = malloc (N * sizeof (double));
+      cv[k] = malloc (N * sizeof (double));
+    }
+    for (i = -1; i < N; i++)
+      for (int k = 0; k < 3; k++) {
+        double t0 = sr_bench_now_ms (), c0 = sr_bench_thread_cpu_ms ();
+        int rc[4];
+        sr_surface_compute (s, z, fw, 1.0, &roi, Kf, Rf, &st);
+        if (sr_viewer_source_rect (v, (SrView) k, rc))
+          sr_annotate_background (rgb + ((size_t) rc[1] * W + rc[0]) * 3,
+              (size_t) W * 3, rc[2], rc[3]);
+        sr_viewer_draw (v, (SrView) k, rgb, (size_t) W * 3, z, Rf, &st, &ap,
+            &rp);
+        if (i >= 0) {
+          tv[k][i] = sr_bench_now_ms () - t0;
+          cv[k][i] = sr_bench_thread_cpu_ms () - c0;
+        }
+      }
+    for (int k = 0; k < 3; k++) {
+      char what[64];
+      med[k] = sr_bench_median (cv[k], N);
+      snprintf (what, sizeof what, "surface + view=%s", vname[k]);
+      report (what, tv[k], cv[k], N);
+    }
+    printf ("ratio view=relief / view=map (cpu medians)  %.3f\n",
+        med[1] / med[0]);
+    printf ("ratio view=split / view=map (cpu medians)   %.3f\n",
+        med[2] / med[0]);
+    for (int k = 0; k < 3; k++) {
+      free (tv[k]);
+      free (cv[k]);
+    }
+    sr_viewer_free (v);
   }
   sr_surface_free (s);
   sr_annotator_free (an);

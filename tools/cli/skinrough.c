@@ -30,6 +30,7 @@
 #include "io/npy.h"
 #include "io/ply.h"
 #include "skinmeta.h"
+#include "skinplots.h"
 #include "toolio.h"
 
 static const char help_text[] =
@@ -65,7 +66,8 @@ static const char help_text[] =
     "    folder, frame N goes into DIR/frame-NNNNNN/ (N: the frame's\n"
     "    number in the video, counting from 0, or the image's position in\n"
     "    the folder), and DIR/stats.csv and DIR/stats.jsonl hold one line\n"
-    "    of statistics per frame written. Per frame, for a W x H input:\n"
+    "    of statistics per frame written; DIR/stats.png plots the mean R,\n"
+    "    the ROI's mean R and Sa against time. Per frame, for a W x H input:\n"
     "\n"
     "      stats     stats.json: width, height, method, mean, variance (of\n"
     "                R), sa, sq, ssk, sku, sz; roi, roi_mean, roi_variance\n"
@@ -745,7 +747,13 @@ write_frame_files (const Run * r, const Frame * f, const char *dir,
     if (rc)
       return rc;
   }
-  /* OUT_RELIEF: relief.png is written by the relief writer when present. */
+  if (want & OUT_RELIEF) {
+    rc = sr_plot_relief_png (dir, f->surface, f->surface + 2 * np, f->sw,
+        f->sh, o->pixel_size, (int) o->form_degree, o->has_roi ? o->roi : NULL,
+        err, errlen);
+    if (rc)
+      return rc;
+  }
   if (want & OUT_STATS) {
     GString *j = g_string_new (NULL);
     stats_json (j, o, &f->st, W, H, f->source, f->index);
@@ -1446,6 +1454,7 @@ write_stats_files (const Options * o, GArray * written)
 {
   GString *csv = g_string_new (SR_STATS_CSV_HEADER);
   GString *jsonl = g_string_new (NULL);
+  SrStatsSeries *series = sr_stats_series_new ();
   char err[512];
   gchar *p;
   guint i;
@@ -1455,6 +1464,9 @@ write_stats_files (const Options * o, GArray * written)
     SrStatsRow row;
     stats_row (&row, o, w);
     sr_stats_csv_row (csv, &row);
+    sr_stats_series_add (series, GST_CLOCK_TIME_IS_VALID (w->st.ts) ?
+        (double) w->st.ts / GST_SECOND : NAN, w->st.mean, w->st.has_roi ?
+        w->st.roi_mean : NAN, w->st.sa);
     stats_json (jsonl, o, &w->st, w->w, w->h, w->source, w->index);
     g_string_append_c (jsonl, '\n');
   }
@@ -1470,6 +1482,13 @@ write_stats_files (const Options * o, GArray * written)
     rc = -1;
   }
   g_free (p);
+  p = g_build_filename (o->out, "stats.png", NULL);
+  if (sr_stats_series_write_png (series, p, err, sizeof err)) {
+    fprintf (stderr, "skinrough: %s\n", err);
+    rc = -1;
+  }
+  g_free (p);
+  sr_stats_series_free (series);
   g_string_free (csv, TRUE);
   g_string_free (jsonl, TRUE);
   return rc;
