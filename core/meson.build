@@ -13,7 +13,7 @@
 #   haptics/   force rendering, the servo runtime; devices/ behind one interface
 core_inc = include_directories('.')
 
-foreach stage : ['common', 'pre', 'synth', 'rough', 'annotate', 'sfg', 'io',
+foreach stage : ['common', 'pre', 'rough', 'annotate', 'sfg', 'io', 'synth',
                  'eval', 'haptics']
   subdir(stage)
 endforeach

@@ -16,10 +16,6 @@
 #endif
 #include "gstskintestsrc.h"
 #include "skinelements.h"
-#include "io/mesh.h"
-#include "io/npy.h"
-#include "io/ply.h"
-#include "rough/surface.h"
 
 #include <string.h>
 #include <errno.h>
@@ -38,6 +34,7 @@ GST_DEBUG_CATEGORY_STATIC (sr_skin_test_src_debug);
 #define DEFAULT_LIGHT_AZIMUTH 0.0
 #define DEFAULT_LIGHT_ELEVATION 90.0
 #define DEFAULT_SPECULAR 0.0
+#define DEFAULT_NOISE 0.0
 #define DEFAULT_MOTION SR_SYNTH_MOTION_NONE
 #define DEFAULT_IS_LIVE FALSE
 
@@ -54,6 +51,7 @@ enum
   PROP_LIGHT_AZIMUTH,
   PROP_LIGHT_ELEVATION,
   PROP_SPECULAR,
+  PROP_NOISE,
   PROP_MOTION,
   PROP_IS_LIVE,
   PROP_GROUND_TRUTH_DIR
@@ -167,6 +165,9 @@ sr_skin_test_src_set_property (GObject * object, guint prop_id,
     case PROP_SPECULAR:
       self->specular = g_value_get_double (value);
       break;
+    case PROP_NOISE:
+      self->noise = g_value_get_double (value);
+      break;
     case PROP_MOTION:
       self->motion = g_value_get_enum (value);
       break;
@@ -183,7 +184,8 @@ sr_skin_test_src_set_property (GObject * object, guint prop_id,
       break;
   }
   if (prop_id != PROP_LIGHT_AZIMUTH && prop_id != PROP_LIGHT_ELEVATION
-      && prop_id != PROP_SPECULAR && prop_id != PROP_GROUND_TRUTH_DIR)
+      && prop_id != PROP_SPECULAR && prop_id != PROP_NOISE
+      && prop_id != PROP_GROUND_TRUTH_DIR)
     self->scene_dirty = TRUE;
   GST_OBJECT_UNLOCK (self);
 }
@@ -230,6 +232,9 @@ sr_skin_test_src_get_property (GObject * object, guint prop_id,
     case PROP_SPECULAR:
       g_value_set_double (value, self->specular);
       break;
+    case PROP_NOISE:
+      g_value_set_double (value, self->noise);
+      break;
     case PROP_MOTION:
       g_value_set_enum (value, self->motion);
       break;
@@ -264,24 +269,23 @@ sr_skin_test_src_fixate (GstBaseSrc * bsrc, GstCaps * caps)
 static void
 free_frame_work (SrSkinTestSrc * self)
 {
+  g_clear_pointer (&self->raster, sr_synth_raster_free);
   g_clear_pointer (&self->scene, sr_synth_scene_free);
   g_clear_pointer (&self->vertex_h, g_free);
-  g_clear_pointer (&self->pix_h, g_free);
-  g_clear_pointer (&self->pix_gx, g_free);
-  g_clear_pointer (&self->pix_gy, g_free);
-  g_clear_pointer (&self->pix_pig, g_free);
-  g_clear_pointer (&self->gt_f32, g_free);
-  g_clear_pointer (&self->gt_surface, sr_surface_free);
+  g_clear_pointer (&self->truth, sr_synth_truth_free);
 }
 
-/* The scene depends on the size and on the scene properties: built here
- * and again only when one of them changes. Call without the object lock. */
+/* The scene and its raster depend on the size and on the scene
+ * properties: built here and again only when one of them changes (the
+ * per-frame work is then motion, shading and noise). Call without the
+ * object lock. */
 static gboolean
 build_scene (SrSkinTestSrc * self)
 {
   SrSynthParams p;
   char err[256];
   SrSynthScene *scene;
+  SrSynthRaster *raster;
 
   sr_synth_params_init (&p, GST_VIDEO_INFO_WIDTH (&self->info),
       GST_VIDEO_INFO_HEIGHT (&self->info));
@@ -303,8 +307,17 @@ build_scene (SrSkinTestSrc * self)
         ("Could not build the synthetic skin scene: %s.", err), (NULL));
     return FALSE;
   }
+  raster = sr_synth_raster_new (scene, err, sizeof err);
+  if (!raster) {
+    sr_synth_scene_free (scene);
+    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
+        ("Could not prepare the synthetic skin scene: %s.", err), (NULL));
+    return FALSE;
+  }
+  g_clear_pointer (&self->raster, sr_synth_raster_free);
   g_clear_pointer (&self->scene, sr_synth_scene_free);
   self->scene = scene;
+  self->raster = raster;
   return TRUE;
 }
 
@@ -313,7 +326,6 @@ sr_skin_test_src_set_caps (GstBaseSrc * bsrc, GstCaps * caps)
 {
   SrSkinTestSrc *self = SR_SKIN_TEST_SRC (bsrc);
   GstVideoInfo info;
-  gsize npix, nvert;
 
   if (!gst_video_info_from_caps (&info, caps)) {
     GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
@@ -322,22 +334,6 @@ sr_skin_test_src_set_caps (GstBaseSrc * bsrc, GstCaps * caps)
   }
   free_frame_work (self);
   self->info = info;
-  npix = (gsize) info.width * info.height;
-  nvert = (gsize) (info.width + 1) * (info.height + 1);
-  self->vertex_h = g_try_new (gdouble, nvert);
-  self->pix_h = g_try_new (gdouble, npix);
-  self->pix_gx = g_try_new (gdouble, npix);
-  self->pix_gy = g_try_new (gdouble, npix);
-  self->pix_pig = g_try_new (gdouble, npix);
-  self->gt_f32 = g_try_new (gfloat, 3 * nvert);
-  if (!self->vertex_h || !self->pix_h || !self->pix_gx || !self->pix_gy
-      || !self->pix_pig || !self->gt_f32) {
-    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
-        ("Out of memory for %dx%d synthetic frames.", info.width,
-            info.height), (NULL));
-    free_frame_work (self);
-    return FALSE;
-  }
   return build_scene (self);
 }
 
@@ -404,23 +400,17 @@ sr_skin_test_src_stop (GstBaseSrc * bsrc)
 
 /* ---- frames ------------------------------------------------------------ */
 
-/* Ground truth of frame n: height, its curvature and roughness (core/
- * surface.c, as the roughness element computes them, pixel size 1) and
- * the mesh with quality = R. */
+/* Ground truth of frame n, exact (the analytic height at the vertices
+ * of the moved frame, not the raster): core/synth/truth.c computes K and R
+ * as the roughness element does (pixel size 1) and writes the files. The
+ * work is allocated at the first write of a size. */
 static gboolean
 write_ground_truth (SrSkinTestSrc * self, const gchar * dir, guint64 n)
 {
-  static const char *what[3] = { "height", "curvature", "roughness" };
   gint W = GST_VIDEO_INFO_WIDTH (&self->info);
   gint H = GST_VIDEO_INFO_HEIGHT (&self->info);
-  gsize i, nv = (gsize) (W + 1) * (H + 1);
-  size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
-  gfloat *z = self->gt_f32, *K = z + nv, *R = z + 2 * nv;
-  SrSurfStats st;
-  SrMesh mesh;
-  gchar name[64], *path = NULL;
+  gchar name[64];
   char err[256];
-  int rc = 0, k;
 
   if (g_mkdir_with_parents (dir, 0755) != 0) {
     GST_ELEMENT_ERROR (self, RESOURCE, OPEN_WRITE,
@@ -428,40 +418,33 @@ write_ground_truth (SrSkinTestSrc * self, const gchar * dir, guint64 n)
             g_strerror (errno)), (NULL));
     return FALSE;
   }
-  /* Once a size: the surface work is only needed when writing. */
-  if (!self->gt_surface)
-    self->gt_surface = sr_surface_new (W + 1, H + 1, 2);
-  for (i = 0; i < nv; i++)
-    z[i] = (gfloat) self->vertex_h[i];
-  if (!self->gt_surface || sr_surface_compute (self->gt_surface, z, W + 1,
-          1.0, NULL, K, R, &st) != 0) {
-    GST_ELEMENT_ERROR (self, LIBRARY, FAILED,
-        ("Could not compute the ground-truth roughness of a %dx%d frame.",
-            W, H), (NULL));
+  if (!self->truth) {
+    self->vertex_h = g_try_new (gdouble, (gsize) (W + 1) * (H + 1));
+    self->truth = sr_synth_truth_new (W, H, 2, 1.0, err, sizeof err);
+    if (!self->vertex_h || !self->truth) {
+      GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
+          ("Could not prepare the ground truth of %dx%d frames: %s.", W, H,
+              self->truth ? "out of memory" : err), (NULL));
+      g_clear_pointer (&self->vertex_h, g_free);
+      g_clear_pointer (&self->truth, sr_synth_truth_free);
+      return FALSE;
+    }
+  }
+  sr_synth_sample (self->scene, (int64_t) n, self->vertex_h, NULL, NULL,
+      NULL, NULL);
+  if (sr_synth_truth_compute (self->truth, self->vertex_h, NULL, err,
+          sizeof err) != 0) {
+    GST_ELEMENT_ERROR (self, LIBRARY, FAILED, ("%s.", err), (NULL));
     return FALSE;
   }
-  for (k = 0; k < 3 && rc == 0; k++) {
-    g_snprintf (name, sizeof name, "%s-%06" G_GUINT64_FORMAT ".npy", what[k],
-        n);
-    g_free (path);
-    path = g_build_filename (dir, name, NULL);
-    rc = sr_npy_write (path, z + k * nv, 2, shape, err, sizeof err);
-  }
-  if (rc == 0) {
-    g_snprintf (name, sizeof name, "mesh-%06" G_GUINT64_FORMAT ".ply", n);
-    g_free (path);
-    path = g_build_filename (dir, name, NULL);
-    sr_mesh_init (&mesh);
-    rc = sr_mesh_from_grid (&mesh, z, R, W + 1, H + 1, 1.0, err, sizeof err);
-    if (rc == 0)
-      rc = sr_ply_write (path, &mesh, err, sizeof err);
-    sr_mesh_clear (&mesh);
-  }
-  if (rc != 0)
+  sr_synth_truth_name (name, sizeof name, -1, (int64_t) n, 1);
+  if (sr_synth_truth_write (self->truth, dir, name, err, sizeof err) != 0) {
     GST_ELEMENT_ERROR (self, RESOURCE, WRITE,
-        ("Could not write the ground truth '%s': %s.", path, err), (NULL));
-  g_free (path);
-  return rc == 0;
+        ("Could not write the ground truth of frame %" G_GUINT64_FORMAT
+            " to '%s': %s.", n, dir, err), (NULL));
+    return FALSE;
+  }
+  return TRUE;
 }
 
 /* Byte offsets of R, G, B and a padding/alpha byte in a packed pixel. */
@@ -495,11 +478,12 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   gboolean dirty;
   gchar *gt_dir;
   gint r, g, b, x, i, n_les;
-  gdouble az, el, spec;
+  gdouble az, el, spec, noise;
   GstClockTime next;
+  int rc;
 
   if (GST_VIDEO_INFO_FORMAT (info) == GST_VIDEO_FORMAT_UNKNOWN
-      || !self->vertex_h) {
+      || !self->raster) {
     GST_ELEMENT_ERROR (self, CORE, NEGOTIATION,
         ("No video format was negotiated before the first frame."), (NULL));
     return GST_FLOW_NOT_NEGOTIATED;
@@ -513,6 +497,7 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   az = self->light_azimuth;
   el = self->light_elevation;
   spec = self->specular;
+  noise = self->noise;
   gt_dir = g_strdup (self->ground_truth_dir);
   GST_OBJECT_UNLOCK (self);
 
@@ -521,11 +506,11 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
     return GST_FLOW_ERROR;
   }
 
-  sr_synth_sample (self->scene, (int64_t) self->n_frames, self->vertex_h,
-      self->pix_h, self->pix_gx, self->pix_gy, self->pix_pig);
   sr_synth_light_init (&light);
   sr_synth_light_set_direction (&light, az, el);
   light.specular = spec;
+  light.noise = noise;
+  light.noise_seed = sr_synth_scene_params (self->scene)->seed;
 
   if (!gst_video_frame_map (&frame, info, buf, GST_MAP_WRITE)) {
     g_free (gt_dir);
@@ -534,12 +519,17 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
     return GST_FLOW_ERROR;
   }
   pixel_layout (info, &r, &g, &b, &x);
-  sr_synth_render (&light, GST_VIDEO_FRAME_WIDTH (&frame),
-      GST_VIDEO_FRAME_HEIGHT (&frame), self->pix_h, self->pix_gx,
-      self->pix_gy, self->pix_pig, GST_VIDEO_FRAME_PLANE_DATA (&frame, 0),
+  rc = sr_synth_raster_render (self->raster, &light,
+      (int64_t) self->n_frames, GST_VIDEO_FRAME_PLANE_DATA (&frame, 0),
       GST_VIDEO_FRAME_PLANE_STRIDE (&frame, 0),
       GST_VIDEO_FRAME_COMP_PSTRIDE (&frame, 0), r, g, b, x);
   gst_video_frame_unmap (&frame);
+  if (rc != 0) {
+    g_free (gt_dir);
+    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
+        ("Out of memory rendering a synthetic frame."), (NULL));
+    return GST_FLOW_ERROR;
+  }
 
   n_les = sr_synth_lesion_rects (self->scene, (int64_t) self->n_frames,
       rects, G_N_ELEMENTS (rects));
@@ -653,6 +643,11 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
       g_param_spec_double ("specular", "Specular",
           "Strength of the Blinn-Phong highlight (shininess 30), 0..1 of "
           "full scale", 0, 1, DEFAULT_SPECULAR, rw));
+  g_object_class_install_property (gobject_class, PROP_NOISE,
+      g_param_spec_double ("noise", "Noise",
+          "Sensor noise: standard deviation added to each colour channel, "
+          "0..1 of full scale (0: none); the same for a seed and frame",
+          0, 1, DEFAULT_NOISE, rw));
   g_object_class_install_property (gobject_class, PROP_MOTION,
       g_param_spec_enum ("motion", "Motion", "Frame-to-frame camera motion",
           SR_TYPE_SKIN_TEST_SRC_MOTION, DEFAULT_MOTION, rw));
@@ -662,10 +657,11 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
           DEFAULT_IS_LIVE, rw));
   g_object_class_install_property (gobject_class, PROP_GROUND_TRUTH_DIR,
       g_param_spec_string ("ground-truth-dir", "Ground-truth folder",
-          "When set, frame N's ground truth goes to this folder: "
-          "height-N.npy ((H+1)x(W+1) vertex heights, zero mean, pixels), "
-          "curvature-N.npy and roughness-N.npy (K and R, pixel size 1) as "
-          "float32, and mesh-N.ply (quality = R); N has six digits",
+          "When set, frame N's exact ground truth goes to this folder: "
+          "frame-N.height.npy ((H+1)x(W+1) vertex heights, zero mean, "
+          "pixels), frame-N.curvature.npy and frame-N.roughness.npy (K and "
+          "R, pixel size 1) as float32, and frame-N.ply (quality = R); N "
+          "has six digits",
           NULL, rw));
 
   bsrc_class->fixate = GST_DEBUG_FUNCPTR (sr_skin_test_src_fixate);
@@ -697,6 +693,7 @@ sr_skin_test_src_init (SrSkinTestSrc * self)
   self->light_azimuth = DEFAULT_LIGHT_AZIMUTH;
   self->light_elevation = DEFAULT_LIGHT_ELEVATION;
   self->specular = DEFAULT_SPECULAR;
+  self->noise = DEFAULT_NOISE;
   self->motion = DEFAULT_MOTION;
   gst_video_info_init (&self->info);
   gst_base_src_set_format (GST_BASE_SRC (self), GST_FORMAT_TIME);

@@ -8,6 +8,7 @@
 #include <gst/video/video.h>
 
 #include "synth/synth.h"
+#include "synth/truth.h"
 
 G_BEGIN_DECLS
 
@@ -35,6 +36,7 @@ struct _SrSkinTestSrc {
   gdouble lesion_roughness;
   gdouble light_azimuth, light_elevation;
   gdouble specular;
+  gdouble noise;
   SrSynthMotion motion;
   gchar *ground_truth_dir;
   gboolean scene_dirty;         /* a scene property changed */
@@ -42,9 +44,9 @@ struct _SrSkinTestSrc {
   /* streaming state */
   GstVideoInfo info;
   SrSynthScene *scene;
-  gdouble *vertex_h, *pix_h, *pix_gx, *pix_gy, *pix_pig;
-  gfloat *gt_f32;                /* ground truth z, K, R (float32) */
-  struct SrSurface *gt_surface; /* K and R of the ground truth */
+  SrSynthRaster *raster;        /* the scene's field, built with it */
+  gdouble *vertex_h;            /* ground truth of a frame, when written */
+  SrSynthTruth *truth;          /* K, R and files of the ground truth */
   guint64 n_frames;
   GstClockTime running_time;
 };

@@ -68,6 +68,8 @@ if build_benchmarks
   bench_chain = executable('bench-chain', files('bench/bench-chain.c'),
     c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
     dependencies : [sr_benchutil_dep, gst_dep, gstapp_dep, sr_pre_dep])
+  bench_synth = executable('bench-synth', files('bench/bench-synth.c'),
+    dependencies : [sr_benchutil_dep, sr_synth_dep])
   skinhapticbench = executable('skinhapticbench', files('bench/hapticbench.c'),
     c_args : tool_c_args, dependencies : [sr_benchutil_dep, gst_dep])
   skinsoak = executable('skinsoak', files('bench/soak.c'),

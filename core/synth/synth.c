@@ -439,6 +439,16 @@ sr_synth_scene_lesion (const SrSynthScene * s, int i)
   return i >= 0 && i < s->n_les ? &s->les[i] : NULL;
 }
 
+void
+sr_synth_scene_domain (const SrSynthScene * s, double *x0, double *y0,
+    double *x1, double *y1)
+{
+  *x0 = s->x0;
+  *y0 = s->y0;
+  *x1 = s->x1;
+  *y1 = s->y1;
+}
+
 /* ---- evaluation -------------------------------------------------------- */
 
 /* Microrelief: furrows and pores. */
@@ -749,93 +759,3 @@ sr_synth_lesion_rects (const SrSynthScene * s, int64_t frame,
   return s->n_les;
 }
 
-/* ---- rendering --------------------------------------------------------- */
-
-void
-sr_synth_light_init (SrSynthLight * l)
-{
-  l->light[0] = 0;
-  l->light[1] = 0;
-  l->light[2] = 1;
-  l->ambient = 0.30;
-  l->diffuse = 0.50;
-  l->relief = 0.05;
-  l->specular = 0;
-  l->shininess = 30;
-  l->skin_rgb[0] = 0.90;
-  l->skin_rgb[1] = 0.70;
-  l->skin_rgb[2] = 0.58;
-  l->pigment_rgb[0] = 0.42;
-  l->pigment_rgb[1] = 0.25;
-  l->pigment_rgb[2] = 0.17;
-}
-
-void
-sr_synth_light_set_direction (SrSynthLight * l, double azimuth_deg,
-    double elevation_deg)
-{
-  double a = azimuth_deg * M_PI / 180, e = elevation_deg * M_PI / 180;
-  l->light[0] = cos (e) * cos (a);
-  l->light[1] = cos (e) * sin (a);
-  l->light[2] = sin (e);
-}
-
-double
-sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
-    double albedo)
-{
-  double ln = sqrt (l->light[0] * l->light[0] + l->light[1] * l->light[1]
-      + l->light[2] * l->light[2]);
-  double Lx = l->light[0] / ln, Ly = l->light[1] / ln, Lz = l->light[2] / ln;
-  double nn = sqrt (1 + gx * gx + gy * gy);
-  double nx = -gx / nn, ny = -gy / nn, nz = 1 / nn;
-  double ndl = nx * Lx + ny * Ly + nz * Lz;
-  double I = albedo * (l->ambient + l->relief * h
-      + l->diffuse * (ndl > 0 ? ndl : 0));
-  if (l->specular > 0) {
-    double Hx = Lx, Hy = Ly, Hz = Lz + 1;
-    double hn = sqrt (Hx * Hx + Hy * Hy + Hz * Hz);
-    double ndh = hn > 0 ? (nx * Hx + ny * Hy + nz * Hz) / hn : 0;
-    if (ndh > 0)
-      I += l->specular * pow (ndh, l->shininess);
-  }
-  return I;
-}
-
-static inline uint8_t
-quantise (double v)
-{
-  v = v < 0 ? 0 : v > 1 ? 1 : v;
-  return (uint8_t) floor (255 * v + 0.5);
-}
-
-void
-sr_synth_render (const SrSynthLight * l, int width, int height,
-    const double *h, const double *gx, const double *gy,
-    const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
-    int r_off, int g_off, int b_off, int x_off)
-{
-  int i, j, c;
-  for (j = 0; j < height; j++) {
-    uint8_t *row = out + (size_t) j * stride;
-    for (i = 0; i < width; i++) {
-      size_t o = (size_t) j * width + i;
-      double p = pigment ? pigment[o] : 0, I[3];
-      uint8_t *px = row + (size_t) i * pixel_stride;
-      for (c = 0; c < 3; c++) {
-        double a = (1 - p) * l->skin_rgb[c] + p * l->pigment_rgb[c];
-        I[c] = sr_synth_shade (l, h[o], gx[o], gy[o], a);
-        I[c] = I[c] < 0 ? 0 : I[c] > 1 ? 1 : I[c];
-      }
-      if (r_off < 0) {
-        px[0] = quantise (0.299 * I[0] + 0.587 * I[1] + 0.114 * I[2]);
-      } else {
-        px[r_off] = quantise (I[0]);
-        px[g_off] = quantise (I[1]);
-        px[b_off] = quantise (I[2]);
-        if (x_off >= 0)
-          px[x_off] = 255;
-      }
-    }
-  }
-}

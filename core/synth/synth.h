@@ -105,6 +105,11 @@ const SrSynthParams *sr_synth_scene_params (const SrSynthScene * s);
 int sr_synth_scene_n_lesions (const SrSynthScene * s);
 const SrSynthLesion *sr_synth_scene_lesion (const SrSynthScene * s, int i);
 
+/* The scene rectangle that features cover: every frame's pixels map into
+ * it, whatever the motion. */
+void sr_synth_scene_domain (const SrSynthScene * s, double *x0, double *y0,
+    double *x1, double *y1);
+
 /* Height at scene point (x, y) and its exact gradient (hx, hy may be NULL). */
 double sr_synth_eval (const SrSynthScene * s, double x, double y,
     double *hx, double *hy);
@@ -153,6 +158,10 @@ typedef struct {
   double shininess;             /* m, default 30 */
   double skin_rgb[3];           /* default (0.90, 0.70, 0.58) */
   double pigment_rgb[3];        /* default (0.42, 0.25, 0.17) */
+  double noise;                 /* sensor noise: standard deviation added
+                                 * to each channel before clamping, 0..1
+                                 * of full scale, default 0 */
+  uint64_t noise_seed;          /* the noise of (seed, frame, pixel) */
 } SrSynthLight;
 
 void sr_synth_light_init (SrSynthLight * l);
@@ -170,6 +179,41 @@ double sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
 void sr_synth_render (const SrSynthLight * l, int width, int height,
     const double *h, const double *gx, const double *gy,
     const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off);
+
+/* The noise value (zero mean, unit variance, within +-2 sqrt 3) both
+ * frame renders add, times SrSynthLight.noise, to channel c (0 R, 1 G,
+ * 2 B) of pixel j W + i of a frame. */
+double sr_synth_noise_value (uint64_t seed, int64_t frame, size_t pixel,
+    int channel);
+
+/* Reference render of frame n: the analytic height (not zero mean: the
+ * scene's own level), gradient and pigment at every pixel centre, shaded
+ * as above plus noise; the same layout arguments as sr_synth_render. */
+void sr_synth_render_reference (const SrSynthScene * s,
+    const SrSynthLight * l, int64_t frame, uint8_t * out, size_t stride,
+    int pixel_stride, int r_off, int g_off, int b_off, int x_off);
+
+/* ---- fast render -------------------------------------------------------
+ * A raster holds height, gradient and pigment of the scene on a one-pixel
+ * grid of scene points (half-integer coordinates) over everything a frame
+ * can see, built once per scene (it keeps a pointer to the scene, which
+ * must outlive it). A frame is then rendered by mapping every pixel centre
+ * through the pose, sampling the four planes bilinearly and shading as
+ * the reference does, in single precision. Without motion the pixel
+ * centres are the nodes, so the two renders agree up to rounding; under
+ * motion they differ by the bilinear interpolation of the field
+ * (tests/synth/test_synth.c bounds the difference). Ground truth is not
+ * taken from the raster: sr_synth_sample evaluates it exactly. */
+typedef struct SrSynthRaster SrSynthRaster;
+
+SrSynthRaster *sr_synth_raster_new (const SrSynthScene * s, char *err,
+    size_t errlen);
+void sr_synth_raster_free (SrSynthRaster * r);
+/* Returns 0, or -1 when the row work (36 bytes a pixel of a row) cannot
+ * be allocated. */
+int sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
+    int64_t frame, uint8_t * out, size_t stride, int pixel_stride,
     int r_off, int g_off, int b_off, int x_off);
 
 #ifdef __cplusplus

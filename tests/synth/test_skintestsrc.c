@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "io/npy.h"
+#include "synth/synth.h"
 
 static GstHarness *
 make_src (const gchar * caps, const gchar * props)
@@ -239,8 +240,8 @@ START_TEST (test_ground_truth_dir)
   gst_buffer_unref (gst_harness_pull (h));
   gst_buffer_unref (gst_harness_pull (h));
   gst_harness_teardown (h);
-  p0 = g_build_filename (sub, "height-000000.npy", NULL);
-  p1 = g_build_filename (sub, "height-000001.npy", NULL);
+  p0 = g_build_filename (sub, "frame-000000.height.npy", NULL);
+  p1 = g_build_filename (sub, "frame-000001.height.npy", NULL);
   ck_assert (g_file_test (p1, G_FILE_TEST_EXISTS));
   ck_assert_msg (sr_npy_read (p0, &a, err, sizeof err) == 0, "%s", err);
   ck_assert_int_eq (a.ndim, 2);
@@ -253,8 +254,8 @@ START_TEST (test_ground_truth_dir)
   ck_assert_msg (fabs (sum / a.count) < 1e-4, "mean %g", sum / a.count);
   sr_npy_array_clear (&a);
   {
-    static const char *more[] = { "curvature-000000.npy",
-      "roughness-000001.npy", "mesh-000000.ply", "mesh-000001.ply"
+    static const char *more[] = { "frame-000000.curvature.npy",
+      "frame-000001.roughness.npy", "frame-000000.ply", "frame-000001.ply"
     };
     GDir *d;
     const gchar *name;
@@ -264,7 +265,7 @@ START_TEST (test_ground_truth_dir)
       g_free (p);
     }
     /* The ground-truth roughness is not all zero: the scene has relief. */
-    p0 = (g_free (p0), g_build_filename (sub, "roughness-000000.npy", NULL));
+    p0 = (g_free (p0), g_build_filename (sub, "frame-000000.roughness.npy", NULL));
     ck_assert (sr_npy_read (p0, &a, err, sizeof err) == 0);
     sum = 0;
     for (i = 0; i < (gint) a.count; i++)
@@ -284,6 +285,132 @@ START_TEST (test_ground_truth_dir)
   g_free (p0);
   g_free (p1);
   g_free (sub);
+  g_free (dir);
+}
+END_TEST
+
+/* Under hand-held motion the ground truth of frame N is the exact height
+ * at that frame's vertices (the scene evaluated here through the
+ * frame-to-scene map written in the test, minus its mean), the image of
+ * frame N is the reference render of the same pose within the raster's
+ * interpolation error, and the lesion metas are that frame's rectangles. */
+START_TEST (test_ground_truth_moves_with_frame)
+{
+  const gint W = 64, H = 48, N = 7;
+  gchar *dir = g_dir_make_tmp ("skintestsrc-XXXXXX", NULL);
+  GstHarness *h = gst_harness_new ("skintestsrc");
+  SrSynthParams p;
+  SrSynthScene *scene;
+  SrSynthPose pose;
+  SrSynthLight l;
+  SrSynthRect rects[8];
+  SrNpyArray a, a0;
+  GstBuffer *buf = NULL;
+  GstMapInfo m;
+  guint8 *ref;
+  char err[256];
+  gchar *path;
+  gdouble mean = 0, worst = 0, diff = 0, c, sn, moved = 0;
+  gint i, j, n_les, n_meta = 0;
+  gpointer state = NULL;
+  GstMeta *meta;
+
+  g_object_set (h->element, "ground-truth-dir", dir, "seed", 3,
+      "motion", SR_SYNTH_MOTION_HANDHELD, NULL);
+  gst_util_set_object_arg (G_OBJECT (h->element), "scene", "mixed");
+  gst_harness_set_sink_caps_str (h, "video/x-raw, format=RGB, width=64, "
+      "height=48, framerate=30/1");
+  gst_harness_play (h);
+  for (i = 0; i <= N; i++) {
+    if (buf)
+      gst_buffer_unref (buf);
+    buf = gst_harness_pull (h);
+  }
+
+  sr_synth_params_init (&p, W, H);
+  p.seed = 3;
+  p.scene = SR_SYNTH_SCENE_MIXED;
+  p.motion = SR_SYNTH_MOTION_HANDHELD;
+  scene = sr_synth_scene_new (&p, err, sizeof err);
+  ck_assert_msg (scene != NULL, "%s", err);
+  sr_synth_pose (scene, N, &pose);
+  ck_assert (hypot (pose.tx, pose.ty) > 0.5);
+  c = cos (pose.theta);
+  sn = sin (pose.theta);
+#define MAPX(u, v) (W / 2.0 + pose.tx + c * ((u) - W / 2.0) - sn * ((v) - H / 2.0))
+#define MAPY(u, v) (H / 2.0 + pose.ty + sn * ((u) - W / 2.0) + c * ((v) - H / 2.0))
+  for (j = 0; j <= H; j++)
+    for (i = 0; i <= W; i++)
+      mean += sr_synth_eval (scene, MAPX (i, j), MAPY (i, j), NULL, NULL);
+  mean /= (W + 1) * (H + 1);
+  path = g_strdup_printf ("%s/frame-%06d.height.npy", dir, N);
+  ck_assert_msg (sr_npy_read (path, &a, err, sizeof err) == 0, "%s", err);
+  g_free (path);
+  ck_assert_uint_eq (a.shape[0], H + 1);
+  ck_assert_uint_eq (a.shape[1], W + 1);
+  for (j = 0; j <= H; j++)
+    for (i = 0; i <= W; i++) {
+      double z = sr_synth_eval (scene, MAPX (i, j), MAPY (i, j), NULL, NULL)
+          - mean;
+      worst = fmax (worst, fabs (z - a.data[j * (W + 1) + i]));
+    }
+#undef MAPX
+#undef MAPY
+  ck_assert_msg (worst < 1e-5, "ground truth of frame %d off by %g", N,
+      worst);
+  /* And it moved: frame 0's truth differs. */
+  path = g_strdup_printf ("%s/frame-000000.height.npy", dir);
+  ck_assert (sr_npy_read (path, &a0, err, sizeof err) == 0);
+  g_free (path);
+  for (i = 0; i < (gint) a.count; i++)
+    moved = fmax (moved, fabs (a.data[i] - a0.data[i]));
+  ck_assert_msg (moved > 0.1, "truth did not move (%g)", moved);
+  sr_npy_array_clear (&a);
+  sr_npy_array_clear (&a0);
+
+  /* The image of the same pose. */
+  ref = g_malloc ((gsize) W * H * 3);
+  sr_synth_light_init (&l);
+  sr_synth_light_set_direction (&l, 0, 90);
+  sr_synth_render_reference (scene, &l, N, ref, (gsize) W * 3, 3, 0, 1, 2,
+      -1);
+  gst_buffer_map (buf, &m, GST_MAP_READ);
+  for (j = 0; j < H; j++)
+    for (i = 0; i < W * 3; i++)
+      diff += abs (m.data[j * GST_ROUND_UP_4 (W * 3) + i] - ref[j * W * 3 + i]);
+  gst_buffer_unmap (buf, &m);
+  diff /= W * H * 3;
+  ck_assert_msg (diff < 0.5, "frame %d differs from the reference render of "
+      "its pose by %g grey levels on average", N, diff);
+  g_free (ref);
+
+  /* The metas are frame N's rectangles. */
+  n_les = sr_synth_lesion_rects (scene, N, rects, 8);
+  while ((meta = gst_buffer_iterate_meta_filtered (buf, &state,
+              GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE))) {
+    GstVideoRegionOfInterestMeta *r = (GstVideoRegionOfInterestMeta *) meta;
+    ck_assert (r->id >= 0 && r->id < n_les);
+    ck_assert_int_eq (r->x, rects[r->id].x);
+    ck_assert_int_eq (r->y, rects[r->id].y);
+    ck_assert_int_eq (r->w, rects[r->id].w);
+    ck_assert_int_eq (r->h, rects[r->id].h);
+    n_meta++;
+  }
+  ck_assert_int_ge (n_meta, 1);
+  gst_buffer_unref (buf);
+  gst_harness_teardown (h);
+  sr_synth_scene_free (scene);
+  {
+    GDir *d = g_dir_open (dir, 0, NULL);
+    const gchar *name;
+    while ((name = g_dir_read_name (d))) {
+      gchar *q = g_build_filename (dir, name, NULL);
+      g_unlink (q);
+      g_free (q);
+    }
+    g_dir_close (d);
+  }
+  g_rmdir (dir);
   g_free (dir);
 }
 END_TEST
@@ -414,6 +541,7 @@ skintestsrc_suite (void)
   tcase_add_test (tc, test_still_and_num_buffers);
   tcase_add_test (tc, test_ground_truth_dir);
   tcase_add_test (tc, test_ground_truth_dir_unwritable);
+  tcase_add_test (tc, test_ground_truth_moves_with_frame);
   tcase_add_test (tc, test_roi_reaches_roughness);
   tcase_add_test (tc, test_is_live);
   suite_add_tcase (s, tc);

@@ -309,6 +309,116 @@ START_TEST (test_bad_params)
 }
 END_TEST
 
+/* The fast render (raster built once, bilinear samples per frame) against
+ * the reference render (the analytic field at every pixel centre): the
+ * same bytes up to rounding without motion, where pixel centres are
+ * raster nodes; under hand-held motion within the interpolation error,
+ * bounded here by the mean and the 99.9th percentile of the difference
+ * (measured on these scenes: mean 0.11-0.16 and p99.9 2-4 grey levels
+ * along the view axis; 0.44-0.60 and 9-17 with an oblique light and a
+ * highlight of shininess 30, which magnifies every error of the normal). */
+static void
+compare_renders (SrSynthScene * s, const SrSynthLight * l, int64_t frame,
+    int ps, int ro, int go, int bo, int xo, double *mean_diff, int *p999,
+    int *max_diff)
+{
+  const SrSynthParams *p = sr_synth_scene_params (s);
+  int W = p->width, H = p->height, i, n = W * H * (ro < 0 ? 1 : 3), k;
+  uint8_t *a = malloc ((size_t) W * H * ps), *b = malloc ((size_t) W * H * ps);
+  long hist[256] = { 0 }, acc = 0;
+  double sum = 0;
+  SrSynthRaster *r = sr_synth_raster_new (s, NULL, 0);
+  ck_assert (r != NULL);
+  sr_synth_render_reference (s, l, frame, a, (size_t) W * ps, ps, ro, go, bo,
+      xo);
+  ck_assert_int_eq (sr_synth_raster_render (r, l, frame, b, (size_t) W * ps,
+          ps, ro, go, bo, xo), 0);
+  *max_diff = 0;
+  for (i = 0; i < W * H; i++) {
+    int c;
+    for (c = 0; c < (ro < 0 ? 1 : 3); c++) {
+      int off = ro < 0 ? 0 : c == 0 ? ro : c == 1 ? go : bo;
+      int d = abs (a[i * ps + off] - b[i * ps + off]);
+      hist[d]++;
+      sum += d;
+      if (d > *max_diff)
+        *max_diff = d;
+    }
+    if (xo >= 0)
+      ck_assert_int_eq (b[i * ps + xo], 255);
+  }
+  for (k = 0; k < 256; k++) {
+    acc += hist[k];
+    if (acc >= 0.999 * n)
+      break;
+  }
+  *p999 = k;
+  *mean_diff = sum / n;
+  sr_synth_raster_free (r);
+  free (a);
+  free (b);
+}
+
+START_TEST (test_raster_matches_reference)
+{
+  static const SrSynthSceneKind kinds[] = { SR_SYNTH_SCENE_NORMAL,
+    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED
+  };
+  int k;
+  for (k = 0; k < 4; k++) {
+    SrSynthLight l;
+    SrSynthScene *still = make_scene (kinds[k], SR_SYNTH_FORM_DOME,
+        SR_SYNTH_MOTION_NONE, 21 + k, 120, 90);
+    SrSynthScene *moving = make_scene (kinds[k], SR_SYNTH_FORM_DOME,
+        SR_SYNTH_MOTION_HANDHELD, 21 + k, 120, 90);
+    double md;
+    int p999, mx;
+    sr_synth_light_init (&l);
+    /* Still: RGB and grey, with noise and a highlight. */
+    compare_renders (still, &l, 4, 3, 0, 1, 2, -1, &md, &p999, &mx);
+    ck_assert_msg (mx <= 1, "still RGB: max difference %d", mx);
+    l.noise = 0.02;
+    l.noise_seed = 5;
+    l.specular = 0.3;
+    sr_synth_light_set_direction (&l, 30, 60);
+    compare_renders (still, &l, 4, 1, -1, -1, -1, -1, &md, &p999, &mx);
+    ck_assert_msg (mx <= 1, "still grey: max difference %d", mx);
+    /* Moving, BGRx: the interpolation error. */
+    compare_renders (moving, &l, 37, 4, 2, 1, 0, 3, &md, &p999, &mx);
+    ck_assert_msg (md < 0.8 && p999 <= 24, "moving, oblique light: mean "
+        "difference %.3f, 99.9th percentile %d, max %d", md, p999, mx);
+    sr_synth_light_init (&l);
+    compare_renders (moving, &l, 37, 3, 0, 1, 2, -1, &md, &p999, &mx);
+    ck_assert_msg (md < 0.25 && p999 <= 6, "moving: mean difference %.3f, "
+        "99.9th percentile %d, max %d", md, p999, mx);
+    sr_synth_scene_free (still);
+    sr_synth_scene_free (moving);
+  }
+}
+END_TEST
+
+/* The noise both renders add: zero mean, unit variance, bounded, and the
+ * same value for the same (seed, frame, pixel, channel). */
+START_TEST (test_noise_values)
+{
+  double sum = 0, sum2 = 0;
+  int i;
+  for (i = 0; i < 200000; i++) {
+    double v = sr_synth_noise_value (3, i / 1000, (size_t) i, i % 3);
+    ck_assert (fabs (v) <= 2 * sqrt (3) + 1e-6);
+    sum += v;
+    sum2 += v * v;
+  }
+  ck_assert_msg (fabs (sum / 200000) < 0.01, "noise mean %g", sum / 200000);
+  ck_assert_msg (fabs (sum2 / 200000 - 1) < 0.02, "noise variance %g",
+      sum2 / 200000);
+  ck_assert (sr_synth_noise_value (3, 7, 11, 1)
+      == sr_synth_noise_value (3, 7, 11, 1));
+  ck_assert (sr_synth_noise_value (3, 7, 11, 1)
+      != sr_synth_noise_value (3, 8, 11, 1));
+}
+END_TEST
+
 static Suite *
 synth_suite (void)
 {
@@ -321,6 +431,8 @@ synth_suite (void)
   tcase_add_test (tc, test_deterministic);
   tcase_add_test (tc, test_lesion_rects);
   tcase_add_test (tc, test_bad_params);
+  tcase_add_test (tc, test_raster_matches_reference);
+  tcase_add_test (tc, test_noise_values);
   suite_add_tcase (s, tc);
   return s;
 }

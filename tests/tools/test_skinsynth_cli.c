@@ -85,9 +85,9 @@ START_TEST (test_deterministic_and_motion)
   ck_assert_int_eq (clitest_run (NULL, NULL, "skinsynth", "-o", b, "--seed",
           "5", "--size", "48x32", "--frames", "2", "--motion", "handheld",
           NULL), 0);
-  pa = clitest_path (a, "sample-0000-f0000", ".height.npy");
-  pb = clitest_path (b, "sample-0000-f0000", ".height.npy");
-  p1 = clitest_path (a, "sample-0000-f0001", ".height.npy");
+  pa = clitest_path (a, "sample-0000-frame-000000", ".height.npy");
+  pb = clitest_path (b, "sample-0000-frame-000000", ".height.npy");
+  p1 = clitest_path (a, "sample-0000-frame-000001", ".height.npy");
   ck_assert (g_file_get_contents (pa, &da, &la, NULL));
   ck_assert (g_file_get_contents (pb, &db, &lb, NULL));
   ck_assert (g_file_get_contents (p1, &d1, &l1, NULL));

@@ -8,11 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/mesh.h"
-#include "io/npy.h"
-#include "io/ply.h"
-#include "rough/surface.h"
+#include "io/fileio.h"
+#include "rough/surfstats.h"
 #include "synth/synth.h"
+#include "synth/truth.h"
 #include "toolio.h"
 
 static const char help_text[] =
@@ -45,7 +44,9 @@ static const char help_text[] =
     "                          their rectangles (x, y, w, h in pixels, for\n"
     "                          skinrough --roi) and ground-truth statistics\n"
     "\n"
-    "    NAME is sample-NNNN, or sample-NNNN-fFFFF with --frames > 1.\n"
+    "    NAME is sample-NNNN, or sample-NNNN-frame-NNNNNN with --frames > 1\n"
+    "    (the names skintestsrc's ground-truth-dir uses, frame-NNNNNN, with\n"
+    "    the sample in front).\n"
     "    DIR/index.json lists every NAME; DIR/samples.csv has one row a\n"
     "    sample (name, seed, frame, scene, form, curvature, width, height,\n"
     "    lesions, and the ground-truth mean, variance, sa, sq, ssk, sku,\n"
@@ -308,47 +309,32 @@ json_params (GString * j, const Options * o, const SrSynthParams * p)
 
 typedef struct {
   int W, H;
-  double *vh, *ph, *gx, *gy, *pig;
-  float *z, *K, *R;
+  double *vh;
   uint8_t *rgb;
-  SrSurface *surf;
+  SrSynthTruth *truth;
 } Work;
 
 static int
-work_init (Work * w, int W, int H, int degree)
+work_init (Work * w, int W, int H, int degree, double pixel_size, char *err,
+    size_t errlen)
 {
-  size_t np = (size_t) W * H, nv = (size_t) (W + 1) * (H + 1);
   memset (w, 0, sizeof (*w));
   w->W = W;
   w->H = H;
-  w->vh = malloc (nv * sizeof (double));
-  w->ph = malloc (np * sizeof (double));
-  w->gx = malloc (np * sizeof (double));
-  w->gy = malloc (np * sizeof (double));
-  w->pig = malloc (np * sizeof (double));
-  w->z = malloc (nv * sizeof (float));
-  w->K = malloc (nv * sizeof (float));
-  w->R = malloc (nv * sizeof (float));
-  w->rgb = malloc (np * 3);
-  w->surf = sr_surface_new (W + 1, H + 1, degree);
-  return w->vh && w->ph && w->gx && w->gy && w->pig && w->z && w->K && w->R
-      && w->rgb && w->surf ? 0 : -1;
+  w->vh = malloc ((size_t) (W + 1) * (H + 1) * sizeof (double));
+  w->rgb = malloc ((size_t) W * H * 3);
+  w->truth = sr_synth_truth_new (W, H, degree, pixel_size, err, errlen);
+  if (w->truth && (!w->vh || !w->rgb))
+    snprintf (err, errlen, "out of memory for %dx%d images", W, H);
+  return w->vh && w->rgb && w->truth ? 0 : -1;
 }
 
 static void
 work_clear (Work * w)
 {
   free (w->vh);
-  free (w->ph);
-  free (w->gx);
-  free (w->gy);
-  free (w->pig);
-  free (w->z);
-  free (w->K);
-  free (w->R);
   free (w->rgb);
-  if (w->surf)
-    sr_surface_free (w->surf);
+  sr_synth_truth_free (w->truth);
 }
 
 static int
@@ -364,57 +350,29 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
     size_t errlen)
 {
   int W = w->W, H = w->H, i, n_les, f = 1;
-  size_t nv = (size_t) (W + 1) * (H + 1);
-  size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
   SrSynthRect rects[64];
   SrSynthPose pose;
   SrSurfStats st;
-  SrMesh mesh;
   GString *j;
   gchar *path;
   int rc = 0;
 
-  sr_synth_sample (scene, frame, w->vh, w->ph, w->gx, w->gy, w->pig);
-  sr_synth_render (&o->light, W, H, w->ph, w->gx, w->gy, w->pig, w->rgb,
+  /* The image by the reference render (the analytic field at every pixel
+   * centre), the ground truth by the writer skintestsrc uses too. */
+  sr_synth_render_reference (scene, &o->light, frame, w->rgb,
       (size_t) W * 3, 3, 0, 1, 2, -1);
-  for (i = 0; i < (int) nv; i++)
-    w->z[i] = (float) w->vh[i];
-  if (sr_surface_compute (w->surf, w->z, W + 1, o->pixel_size, NULL, w->K,
-          w->R, &st) != 0) {
-    snprintf (err, errlen, "ground-truth roughness failed for %s", name);
+  sr_synth_sample (scene, frame, w->vh, NULL, NULL, NULL, NULL);
+  if (sr_synth_truth_compute (w->truth, w->vh, &st, err, errlen) != 0)
     return -1;
-  }
-
-#define OUT(suffix) (g_free (path), path = g_strdup_printf ("%s/%s%s", o->out, name, suffix))
-  path = NULL;
-  OUT (".png");
+  path = g_strdup_printf ("%s/%s.png", o->out, name);
   rc = sr_png_write_atomic (path, w->rgb, (size_t) W * 3, W, H, 3, err,
       errlen);
-  if (!rc) {
-    OUT (".height.npy");
-    rc = sr_npy_write (path, w->z, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".curvature.npy");
-    rc = sr_npy_write (path, w->K, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".roughness.npy");
-    rc = sr_npy_write (path, w->R, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".ply");
-    sr_mesh_init (&mesh);
-    rc = sr_mesh_from_grid (&mesh, w->z, w->R, W + 1, H + 1, o->pixel_size,
-        err, errlen);
-    if (!rc)
-      rc = sr_ply_write (path, &mesh, err, errlen);
-    sr_mesh_clear (&mesh);
-  }
-  if (rc) {
-    g_free (path);
+  g_free (path);
+  path = NULL;
+  if (!rc)
+    rc = sr_synth_truth_write (w->truth, o->out, name, err, errlen);
+  if (rc)
     return -1;
-  }
 
   /* The description. */
   sr_synth_pose (scene, frame, &pose);
@@ -434,10 +392,10 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   for (i = 0; i < n_les && i < 64; i++) {
     const SrSynthLesion *L = sr_synth_scene_lesion (scene, i);
     SrRoi roi = { rects[i].x, rects[i].y, rects[i].w, rects[i].h };
-    SrSurfStats ls;
+    double roi_mean = NAN, roi_var = NAN;
     int g = 1;
-    memset (&ls, 0, sizeof ls);
-    sr_roughness_stats (sr_surface_r (w->surf), W + 1, H + 1, &roi, &ls);
+    if (rects[i].w)
+      sr_synth_truth_roi_stats (w->truth, &roi, &roi_mean, &roi_var);
     g_string_append (j, i ? ",\n    {" : "\n    {");
     sr_json_key (j, &g, "kind");
     sr_json_string (j, L->kind == SR_SYNTH_LESION_PAPULE ? "papule" :
@@ -448,9 +406,9 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
     g_string_append_printf (j, ", \"roi\": [%d, %d, %d, %d]", rects[i].x,
         rects[i].y, rects[i].w, rects[i].h);
     g_string_append (j, ", \"roi_mean\": ");
-    sr_json_double (j, rects[i].w ? ls.roi_mean : NAN);
+    sr_json_double (j, roi_mean);
     g_string_append (j, ", \"roi_variance\": ");
-    sr_json_double (j, rects[i].w ? ls.roi_variance : NAN);
+    sr_json_double (j, roi_var);
     g_string_append (j, "}");
   }
   g_string_append (j, n_les ? "\n  ]" : "]");
@@ -470,11 +428,10 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
       "\"height\": \"%s.height.npy\", \"curvature\": \"%s.curvature.npy\", "
       "\"roughness\": \"%s.roughness.npy\", \"mesh\": \"%s.ply\"}\n}\n",
       name, name, name, name, name);
-  OUT (".json");
+  path = g_strdup_printf ("%s/%s.json", o->out, name);
   rc = write_text_file (path, j, err, errlen);
   g_string_free (j, TRUE);
   g_free (path);
-#undef OUT
   if (index->len > 1)
     g_string_append (index, ", ");
   sr_json_string (index, name);
@@ -503,9 +460,9 @@ main (int argc, char **argv)
     fprintf (stderr, "skinsynth: %s\n", err);
     return 1;
   }
-  if (work_init (&w, o.p.width, o.p.height, (int) o.form_degree)) {
-    fprintf (stderr, "skinsynth: out of memory for %dx%d images\n",
-        o.p.width, o.p.height);
+  if (work_init (&w, o.p.width, o.p.height, (int) o.form_degree,
+          o.pixel_size, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
     work_clear (&w);
     return 1;
   }
@@ -523,12 +480,11 @@ main (int argc, char **argv)
       return 2;
     }
     for (fr = 0; fr < o.frames; fr++) {
-      gchar *name = o.frames > 1 ?
-          g_strdup_printf ("sample-%04ld-f%04ld", i, fr) :
-          g_strdup_printf ("sample-%04ld", i);
-      int rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
+      char name[64];
+      int rc;
+      sr_synth_truth_name (name, sizeof name, i, fr, o.frames);
+      rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
           sizeof err);
-      g_free (name);
       if (rc) {
         fprintf (stderr, "skinsynth: %s\n", err);
         sr_synth_scene_free (scene);

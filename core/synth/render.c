@@ -1,0 +1,408 @@
+/* synth/render.c: the light model of synth.h, the reference render of a
+ * frame (the analytic field at every pixel centre) and the fast render
+ * from a raster of the scene built once (bilinear samples of height,
+ * gradient and pigment, then the same shading). */
+#include "synth/synth.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void
+sr_synth_light_init (SrSynthLight * l)
+{
+  l->light[0] = 0;
+  l->light[1] = 0;
+  l->light[2] = 1;
+  l->ambient = 0.30;
+  l->diffuse = 0.50;
+  l->relief = 0.05;
+  l->specular = 0;
+  l->shininess = 30;
+  l->skin_rgb[0] = 0.90;
+  l->skin_rgb[1] = 0.70;
+  l->skin_rgb[2] = 0.58;
+  l->pigment_rgb[0] = 0.42;
+  l->pigment_rgb[1] = 0.25;
+  l->pigment_rgb[2] = 0.17;
+  l->noise = 0;
+  l->noise_seed = 0;
+}
+
+void
+sr_synth_light_set_direction (SrSynthLight * l, double azimuth_deg,
+    double elevation_deg)
+{
+  double a = azimuth_deg * M_PI / 180, e = elevation_deg * M_PI / 180;
+  l->light[0] = cos (e) * cos (a);
+  l->light[1] = cos (e) * sin (a);
+  l->light[2] = sin (e);
+}
+
+double
+sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
+    double albedo)
+{
+  double ln = sqrt (l->light[0] * l->light[0] + l->light[1] * l->light[1]
+      + l->light[2] * l->light[2]);
+  double Lx = l->light[0] / ln, Ly = l->light[1] / ln, Lz = l->light[2] / ln;
+  double nn = sqrt (1 + gx * gx + gy * gy);
+  double nx = -gx / nn, ny = -gy / nn, nz = 1 / nn;
+  double ndl = nx * Lx + ny * Ly + nz * Lz;
+  double I = albedo * (l->ambient + l->relief * h
+      + l->diffuse * (ndl > 0 ? ndl : 0));
+  if (l->specular > 0) {
+    double Hx = Lx, Hy = Ly, Hz = Lz + 1;
+    double hn = sqrt (Hx * Hx + Hy * Hy + Hz * Hz);
+    double ndh = hn > 0 ? (nx * Hx + ny * Hy + nz * Hz) / hn : 0;
+    if (ndh > 0)
+      I += l->specular * pow (ndh, l->shininess);
+  }
+  return I;
+}
+
+static inline uint8_t
+quantise (double v)
+{
+  v = v < 0 ? 0 : v > 1 ? 1 : v;
+  return (uint8_t) floor (255 * v + 0.5);
+}
+
+/* ---- sensor noise ------------------------------------------------------
+ * A counter-based generator (a splitmix64 finaliser of seed, frame and
+ * pixel), so the noise of a pixel does not depend on the order of
+ * evaluation and both renders draw the same values. Each value is the sum
+ * of four 16-bit uniforms, centred and scaled to unit variance: close to a
+ * Gaussian, bounded at +-2 sqrt (3). */
+static inline uint64_t
+mix64 (uint64_t z)
+{
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+static inline float
+noise_unit (uint64_t key)
+{
+  uint64_t z = mix64 (key);
+  uint32_t a = (uint32_t) (z & 0xffff), b = (uint32_t) ((z >> 16) & 0xffff);
+  uint32_t c = (uint32_t) ((z >> 32) & 0xffff), d = (uint32_t) (z >> 48);
+  /* (sum / 65536 - 2) / sqrt (4 / 12) */
+  return ((float) (a + b + c + d) * (1.0f / 65536.0f) - 2.0f)
+      * 1.7320508075688772f;
+}
+
+static inline uint64_t
+noise_key (uint64_t seed, int64_t frame, size_t pixel, int channel)
+{
+  return seed * 0x9E3779B97F4A7C15ull
+      ^ ((uint64_t) frame * 0xD1B54A32D192ED03ull)
+      ^ (((uint64_t) pixel * 4 + (uint64_t) channel) * 0x2545F4914F6CDD1Dull);
+}
+
+double
+sr_synth_noise_value (uint64_t seed, int64_t frame, size_t pixel, int channel)
+{
+  return noise_unit (noise_key (seed, frame, pixel, channel));
+}
+
+static inline void
+store_pixel (uint8_t * px, const double *I, int r_off, int g_off, int b_off,
+    int x_off)
+{
+  if (r_off < 0) {
+    px[0] = quantise (0.299 * I[0] + 0.587 * I[1] + 0.114 * I[2]);
+  } else {
+    px[r_off] = quantise (I[0]);
+    px[g_off] = quantise (I[1]);
+    px[b_off] = quantise (I[2]);
+    if (x_off >= 0)
+      px[x_off] = 255;
+  }
+}
+
+void
+sr_synth_render (const SrSynthLight * l, int width, int height,
+    const double *h, const double *gx, const double *gy,
+    const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off)
+{
+  int i, j, c;
+  for (j = 0; j < height; j++) {
+    uint8_t *row = out + (size_t) j * stride;
+    for (i = 0; i < width; i++) {
+      size_t o = (size_t) j * width + i;
+      double p = pigment ? pigment[o] : 0, I[3];
+      for (c = 0; c < 3; c++) {
+        double a = (1 - p) * l->skin_rgb[c] + p * l->pigment_rgb[c];
+        I[c] = sr_synth_shade (l, h[o], gx[o], gy[o], a);
+        I[c] = I[c] < 0 ? 0 : I[c] > 1 ? 1 : I[c];
+      }
+      store_pixel (row + (size_t) i * pixel_stride, I, r_off, g_off, b_off,
+          x_off);
+    }
+  }
+}
+
+/* ---- reference render of a frame --------------------------------------- */
+
+void
+sr_synth_render_reference (const SrSynthScene * s, const SrSynthLight * l,
+    int64_t frame, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off)
+{
+  const SrSynthParams *p = sr_synth_scene_params (s);
+  int W = p->width, H = p->height, i, j, c;
+  SrSynthPose pose;
+  double cs, sn;
+
+  sr_synth_pose (s, frame, &pose);
+  cs = cos (pose.theta);
+  sn = sin (pose.theta);
+  for (j = 0; j < H; j++) {
+    uint8_t *row = out + (size_t) j * stride;
+    for (i = 0; i < W; i++) {
+      double x, y, h, hx, hy, gu, gv, pig, I[3];
+      size_t o = (size_t) j * W + i;
+      sr_synth_frame_to_scene (s, &pose, i + 0.5, j + 0.5, &x, &y);
+      h = sr_synth_eval (s, x, y, &hx, &hy);
+      pig = sr_synth_pigment (s, x, y);
+      gu = cs * hx + sn * hy;
+      gv = -sn * hx + cs * hy;
+      for (c = 0; c < 3; c++) {
+        double a = (1 - pig) * l->skin_rgb[c] + pig * l->pigment_rgb[c];
+        I[c] = sr_synth_shade (l, h, gu, gv, a);
+        if (l->noise > 0)
+          I[c] += l->noise * noise_unit (noise_key (l->noise_seed, frame, o,
+                  c));
+        I[c] = I[c] < 0 ? 0 : I[c] > 1 ? 1 : I[c];
+      }
+      store_pixel (row + (size_t) i * pixel_stride, I, r_off, g_off, b_off,
+          x_off);
+    }
+  }
+}
+
+/* ---- the scene raster and the fast render ------------------------------ */
+
+#define SPEC_LUT 1024
+#define SR_SYNTH_RASTER_STEP 0.5
+
+struct SrSynthRaster {
+  const SrSynthScene *scene;
+  int W, H;
+  double ox, oy;                /* scene point of node (0, 0) */
+  double step;                  /* node spacing, scene pixels */
+  int gw, gh;
+  float *node;                  /* gw x gh nodes of h, hx, hy, pigment */
+};
+
+SrSynthRaster *
+sr_synth_raster_new (const SrSynthScene * s, char *err, size_t errlen)
+{
+  const SrSynthParams *p = sr_synth_scene_params (s);
+  SrSynthRaster *r = calloc (1, sizeof (*r));
+  double x0, y0, x1, y1;
+  int i, j;
+
+  if (!r)
+    goto oom;
+  sr_synth_scene_domain (s, &x0, &y0, &x1, &y1);
+  r->scene = s;
+  r->W = p->width;
+  r->H = p->height;
+  /* Nodes every half pixel from a half-integer point, so that without
+   * motion every pixel centre is a node and the fast render samples the
+   * field exactly; the half-pixel spacing keeps the interpolation error of
+   * furrow walls and pores (a pixel or two wide) small. */
+  r->step = SR_SYNTH_RASTER_STEP;
+  r->ox = floor (x0) - 0.5;
+  r->oy = floor (y0) - 0.5;
+  r->gw = (int) ceil ((x1 - r->ox) / r->step) + 2;
+  r->gh = (int) ceil ((y1 - r->oy) / r->step) + 2;
+  r->node = malloc ((size_t) r->gw * r->gh * 4 * sizeof (float));
+  if (!r->node)
+    goto oom;
+  for (j = 0; j < r->gh; j++)
+    for (i = 0; i < r->gw; i++) {
+      float *n = r->node + ((size_t) j * r->gw + i) * 4;
+      double x = r->ox + i * r->step, y = r->oy + j * r->step, hx, hy;
+      n[0] = (float) sr_synth_eval (s, x, y, &hx, &hy);
+      n[1] = (float) hx;
+      n[2] = (float) hy;
+      n[3] = (float) sr_synth_pigment (s, x, y);
+    }
+  return r;
+
+oom:
+  if (err)
+    snprintf (err, errlen, "out of memory for the raster of a %dx%d scene",
+        p->width, p->height);
+  sr_synth_raster_free (r);
+  return NULL;
+}
+
+void
+sr_synth_raster_free (SrSynthRaster * r)
+{
+  if (!r)
+    return;
+  free (r->node);
+  free (r);
+}
+
+
+int
+sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
+    int64_t frame, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off)
+{
+  const SrSynthScene *s = r->scene;
+  const int W = r->W, H = r->H, gw = r->gw, gh = r->gh;
+  float *rowS, *rowP, *rowQ, *rowH, *rowGx, *rowGy, *rowI;
+  const float *node = r->node;
+  SrSynthPose pose;
+  double cs, sn, ln, Lx, Ly, Lz, Hx, Hy, Hz, hn;
+  float lx, ly, lz, hxs, hys, hzs, ka, kd, kh, ks, noise;
+  float skin[3], dpig[3], lut[SPEC_LUT + 2];
+  int i, j, c, spec;
+
+  sr_synth_pose (s, frame, &pose);
+  cs = cos (pose.theta);
+  sn = sin (pose.theta);
+  /* The frame gradient is Rot^T grad h, so n.L in the frame equals the
+   * scene normal against the light turned by Rot: shade in scene terms. */
+  ln = sqrt (l->light[0] * l->light[0] + l->light[1] * l->light[1]
+      + l->light[2] * l->light[2]);
+  Lx = l->light[0] / ln;
+  Ly = l->light[1] / ln;
+  Lz = l->light[2] / ln;
+  Hx = Lx;
+  Hy = Ly;
+  Hz = Lz + 1;
+  hn = sqrt (Hx * Hx + Hy * Hy + Hz * Hz);
+  if (!(hn > 0))
+    hn = 1;
+  lx = (float) (cs * Lx - sn * Ly);
+  ly = (float) (sn * Lx + cs * Ly);
+  lz = (float) Lz;
+  hxs = (float) ((cs * Hx - sn * Hy) / hn);
+  hys = (float) ((sn * Hx + cs * Hy) / hn);
+  hzs = (float) (Hz / hn);
+  ka = (float) l->ambient;
+  kd = (float) l->diffuse;
+  kh = (float) l->relief;
+  ks = (float) l->specular;
+  noise = (float) l->noise;
+  for (c = 0; c < 3; c++) {
+    skin[c] = (float) l->skin_rgb[c];
+    dpig[c] = (float) (l->pigment_rgb[c] - l->skin_rgb[c]);
+  }
+  spec = ks > 0;
+  if (spec)
+    for (i = 0; i <= SPEC_LUT + 1; i++)
+      lut[i] = (float) (l->specular * pow (fmin (1.0, (double) i / SPEC_LUT),
+              l->shininess));
+
+  /* Per row: the field and its shading scalar S (gathers, scalar), then
+   * the channels (straight loops the compiler vectorises), then the bytes
+   * in the negotiated layout. */
+  rowS = malloc ((size_t) W * 9 * sizeof (float));
+  if (!rowS)
+    return -1;
+  rowP = rowS + W;
+  rowQ = rowP + W;
+  rowH = rowQ + W;
+  rowGx = rowH + W;
+  rowGy = rowGx + W;
+  rowI = rowGy + W;
+  for (j = 0; j < H; j++) {
+    uint8_t *row = out + (size_t) j * stride;
+    double u0 = 0.5 - W / 2.0, v0 = j + 0.5 - H / 2.0;
+    /* Scene point of pixel (0, j) in node units, and the step along u. */
+    double inv_step = 1.0 / r->step;
+    double fx0 = (W / 2.0 + pose.tx + cs * u0 - sn * v0 - r->ox) * inv_step;
+    double fy0 = (H / 2.0 + pose.ty + sn * u0 + cs * v0 - r->oy) * inv_step;
+    double dfx = cs * inv_step, dfy = sn * inv_step;
+    for (i = 0; i < W; i++) {
+      float fx = (float) (fx0 + dfx * i), fy = (float) (fy0 + dfy * i);
+      int ix = (int) fx, iy = (int) fy;
+      float wx, wy, w00, w10, w01, w11, h, gx, gy;
+      const float *a, *b;
+      ix = ix < 0 ? 0 : ix > gw - 2 ? gw - 2 : ix;
+      iy = iy < 0 ? 0 : iy > gh - 2 ? gh - 2 : iy;
+      wx = fx - (float) ix;
+      wy = fy - (float) iy;
+      w11 = wx * wy;
+      w10 = wx - w11;
+      w01 = wy - w11;
+      w00 = 1.0f - wx - wy + w11;
+      a = node + ((size_t) iy * gw + ix) * 4;
+      b = a + (size_t) gw * 4;
+      h = w00 * a[0] + w10 * a[4] + w01 * b[0] + w11 * b[4];
+      gx = w00 * a[1] + w10 * a[5] + w01 * b[1] + w11 * b[5];
+      gy = w00 * a[2] + w10 * a[6] + w01 * b[2] + w11 * b[6];
+      rowP[i] = w00 * a[3] + w10 * a[7] + w01 * b[3] + w11 * b[7];
+      rowH[i] = h;
+      rowGx[i] = gx;
+      rowGy[i] = gy;
+    }
+    for (i = 0; i < W; i++) {
+      float gx = rowGx[i], gy = rowGy[i];
+      float inv = 1.0f / sqrtf (1.0f + gx * gx + gy * gy);
+      float ndl = (lz - gx * lx - gy * ly) * inv;
+      rowS[i] = ka + kh * rowH[i] + kd * (ndl > 0.0f ? ndl : 0.0f);
+    }
+    if (spec)
+      for (i = 0; i < W; i++) {
+        float gx = rowGx[i], gy = rowGy[i], t, sp = 0;
+        float ndh = (hzs - gx * hxs - gy * hys)
+            / sqrtf (1.0f + gx * gx + gy * gy);
+        int k;
+        if (ndh > 0.0f) {
+          t = ndh * SPEC_LUT;
+          k = (int) t;
+          if (k > SPEC_LUT)
+            k = SPEC_LUT;
+          sp = lut[k] + (t - (float) k) * (lut[k + 1] - lut[k]);
+        }
+        rowQ[i] = sp;
+      }
+    if (!spec)
+      memset (rowQ, 0, (size_t) W * sizeof (float));
+    for (c = 0; c < 3; c++) {
+      float *Ic = rowI + (size_t) c * W;
+      const float sk = skin[c], dp = dpig[c];
+      for (i = 0; i < W; i++)
+        Ic[i] = (sk + rowP[i] * dp) * rowS[i] + rowQ[i];
+      if (noise > 0.0f) {
+        size_t o = (size_t) j * W;
+        for (i = 0; i < W; i++)
+          Ic[i] += noise * noise_unit (noise_key (l->noise_seed, frame,
+                  o + (size_t) i, c));
+      }
+      for (i = 0; i < W; i++)
+        Ic[i] = Ic[i] < 0.0f ? 0.0f : Ic[i] > 1.0f ? 1.0f : Ic[i];
+    }
+    if (r_off < 0) {
+      const float *R = rowI, *G = rowI + W, *B = rowI + 2 * (size_t) W;
+      for (i = 0; i < W; i++)
+        row[i] = (uint8_t) (255.0f * (0.299f * R[i] + 0.587f * G[i]
+                + 0.114f * B[i]) + 0.5f);
+    } else {
+      const float *R = rowI, *G = rowI + W, *B = rowI + 2 * (size_t) W;
+      uint8_t *px = row;
+      for (i = 0; i < W; i++, px += pixel_stride) {
+        px[r_off] = (uint8_t) (255.0f * R[i] + 0.5f);
+        px[g_off] = (uint8_t) (255.0f * G[i] + 0.5f);
+        px[b_off] = (uint8_t) (255.0f * B[i] + 0.5f);
+        if (x_off >= 0)
+          px[x_off] = 255;
+      }
+    }
+  }
+  free (rowS);
+  return 0;
+}
