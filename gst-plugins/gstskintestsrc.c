@@ -35,6 +35,10 @@ GST_DEBUG_CATEGORY_STATIC (sr_skin_test_src_debug);
 #define DEFAULT_LIGHT_ELEVATION 90.0
 #define DEFAULT_SPECULAR 0.0
 #define DEFAULT_NOISE 0.0
+#define DEFAULT_SITE SR_SYNTH_SITE_FOREARM
+#define DEFAULT_HAIR_DENSITY 0.0
+#define DEFAULT_LESION_PIGMENT 1.0
+#define DEFAULT_RELIEF 0.05
 #define DEFAULT_MOTION SR_SYNTH_MOTION_NONE
 #define DEFAULT_IS_LIVE FALSE
 
@@ -52,6 +56,10 @@ enum
   PROP_LIGHT_ELEVATION,
   PROP_SPECULAR,
   PROP_NOISE,
+  PROP_SITE,
+  PROP_HAIR_DENSITY,
+  PROP_LESION_PIGMENT,
+  PROP_RELIEF,
   PROP_MOTION,
   PROP_IS_LIVE,
   PROP_GROUND_TRUTH_DIR
@@ -79,12 +87,37 @@ sr_skin_test_src_scene_get_type (void)
     {SR_SYNTH_SCENE_NORMAL, "Normal skin: furrows, pores, curvature",
         "normal"},
     {SR_SYNTH_SCENE_PAPULE, "Normal skin with papules", "papule"},
-    {SR_SYNTH_SCENE_PLAQUE, "Normal skin with scaling plaques", "plaque"},
-    {SR_SYNTH_SCENE_MIXED, "Papules and plaques, alternating", "mixed"},
+    {SR_SYNTH_SCENE_PLAQUE, "Normal skin with plaques (raised, flat-topped, "
+          "skin lines accentuated)", "plaque"},
+    {SR_SYNTH_SCENE_MIXED, "Papule, plaque, scaly plaque, wrinkled patch, "
+          "in turn", "mixed"},
+    {SR_SYNTH_SCENE_PSORIASIS, "Scaly psoriatic plaques", "psoriasis"},
+    {SR_SYNTH_SCENE_WRINKLED, "Wrinkled patches (deep parallel folds)",
+        "wrinkled"},
     {0, NULL, NULL}
   };
   if (g_once_init_enter (&type)) {
     GType t = g_enum_register_static ("SrSkinTestSrcScene", values);
+    g_once_init_leave (&type, t);
+  }
+  return type;
+}
+
+GType
+sr_skin_test_src_site_get_type (void)
+{
+  static GType type = 0;
+  static const GEnumValue values[] = {
+    {SR_SYNTH_SITE_FOREARM, "Forearm: polygons 1.6 times longer along the "
+          "limb", "forearm"},
+    {SR_SYNTH_SITE_CHEEK, "Cheek: fine, nearly isotropic, shallow", "cheek"},
+    {SR_SYNTH_SITE_BACK, "Back: coarse, deep, mildly stretched", "back"},
+    {SR_SYNTH_SITE_ISOTROPIC, "Isotropic: the furrow parameters as given",
+        "isotropic"},
+    {0, NULL, NULL}
+  };
+  if (g_once_init_enter (&type)) {
+    GType t = g_enum_register_static ("SrSkinTestSrcSite", values);
     g_once_init_leave (&type, t);
   }
   return type;
@@ -168,6 +201,18 @@ sr_skin_test_src_set_property (GObject * object, guint prop_id,
     case PROP_NOISE:
       self->noise = g_value_get_double (value);
       break;
+    case PROP_SITE:
+      self->site = g_value_get_enum (value);
+      break;
+    case PROP_HAIR_DENSITY:
+      self->hair_density = g_value_get_double (value);
+      break;
+    case PROP_LESION_PIGMENT:
+      self->lesion_pigment = g_value_get_double (value);
+      break;
+    case PROP_RELIEF:
+      self->relief = g_value_get_double (value);
+      break;
     case PROP_MOTION:
       self->motion = g_value_get_enum (value);
       break;
@@ -185,7 +230,7 @@ sr_skin_test_src_set_property (GObject * object, guint prop_id,
   }
   if (prop_id != PROP_LIGHT_AZIMUTH && prop_id != PROP_LIGHT_ELEVATION
       && prop_id != PROP_SPECULAR && prop_id != PROP_NOISE
-      && prop_id != PROP_GROUND_TRUTH_DIR)
+      && prop_id != PROP_RELIEF && prop_id != PROP_GROUND_TRUTH_DIR)
     self->scene_dirty = TRUE;
   GST_OBJECT_UNLOCK (self);
 }
@@ -234,6 +279,18 @@ sr_skin_test_src_get_property (GObject * object, guint prop_id,
       break;
     case PROP_NOISE:
       g_value_set_double (value, self->noise);
+      break;
+    case PROP_SITE:
+      g_value_set_enum (value, self->site);
+      break;
+    case PROP_HAIR_DENSITY:
+      g_value_set_double (value, self->hair_density);
+      break;
+    case PROP_LESION_PIGMENT:
+      g_value_set_double (value, self->lesion_pigment);
+      break;
+    case PROP_RELIEF:
+      g_value_set_double (value, self->relief);
       break;
     case PROP_MOTION:
       g_value_set_enum (value, self->motion);
@@ -298,6 +355,9 @@ build_scene (SrSkinTestSrc * self)
   p.furrow_depth = self->furrow_depth;
   p.lesion_roughness = self->lesion_roughness;
   p.motion = self->motion;
+  p.site = self->site;
+  p.hair_density = self->hair_density;
+  p.lesion_pigment = self->lesion_pigment;
   self->scene_dirty = FALSE;
   GST_OBJECT_UNLOCK (self);
 
@@ -478,7 +538,7 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   gboolean dirty;
   gchar *gt_dir;
   gint r, g, b, x, i, n_les;
-  gdouble az, el, spec, noise;
+  gdouble az, el, spec, noise, relief;
   GstClockTime next;
   int rc;
 
@@ -498,6 +558,7 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   el = self->light_elevation;
   spec = self->specular;
   noise = self->noise;
+  relief = self->relief;
   gt_dir = g_strdup (self->ground_truth_dir);
   GST_OBJECT_UNLOCK (self);
 
@@ -510,6 +571,7 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   sr_synth_light_set_direction (&light, az, el);
   light.specular = spec;
   light.noise = noise;
+  light.relief = relief;
   light.noise_seed = sr_synth_scene_params (self->scene)->seed;
 
   if (!gst_video_frame_map (&frame, info, buf, GST_MAP_WRITE)) {
@@ -543,7 +605,7 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
     m->id = i;
     gst_video_region_of_interest_meta_add_param (m,
         gst_structure_new ("skin-lesion", "kind", G_TYPE_STRING,
-            L->kind == SR_SYNTH_LESION_PAPULE ? "papule" : "plaque",
+            sr_synth_lesion_name (L->kind),
             "radius", G_TYPE_DOUBLE, L->radius, NULL));
   }
 
@@ -597,8 +659,9 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
   gst_element_class_add_static_pad_template (element_class, &src_template);
   gst_element_class_set_static_metadata (element_class,
       "Synthetic skin source", "Source/Video",
-      "Synthetic skin (furrows, pores, curvature, papules, scaling plaques) "
-      "with lesion regions of interest and ground-truth heights",
+      "Synthetic skin (polygonal furrow network, pores, hairs, curvature, "
+      "papules, plaques, scaly plaques, wrinkles) with lesion regions of "
+      "interest and exact ground-truth heights",
       "skinrough");
 
   g_object_class_install_property (gobject_class, PROP_SEED,
@@ -648,6 +711,25 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
           "Sensor noise: standard deviation added to each colour channel, "
           "0..1 of full scale (0: none); the same for a seed and frame",
           0, 1, DEFAULT_NOISE, rw));
+  g_object_class_install_property (gobject_class, PROP_SITE,
+      g_param_spec_enum ("site", "Body site",
+          "Body site: the size, depth and stretch of the furrow polygons",
+          SR_TYPE_SKIN_TEST_SRC_SITE, DEFAULT_SITE, rw));
+  g_object_class_install_property (gobject_class, PROP_HAIR_DENSITY,
+      g_param_spec_double ("hair-density", "Hair density",
+          "Hairs per 10000 square pixels (0: none); hairs are raised dark "
+          "strands from follicles at furrow junctions", 0, 100,
+          DEFAULT_HAIR_DENSITY, rw));
+  g_object_class_install_property (gobject_class, PROP_LESION_PIGMENT,
+      g_param_spec_double ("lesion-pigment", "Lesion pigment",
+          "Factor on the lesions' pigment (0: lesions keep the skin's "
+          "albedo, so grey level follows height there too)", 0, 1,
+          DEFAULT_LESION_PIGMENT, rw));
+  g_object_class_install_property (gobject_class, PROP_RELIEF,
+      g_param_spec_double ("relief", "Relief term",
+          "Relief (cavity) term of the light model per pixel of height: "
+          "lower points are darker by this much of the albedo", 0, 1,
+          DEFAULT_RELIEF, rw));
   g_object_class_install_property (gobject_class, PROP_MOTION,
       g_param_spec_enum ("motion", "Motion", "Frame-to-frame camera motion",
           SR_TYPE_SKIN_TEST_SRC_MOTION, DEFAULT_MOTION, rw));
@@ -674,6 +756,7 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
 
   gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_SCENE, 0);
   gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_FORM, 0);
+  gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_SITE, 0);
   gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_MOTION, 0);
 
   GST_DEBUG_CATEGORY_INIT (sr_skin_test_src_debug, "skintestsrc", 0,
@@ -694,6 +777,10 @@ sr_skin_test_src_init (SrSkinTestSrc * self)
   self->light_elevation = DEFAULT_LIGHT_ELEVATION;
   self->specular = DEFAULT_SPECULAR;
   self->noise = DEFAULT_NOISE;
+  self->site = DEFAULT_SITE;
+  self->hair_density = DEFAULT_HAIR_DENSITY;
+  self->lesion_pigment = DEFAULT_LESION_PIGMENT;
+  self->relief = DEFAULT_RELIEF;
   self->motion = DEFAULT_MOTION;
   gst_video_info_init (&self->info);
   gst_base_src_set_format (GST_BASE_SRC (self), GST_FORMAT_TIME);

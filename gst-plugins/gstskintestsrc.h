@@ -20,6 +20,8 @@ G_DECLARE_FINAL_TYPE (SrSkinTestSrc, sr_skin_test_src, SR, SKIN_TEST_SRC,
 GType sr_skin_test_src_scene_get_type (void);
 #define SR_TYPE_SKIN_TEST_SRC_FORM (sr_skin_test_src_form_get_type ())
 GType sr_skin_test_src_form_get_type (void);
+#define SR_TYPE_SKIN_TEST_SRC_SITE (sr_skin_test_src_site_get_type ())
+GType sr_skin_test_src_site_get_type (void);
 #define SR_TYPE_SKIN_TEST_SRC_MOTION (sr_skin_test_src_motion_get_type ())
 GType sr_skin_test_src_motion_get_type (void);
 
@@ -37,6 +39,8 @@ struct _SrSkinTestSrc {
   gdouble light_azimuth, light_elevation;
   gdouble specular;
   gdouble noise;
+  SrSynthSite site;
+  gdouble hair_density, lesion_pigment, relief;
   SrSynthMotion motion;
   gchar *ground_truth_dir;
   gboolean scene_dirty;         /* a scene property changed */

@@ -1,6 +1,8 @@
-/* synth/synth.c: synthetic skin height fields, ground truth and rendering.
- * See synth.h and docs/synthetic-skin.md. */
+/* synth/synth.c: synthetic skin scenes with exact gradients, frames and
+ * ground truth. See synth.h and docs/synthetic-skin.md. */
 #include "synth/synth.h"
+#include "synth/furrows.h"
+#include "synth/rng.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -9,7 +11,7 @@
 
 #define SR_SYNTH_MAX_LESIONS 64
 #define N_TEXTURE_WAVES 6
-#define N_FAMILIES 3
+#define MAX_WRINKLES 24
 
 /* Every local term uses the compact kernel phi(s) = (1 - s)^3 on s in
  * [0, 1) (zero beyond), with s = r^2 / rho^2: it is C2 at the rim, so
@@ -17,21 +19,6 @@
  * converge to the analytic gradient. It is close to a Gaussian of sigma =
  * rho / sqrt (6); the parameters are given as that sigma. */
 #define KERNEL_RHO_PER_SIGMA 2.449489742783178
-
-typedef struct {
-  double nx, ny;                /* unit normal of the valley line */
-  double off;                   /* signed distance of the line from c0 */
-  double dev;                   /* |n - n_family| * domain radius */
-  double depth;
-  double mod_k, mod_phi;        /* depth (1 + 0.7 sin (k t + phi)) */
-} Furrow;
-
-typedef struct {
-  double nx, ny;
-  Furrow *lines;                /* sorted by off */
-  int n;
-  double max_dev;
-} Family;
 
 typedef struct {
   double x, y;
@@ -44,40 +31,74 @@ typedef struct {
   double kx, ky, phi;
 } Wave;
 
+typedef struct {
+  double off, depth, mod_k, mod_phi;
+} Wrinkle;
+
+typedef struct {
+  double ax, ay, ux, uy, len2, rho2;
+  double x0, y0, x1, y1;        /* padded bounding box */
+} Hair;
+
+/* Body-site presets: stretch of the cells, and factors on the spacing and
+ * depth of the furrows (docs/synthetic-skin.md, "Sources"). */
+static const struct {
+  double anisotropy, spacing, depth;
+} site_preset[SR_SYNTH_N_SITES] = {
+  {1.6, 1.0, 1.0},              /* forearm */
+  {1.15, 0.65, 0.7},            /* cheek */
+  {1.3, 1.5, 1.3},              /* back */
+  {1.0, 1.0, 1.0}               /* isotropic */
+};
+
 struct SrSynthScene {
   SrSynthParams p;
   double c0x, c0y;              /* domain centre = frame centre */
   double x0, y0, x1, y1;        /* domain covered by features */
-  double furrow_rho;
-  Family fam[N_FAMILIES];
+  SrFurrowNet net;
   Bump *bumps;
   int n_bumps;
   double cell;
   int gw, gh;
   int *cell_start;              /* gw*gh+1 offsets into cell_items */
   int *cell_items;
+  Hair *hairs;
+  int n_hairs;
+  double hair_height;
   SrSynthLesion les[SR_SYNTH_MAX_LESIONS];
   Wave waves[SR_SYNTH_MAX_LESIONS][N_TEXTURE_WAVES];
+  Wrinkle wr[SR_SYNTH_MAX_LESIONS][MAX_WRINKLES];
+  int n_wr[SR_SYNTH_MAX_LESIONS];
   int n_les;
   double form_ax, form_ay, form_rho;
   double motion_phi[6];
 };
 
-/* ---- random numbers (splitmix64, fixed for reproducibility) ------------ */
+/* ---- names ------------------------------------------------------------- */
 
-static uint64_t
-rng_u64 (uint64_t * s)
+const char *
+sr_synth_scene_name (SrSynthSceneKind k)
 {
-  uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  static const char *n[SR_SYNTH_N_SCENES] = { "normal", "papule", "plaque",
+    "mixed", "psoriasis", "wrinkled"
+  };
+  return (int) k >= 0 && (int) k < SR_SYNTH_N_SCENES ? n[k] : NULL;
 }
 
-static double
-rng_uniform (uint64_t * s, double lo, double hi)
+const char *
+sr_synth_site_name (SrSynthSite s)
 {
-  return lo + (hi - lo) * ((rng_u64 (s) >> 11) * (1.0 / 9007199254740992.0));
+  static const char *n[SR_SYNTH_N_SITES] = { "forearm", "cheek", "back",
+    "isotropic"
+  };
+  return (int) s >= 0 && (int) s < SR_SYNTH_N_SITES ? n[s] : NULL;
+}
+
+const char *
+sr_synth_lesion_name (SrSynthLesionKind k)
+{
+  static const char *n[4] = { "papule", "plaque", "scaly", "wrinkled" };
+  return (int) k >= 0 && (int) k < 4 ? n[k] : NULL;
 }
 
 /* ---- parameters -------------------------------------------------------- */
@@ -91,12 +112,17 @@ sr_synth_params_init (SrSynthParams * p, int width, int height)
   p->height = height;
   p->scene = SR_SYNTH_SCENE_NORMAL;
   p->n_lesions = -1;
+  p->site = SR_SYNTH_SITE_FOREARM;
   p->furrow_depth = 1.2;
   p->furrow_width = 1.6;
   p->furrow_spacing = 28.0;
-  p->pore_density = 1.5;
-  p->pore_depth = 0.8;
-  p->pore_radius = 1.0;
+  p->secondary_depth = 0.4;
+  p->secondary_width = 0.7;
+  p->pore_fraction = 0.35;
+  p->pore_depth = 1.0;
+  p->pore_radius = 1.2;
+  p->hair_density = 0;
+  p->lesion_pigment = 1.0;
   p->form = SR_SYNTH_FORM_DOME;
   p->curvature = 3.0;
   p->lesion_size = 0.16;
@@ -112,18 +138,29 @@ check_params (const SrSynthParams * p, char *err, size_t errlen)
 #define BAD(...) do { if (err) snprintf (err, errlen, __VA_ARGS__); return 0; } while (0)
   if (p->width < 1 || p->height < 1 || p->width > 32767 || p->height > 32767)
     BAD ("frame size %dx%d is outside 1..32767", p->width, p->height);
-  if ((int) p->scene < 0 || p->scene > SR_SYNTH_SCENE_MIXED)
+  if ((int) p->scene < 0 || p->scene >= SR_SYNTH_N_SCENES)
     BAD ("unknown scene %d", (int) p->scene);
+  if ((int) p->site < 0 || p->site >= SR_SYNTH_N_SITES)
+    BAD ("unknown body site %d", (int) p->site);
   if ((int) p->form < 0 || p->form > SR_SYNTH_FORM_FLAT)
     BAD ("unknown curvature form %d", (int) p->form);
   if (p->n_lesions > SR_SYNTH_MAX_LESIONS)
     BAD ("at most %d lesions (asked for %d)", SR_SYNTH_MAX_LESIONS,
         p->n_lesions);
-  if (!(p->furrow_width > 0) || !(p->furrow_spacing > 2 * p->furrow_width))
-    BAD ("furrow width must be > 0 and spacing more than twice the width");
-  if (!(p->pore_radius > 0) || !(p->pore_density >= 0)
-      || p->pore_density > 100)
-    BAD ("pore radius must be > 0 and density within 0..100 per 1000 px^2");
+  if (!(p->furrow_width > 0) || !(p->furrow_spacing > 4 * p->furrow_width))
+    BAD ("furrow width must be > 0 and the spacing more than four times "
+        "the width (got %g and %g px)", p->furrow_width, p->furrow_spacing);
+  if (!(p->secondary_depth >= 0 && p->secondary_depth <= 1)
+      || !(p->secondary_width > 0 && p->secondary_width <= 2))
+    BAD ("secondary furrow depth must be within 0..1 and width within "
+        "(0, 2] of the primary ones");
+  if (!(p->pore_radius > 0) || !(p->pore_fraction >= 0)
+      || p->pore_fraction > 1)
+    BAD ("pore radius must be > 0 and the pore fraction within 0..1");
+  if (!(p->hair_density >= 0) || p->hair_density > 100)
+    BAD ("hair density must be within 0..100 per 10000 px^2");
+  if (!(p->lesion_pigment >= 0) || p->lesion_pigment > 1)
+    BAD ("lesion pigment must be within 0..1");
   if (!(p->lesion_size > 0) || p->lesion_size > 0.5)
     BAD ("lesion size must be within (0, 0.5] of the shorter frame side");
   if (!isfinite (p->furrow_depth) || !isfinite (p->pore_depth)
@@ -137,13 +174,6 @@ check_params (const SrSynthParams * p, char *err, size_t errlen)
 }
 
 /* ---- construction ------------------------------------------------------ */
-
-static int
-cmp_furrow (const void *a, const void *b)
-{
-  double d = ((const Furrow *) a)->off - ((const Furrow *) b)->off;
-  return (d > 0) - (d < 0);
-}
 
 static int
 add_bump (Bump ** bumps, int *n, int *cap, Bump b)
@@ -160,7 +190,7 @@ add_bump (Bump ** bumps, int *n, int *cap, Bump b)
   return 1;
 }
 
-/* Plaque plateau envelope: 1 inside 0.75 R, smootherstep down to 0 at R. */
+/* Plateau envelope: 1 inside 0.75 R, smootherstep down to 0 at R. */
 static double
 plaque_env (double r, double R, double *denv_dr)
 {
@@ -221,13 +251,34 @@ build_bump_grid (SrSynthScene * s)
   return 1;
 }
 
+static SrSynthLesionKind
+lesion_kind (SrSynthSceneKind scene, int i)
+{
+  static const SrSynthLesionKind mixed[4] = { SR_SYNTH_LESION_PAPULE,
+    SR_SYNTH_LESION_PLAQUE, SR_SYNTH_LESION_SCALY, SR_SYNTH_LESION_WRINKLED
+  };
+  switch (scene) {
+    case SR_SYNTH_SCENE_PLAQUE:
+      return SR_SYNTH_LESION_PLAQUE;
+    case SR_SYNTH_SCENE_PSORIASIS:
+      return SR_SYNTH_LESION_SCALY;
+    case SR_SYNTH_SCENE_WRINKLED:
+      return SR_SYNTH_LESION_WRINKLED;
+    case SR_SYNTH_SCENE_MIXED:
+      return mixed[i % 4];
+    default:
+      return SR_SYNTH_LESION_PAPULE;
+  }
+}
+
 SrSynthScene *
 sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
 {
   SrSynthScene *s;
   uint64_t rng;
-  double W, H, margin, radius, base;
-  int f, i, cap = 0, nl, ok = 1;
+  double W, H, margin;
+  int i, cap = 0, nl, ok = 1;
+  SrFurrowParams fp;
 
   if (!p) {
     if (err)
@@ -254,63 +305,69 @@ sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
   s->y0 = -margin;
   s->x1 = W + margin;
   s->y1 = H + margin;
-  radius = hypot (W / 2 + margin, H / 2 + margin);
 
-  /* Furrow network: three families about 60 degrees apart. */
-  s->furrow_rho = p->furrow_width * KERNEL_RHO_PER_SIGMA;
-  base = rng_uniform (&rng, 0, M_PI);
-  for (f = 0; f < N_FAMILIES; f++) {
-    Family *fa = &s->fam[f];
-    double ang = base + f * M_PI / 3 + rng_uniform (&rng, -0.15, 0.15);
-    double o;
-    int n = 0, capl = (int) (2 * radius / (0.6 * p->furrow_spacing)) + 4;
-    fa->nx = cos (ang);
-    fa->ny = sin (ang);
-    fa->lines = malloc ((size_t) capl * sizeof (Furrow));
-    if (!fa->lines)
-      goto oom;
-    for (o = -radius + rng_uniform (&rng, 0, p->furrow_spacing);
-        o < radius && n < capl;
-        o += p->furrow_spacing * rng_uniform (&rng, 0.6, 1.4)) {
-      Furrow *l = &fa->lines[n++];
-      double a = ang + rng_uniform (&rng, -0.07, 0.07);
-      l->nx = cos (a);
-      l->ny = sin (a);
-      l->off = o;
-      l->dev = hypot (l->nx - fa->nx, l->ny - fa->ny) * radius;
-      /* The third family is shallower, as secondary skin lines are. */
-      l->depth = p->furrow_depth * rng_uniform (&rng, 0.6, 1.2)
-          * (f == 2 ? 0.6 : 1.0);
-      l->mod_k = 2 * M_PI / rng_uniform (&rng, 60, 180);
-      l->mod_phi = rng_uniform (&rng, 0, 2 * M_PI);
-      if (l->dev > fa->max_dev)
-        fa->max_dev = l->dev;
-    }
-    fa->n = n;
-    qsort (fa->lines, (size_t) n, sizeof (Furrow), cmp_furrow);
-  }
+  /* Furrow network, shaped by the body site. */
+  fp.spacing = p->furrow_spacing * site_preset[p->site].spacing;
+  fp.anisotropy = site_preset[p->site].anisotropy;
+  fp.orientation = sr_synth_rng_uniform (&rng, 0, M_PI);
+  fp.depth = p->furrow_depth * site_preset[p->site].depth;
+  fp.rho = p->furrow_width * KERNEL_RHO_PER_SIGMA;
+  fp.depth2 = fp.depth * p->secondary_depth;
+  fp.rho2 = fp.rho * p->secondary_width;
+  fp.jitter = 0.85;
+  if (sr_furrow_net_build (&s->net, &fp, s->x0, s->y0, s->x1, s->y1,
+          &rng) != 0)
+    goto oom;
 
-  /* Pores. */
-  {
-    double area = (s->x1 - s->x0) * (s->y1 - s->y0);
-    int np = (int) floor (p->pore_density * area / 1000.0 + 0.5);
-    for (i = 0; i < np && ok; i++) {
-      Bump b;
-      b.x = rng_uniform (&rng, s->x0, s->x1);
-      b.y = rng_uniform (&rng, s->y0, s->y1);
-      b.amp = -p->pore_depth * rng_uniform (&rng, 0.5, 1.5);
-      b.rho = p->pore_radius * rng_uniform (&rng, 0.7, 1.3)
-          * KERNEL_RHO_PER_SIGMA;
-      b.plate = 0;
+  /* Pores at a fraction of the junctions, slightly off the vertex. */
+  for (i = 0; i < s->net.n_junction && ok; i++) {
+    Bump b;
+    double u = sr_synth_rng_uniform (&rng, 0, 1);
+    b.x = s->net.junction[2 * i] + sr_synth_rng_uniform (&rng, -0.7, 0.7);
+    b.y = s->net.junction[2 * i + 1] + sr_synth_rng_uniform (&rng, -0.7, 0.7);
+    b.amp = -p->pore_depth * sr_synth_rng_uniform (&rng, 0.6, 1.4);
+    b.rho = p->pore_radius * sr_synth_rng_uniform (&rng, 0.7, 1.3)
+        * KERNEL_RHO_PER_SIGMA;
+    b.plate = 0;
+    if (u < p->pore_fraction)
       ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
-    }
   }
   if (!ok)
     goto oom;
 
+  /* Hairs: from follicles at junctions, along a common direction. */
+  {
+    double area = (s->x1 - s->x0) * (s->y1 - s->y0);
+    int nh = (int) floor (p->hair_density * area / 10000.0 + 0.5);
+    double base = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
+    if (nh > 0 && s->net.n_junction > 0) {
+      s->hairs = calloc ((size_t) nh, sizeof (Hair));
+      if (!s->hairs)
+        goto oom;
+    }
+    s->hair_height = 1.5;
+    for (i = 0; i < nh && s->net.n_junction > 0; i++) {
+      Hair *hr = &s->hairs[s->n_hairs++];
+      int k = (int) floor (sr_synth_rng_uniform (&rng, 0, s->net.n_junction));
+      double a = base + sr_synth_rng_uniform (&rng, -0.45, 0.45);
+      double len = sr_synth_rng_uniform (&rng, 30, 120);
+      double r = sr_synth_rng_uniform (&rng, 0.8, 1.3) * KERNEL_RHO_PER_SIGMA;
+      hr->ax = s->net.junction[2 * k];
+      hr->ay = s->net.junction[2 * k + 1];
+      hr->ux = len * cos (a);
+      hr->uy = len * sin (a);
+      hr->len2 = len * len;
+      hr->rho2 = r * r;
+      hr->x0 = fmin (hr->ax, hr->ax + hr->ux) - r;
+      hr->x1 = fmax (hr->ax, hr->ax + hr->ux) + r;
+      hr->y0 = fmin (hr->ay, hr->ay + hr->uy) - r;
+      hr->y1 = fmax (hr->ay, hr->ay + hr->uy) + r;
+    }
+  }
+
   /* Global form. */
   {
-    double a = rng_uniform (&rng, 0, M_PI);
+    double a = sr_synth_rng_uniform (&rng, 0, M_PI);
     s->form_ax = cos (a);
     s->form_ay = sin (a);
     s->form_rho = hypot (W, H) / 2;
@@ -326,13 +383,13 @@ sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
   for (i = 0; i < nl; i++) {
     SrSynthLesion *L = &s->les[s->n_les];
     double minside = W < H ? W : H;
-    double R = p->lesion_size * minside * rng_uniform (&rng, 0.8, 1.2);
+    double R = p->lesion_size * minside * sr_synth_rng_uniform (&rng, 0.8, 1.2);
     int tries, placed = 0, k;
     if (R < 2)
       R = 2;
     for (tries = 0; tries < 200 && !placed; tries++) {
-      double cx = W > 2 * R ? rng_uniform (&rng, R, W - R) : W / 2;
-      double cy = H > 2 * R ? rng_uniform (&rng, R, H - R) : H / 2;
+      double cx = W > 2 * R ? sr_synth_rng_uniform (&rng, R, W - R) : W / 2;
+      double cy = H > 2 * R ? sr_synth_rng_uniform (&rng, R, H - R) : H / 2;
       int j, clash = 0;
       for (j = 0; j < s->n_les; j++)
         if (hypot (cx - s->les[j].cx, cy - s->les[j].cy)
@@ -347,53 +404,78 @@ sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
     if (!placed)
       break;                    /* no room left: fewer lesions */
     L->radius = R;
-    if (p->scene == SR_SYNTH_SCENE_PLAQUE
-        || (p->scene == SR_SYNTH_SCENE_MIXED && (i & 1)))
-      L->kind = SR_SYNTH_LESION_PLAQUE;
-    else
-      L->kind = SR_SYNTH_LESION_PAPULE;
+    L->kind = lesion_kind (p->scene, i);
     for (k = 0; k < N_TEXTURE_WAVES; k++) {
-      double a = rng_uniform (&rng, 0, 2 * M_PI);
-      double lambda = L->kind == SR_SYNTH_LESION_PAPULE ?
-          rng_uniform (&rng, 2.5, 5) : rng_uniform (&rng, 2.5, 5);
+      double a = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
+      double lambda = sr_synth_rng_uniform (&rng, 2.5, 5);
       s->waves[s->n_les][k].kx = 2 * M_PI / lambda * cos (a);
       s->waves[s->n_les][k].ky = 2 * M_PI / lambda * sin (a);
-      s->waves[s->n_les][k].phi = rng_uniform (&rng, 0, 2 * M_PI);
+      s->waves[s->n_les][k].phi = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
     }
-    if (L->kind == SR_SYNTH_LESION_PAPULE) {
-      L->elevation = 0.10 * R;
-      L->texture = 0.5 * p->lesion_roughness;
-      L->pigment = 0.6;
-    } else {
-      double gx, gy, step = 4.0;
-      L->elevation = 0.6;
-      L->texture = 0.25 * p->lesion_roughness;
-      L->pigment = 0.45;
-      /* Scales: flat-topped plates on a jittered grid inside the patch. */
-      for (gy = L->cy - R; gy <= L->cy + R && ok; gy += step)
-        for (gx = L->cx - R; gx <= L->cx + R && ok; gx += step) {
-          Bump b;
-          double d, env;
-          b.x = gx + rng_uniform (&rng, -1.2, 1.2);
-          b.y = gy + rng_uniform (&rng, -1.2, 1.2);
-          b.rho = rng_uniform (&rng, 2.0, 4.0);
-          b.amp = rng_uniform (&rng, 0.4, 0.9) * p->lesion_roughness;
-          b.plate = 1;
-          d = hypot (b.x - L->cx, b.y - L->cy);
-          env = plaque_env (d, R, &(double) {0});
-          if (env <= 0)
-            continue;
-          b.amp *= env;
-          ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+    L->dir = sr_synth_rng_uniform (&rng, 0, M_PI);
+    switch (L->kind) {
+      case SR_SYNTH_LESION_PAPULE:
+        L->elevation = 0.10 * R;
+        L->texture = 0.5 * p->lesion_roughness;
+        L->pigment = 0.6;
+        break;
+      case SR_SYNTH_LESION_PLAQUE:
+        L->elevation = 1.2;
+        L->texture = 0.15 * p->lesion_roughness;
+        L->pigment = 0.35;
+        break;
+      case SR_SYNTH_LESION_WRINKLED:{
+        double o;
+        int n = 0;
+        L->elevation = 0;
+        L->texture = 0;
+        L->pigment = 0.1;
+        /* Parallel folds across the patch, 9 to 14 px apart. */
+        for (o = -R + sr_synth_rng_uniform (&rng, 0, 6); o < R
+            && n < MAX_WRINKLES; o += sr_synth_rng_uniform (&rng, 9, 14)) {
+          Wrinkle *w = &s->wr[s->n_les][n++];
+          w->off = o;
+          w->depth = 1.8 * p->lesion_roughness
+              * sr_synth_rng_uniform (&rng, 0.6, 1.3);
+          w->mod_k = 2 * M_PI / sr_synth_rng_uniform (&rng, 40, 90);
+          w->mod_phi = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
         }
+        s->n_wr[s->n_les] = n;
+        break;
+      }
+      default:{                /* scaly plaque */
+        double gx, gy, step = 4.0;
+        L->elevation = 0.6;
+        L->texture = 0.25 * p->lesion_roughness;
+        L->pigment = 0.45;
+        /* Scales: flat-topped plates on a jittered grid inside the patch. */
+        for (gy = L->cy - R; gy <= L->cy + R && ok; gy += step)
+          for (gx = L->cx - R; gx <= L->cx + R && ok; gx += step) {
+            Bump b;
+            double d, env;
+            b.x = gx + sr_synth_rng_uniform (&rng, -1.2, 1.2);
+            b.y = gy + sr_synth_rng_uniform (&rng, -1.2, 1.2);
+            b.rho = sr_synth_rng_uniform (&rng, 2.0, 4.0);
+            b.amp = sr_synth_rng_uniform (&rng, 0.4, 0.9) * p->lesion_roughness;
+            b.plate = 1;
+            d = hypot (b.x - L->cx, b.y - L->cy);
+            env = plaque_env (d, R, &(double) {0});
+            if (env <= 0)
+              continue;
+            b.amp *= env;
+            ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+          }
+        break;
+      }
     }
+    L->pigment *= p->lesion_pigment;
     s->n_les++;
   }
   if (!ok)
     goto oom;
 
   for (i = 0; i < 6; i++)
-    s->motion_phi[i] = rng_uniform (&rng, 0, 2 * M_PI);
+    s->motion_phi[i] = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
 
   if (!build_bump_grid (s))
     goto oom;
@@ -410,14 +492,13 @@ oom:
 void
 sr_synth_scene_free (SrSynthScene * s)
 {
-  int f;
   if (!s)
     return;
-  for (f = 0; f < N_FAMILIES; f++)
-    free (s->fam[f].lines);
+  sr_furrow_net_clear (&s->net);
   free (s->bumps);
   free (s->cell_start);
   free (s->cell_items);
+  free (s->hairs);
   free (s);
 }
 
@@ -451,49 +532,13 @@ sr_synth_scene_domain (const SrSynthScene * s, double *x0, double *y0,
 
 /* ---- evaluation -------------------------------------------------------- */
 
-/* Microrelief: furrows and pores. */
+/* Pores and scales. */
 static double
-eval_relief (const SrSynthScene * s, double x, double y, double *gx,
+eval_bumps (const SrSynthScene * s, double x, double y, double *gx,
     double *gy)
 {
   double h = 0, hx = 0, hy = 0;
-  double rx = x - s->c0x, ry = y - s->c0y;
-  double rho = s->furrow_rho, rho2 = rho * rho;
-  int f, cx, cy, i, j;
-
-  for (f = 0; f < N_FAMILIES; f++) {
-    const Family *fa = &s->fam[f];
-    double fc = fa->nx * rx + fa->ny * ry;
-    double lo = fc - rho - fa->max_dev;
-    int a = 0, b = fa->n;
-    /* First line with off >= lo (binary search). */
-    while (a < b) {
-      int m = (a + b) / 2;
-      if (fa->lines[m].off < lo)
-        a = m + 1;
-      else
-        b = m;
-    }
-    for (i = a; i < fa->n && fa->lines[i].off <= fc + rho + fa->max_dev; i++) {
-      const Furrow *l = &fa->lines[i];
-      double d = l->nx * rx + l->ny * ry - l->off;
-      double t, sn, cs, D, dD, q, k, dk;
-      if (d * d >= rho2)
-        continue;
-      t = -l->ny * rx + l->nx * ry;     /* along the line */
-      sn = sin (l->mod_k * t + l->mod_phi);
-      cs = cos (l->mod_k * t + l->mod_phi);
-      D = l->depth * (1 + 0.7 * sn);
-      dD = l->depth * 0.7 * cs * l->mod_k;      /* dD/dt */
-      q = 1 - d * d / rho2;
-      k = q * q * q;
-      dk = -3 * q * q * 2 * d / rho2;   /* dk/dd */
-      h -= D * k;
-      /* grad d = n, grad t = (-ny, nx) */
-      hx -= dD * k * (-l->ny) + D * dk * l->nx;
-      hy -= dD * k * l->nx + D * dk * l->ny;
-    }
-  }
+  int cx, cy, i, j;
 
   cx = (int) floor ((x - s->x0) / s->cell);
   cy = (int) floor ((y - s->y0) / s->cell);
@@ -533,6 +578,42 @@ eval_relief (const SrSynthScene * s, double x, double y, double *gx,
   return h;
 }
 
+/* Hairs: raised strands, sum of capsule kernels; *cover gets the largest
+ * kernel value (for the pigment). */
+static double
+eval_hairs (const SrSynthScene * s, double x, double y, double *gx,
+    double *gy, double *cover)
+{
+  double h = 0, hx = 0, hy = 0, cv = 0;
+  int i;
+  for (i = 0; i < s->n_hairs; i++) {
+    const Hair *hr = &s->hairs[i];
+    double px, py, t, dx, dy, d2, q;
+    if (x < hr->x0 || x > hr->x1 || y < hr->y0 || y > hr->y1)
+      continue;
+    px = x - hr->ax;
+    py = y - hr->ay;
+    t = (px * hr->ux + py * hr->uy) / hr->len2;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    dx = px - t * hr->ux;
+    dy = py - t * hr->uy;
+    d2 = dx * dx + dy * dy;
+    if (d2 >= hr->rho2)
+      continue;
+    q = 1 - d2 / hr->rho2;
+    h += s->hair_height * q * q * q;
+    hx += s->hair_height * -3 * q * q * 2 * dx / hr->rho2;
+    hy += s->hair_height * -3 * q * q * 2 * dy / hr->rho2;
+    if (q * q * q > cv)
+      cv = q * q * q;
+  }
+  *gx = hx;
+  *gy = hy;
+  if (cover)
+    *cover = cv;
+  return h;
+}
+
 /* Texture: (1 / sqrt (K)) sum_k sin (w_k . (x - c) + phi_k). */
 static double
 eval_texture (const Wave * w, double dx, double dy, double *tx, double *ty)
@@ -552,13 +633,45 @@ eval_texture (const Wave * w, double dx, double dy, double *tx, double *ty)
   return t;
 }
 
+/* Folds of a wrinkled patch (relative to its centre): valleys of sigma
+ * 2.2 px along direction dir, depth D_k (1 + 0.4 sin (k t + phi)). */
+static double
+eval_wrinkles (const Wrinkle * w, int n, double dir, double dx, double dy,
+    double *gx, double *gy)
+{
+  const double rho = 2.2 * KERNEL_RHO_PER_SIGMA, rho2 = rho * rho;
+  double ex = cos (dir), ey = sin (dir);       /* along the folds */
+  double nx = -ey, ny = ex;                     /* across */
+  double d0 = nx * dx + ny * dy, t = ex * dx + ey * dy;
+  double h = 0, hx = 0, hy = 0;
+  int k;
+  for (k = 0; k < n; k++) {
+    double d = d0 - w[k].off, q, K, dK, sn, cs, D, dD;
+    if (d * d >= rho2)
+      continue;
+    sn = sin (w[k].mod_k * t + w[k].mod_phi);
+    cs = cos (w[k].mod_k * t + w[k].mod_phi);
+    D = w[k].depth * (1 + 0.4 * sn);
+    dD = w[k].depth * 0.4 * cs * w[k].mod_k;
+    q = 1 - d * d / rho2;
+    K = q * q * q;
+    dK = -3 * q * q * 2 * d / rho2;
+    h -= D * K;
+    hx -= dD * K * ex + D * dK * nx;
+    hy -= dD * K * ey + D * dK * ny;
+  }
+  *gx = hx;
+  *gy = hy;
+  return h;
+}
+
 double
 sr_synth_eval (const SrSynthScene * s, double x, double y, double *hx,
     double *hy)
 {
   const SrSynthParams *p = &s->p;
   double h, gx, gy, rx, ry, flat = 1, fx = 0, fy = 0;
-  double mh, mx, my;
+  double mh, mx, my, bh, bx, by, hh, hhx, hhy;
   int i;
 
   /* Global form. */
@@ -583,7 +696,11 @@ sr_synth_eval (const SrSynthScene * s, double x, double y, double *hx,
       break;
   }
 
-  mh = eval_relief (s, x, y, &mx, &my);
+  /* Microrelief: furrows and pores (scales are lesion terms but share the
+   * bump grid: they are added below, never flattened). */
+  mh = sr_furrow_net_eval (&s->net, x, y, &mx, &my);
+  bh = eval_bumps (s, x, y, &bx, &by);
+  hh = s->n_hairs ? eval_hairs (s, x, y, &hhx, &hhy, NULL) : (hhx = hhy = 0);
 
   for (i = 0; i < s->n_les; i++) {
     const SrSynthLesion *L = &s->les[i];
@@ -591,32 +708,50 @@ sr_synth_eval (const SrSynthScene * s, double x, double y, double *hx,
     double r2 = dx * dx + dy * dy, t, tx, ty;
     if (r2 >= R * R)
       continue;
-    t = eval_texture (s->waves[i], dx, dy, &tx, &ty);
     if (L->kind == SR_SYNTH_LESION_PAPULE) {
       /* E = (1 - r^2/R^2)^3: the dome, the texture envelope, and how much
        * the stretched skin flattens the furrows. */
       double q = 1 - r2 / (R * R), E = q * q * q;
       double dE = -3 * q * q / (R * R);         /* dE/d(r^2) */
       double Ex = dE * 2 * dx, Ey = dE * 2 * dy;
+      t = eval_texture (s->waves[i], dx, dy, &tx, &ty);
       h += L->elevation * E + L->texture * E * t;
       gx += L->elevation * Ex + L->texture * (Ex * t + E * tx);
       gy += L->elevation * Ey + L->texture * (Ey * t + E * ty);
       flat = 1 - E;
       fx = -Ex;
       fy = -Ey;
-    } else {
+    } else if (L->kind == SR_SYNTH_LESION_WRINKLED) {
       double r = sqrt (r2), de, e = plaque_env (r, R, &de);
       double ex = r > 0 ? de * dx / r : 0, ey = r > 0 ? de * dy / r : 0;
+      double wx, wy, w = eval_wrinkles (s->wr[i], s->n_wr[i], L->dir, dx, dy,
+          &wx, &wy);
+      h += e * w;
+      gx += ex * w + e * wx;
+      gy += ey * w + e * wy;
+    } else {
+      /* Plateau with fine texture; a plain plaque also deepens the skin
+       * lines (factor 1 + 0.8 e, lichenification), the scaly one carries
+       * the plates of the bump grid. */
+      double r = sqrt (r2), de, e = plaque_env (r, R, &de);
+      double ex = r > 0 ? de * dx / r : 0, ey = r > 0 ? de * dy / r : 0;
+      t = eval_texture (s->waves[i], dx, dy, &tx, &ty);
       h += L->elevation * e + L->texture * e * t;
       gx += L->elevation * ex + L->texture * (ex * t + e * tx);
       gy += L->elevation * ey + L->texture * (ey * t + e * ty);
+      if (L->kind == SR_SYNTH_LESION_PLAQUE) {
+        flat = 1 + 0.8 * e;
+        fx = 0.8 * ex;
+        fy = 0.8 * ey;
+      }
     }
   }
 
-  /* Lesions do not overlap, so at most one papule flattens the relief. */
-  h += mh * flat;
-  gx += mx * flat + mh * fx;
-  gy += my * flat + mh * fy;
+  /* Lesions do not overlap, so one factor at most scales the furrows;
+   * pores go with them. */
+  h += mh * flat + bh + hh;
+  gx += mx * flat + mh * fx + bx + hhx;
+  gy += my * flat + mh * fy + by + hhy;
   if (hx)
     *hx = gx;
   if (hy)
@@ -627,6 +762,7 @@ sr_synth_eval (const SrSynthScene * s, double x, double y, double *hx,
 double
 sr_synth_pigment (const SrSynthScene * s, double x, double y)
 {
+  double pig = 0;
   int i;
   for (i = 0; i < s->n_les; i++) {
     const SrSynthLesion *L = &s->les[i];
@@ -636,13 +772,21 @@ sr_synth_pigment (const SrSynthScene * s, double x, double y)
       continue;
     if (L->kind == SR_SYNTH_LESION_PAPULE) {
       /* Broader than the dome, so the papule reads as a pigmented spot. */
-      return L->pigment * (1 - r2 / (R * R));
+      pig = L->pigment * (1 - r2 / (R * R));
     } else {
       double de;
-      return L->pigment * plaque_env (sqrt (r2), R, &de);
+      pig = L->pigment * plaque_env (sqrt (r2), R, &de);
     }
+    break;
   }
-  return 0;
+  if (s->n_hairs) {
+    double gx, gy, cover;
+    eval_hairs (s, x, y, &gx, &gy, &cover);
+    /* A hair is nearly black-brown: full pigment where it covers. */
+    if (cover > pig)
+      pig = cover;
+  }
+  return pig;
 }
 
 /* ---- frames ------------------------------------------------------------ */

@@ -1,17 +1,21 @@
 /* synth/synth.h: synthetic skin with ground truth (no GStreamer).
  *
- * A scene is a smooth height field h(x, y) in pixel units (x = column to
- * the right, y = row downward, h towards the camera), built from a seed:
- *   - a furrow network: three families of straight valleys (about 60 deg
- *     apart, the rhombic pattern of skin lines) with a Gaussian
- *     cross-section whose depth varies slowly along the line;
- *   - pores: small Gaussian pits;
+ * A scene is a height field h(x, y) in pixel units (x = column to the
+ * right, y = row downward, h towards the camera), built from a seed:
+ *   - a polygonal furrow network (furrows.h): primary furrows on the edges
+ *     of a jittered Voronoi tessellation, stretched by body site, and
+ *     secondary furrows splitting each polygon, each with its own depth
+ *     and width;
+ *   - pores: pits at a fraction of the furrow junctions;
+ *   - optional hairs: raised dark strands from follicles at junctions;
  *   - global curvature: a gentle dome or cylinder;
- *   - lesions: papules (a raised smooth dome with fine sinusoidal texture,
- *     furrows flattened on it) and scaling plaques (a slightly raised patch
- *     covered with many small flat-topped plates and fine noise).
+ *   - lesions: papules (raised smooth dome, furrows flattened), plaques
+ *     (flat-topped plateau, furrows accentuated), scaly psoriatic plaques
+ *     (plateau covered with flat scales) and wrinkled patches (deep
+ *     parallel folds).
  * Every term is analytic, so sr_synth_eval returns the exact gradient.
- * docs/synthetic-skin.md gives the formulas and the light model.
+ * docs/synthetic-skin.md gives the formulas, the sources and the light
+ * model.
  *
  * Frames: frame pixel (u, v) sees scene point c + t + Rot(theta) (u - c),
  * c the frame centre, (t, theta) the frame's pose (identity without
@@ -33,14 +37,37 @@ extern "C" {
 typedef enum {
   SR_SYNTH_SCENE_NORMAL = 0,    /* furrows, pores, curvature; no lesion */
   SR_SYNTH_SCENE_PAPULE,        /* normal skin with papules */
-  SR_SYNTH_SCENE_PLAQUE,        /* normal skin with scaling plaques */
-  SR_SYNTH_SCENE_MIXED          /* papules and plaques, alternating */
+  SR_SYNTH_SCENE_PLAQUE,        /* normal skin with plain plaques */
+  SR_SYNTH_SCENE_MIXED,         /* papule, plaque, scaly plaque,
+                                 * wrinkled patch, in turn */
+  SR_SYNTH_SCENE_PSORIASIS,     /* scaly psoriatic plaques */
+  SR_SYNTH_SCENE_WRINKLED       /* wrinkled patches */
 } SrSynthSceneKind;
+
+#define SR_SYNTH_N_SCENES 6
 
 typedef enum {
   SR_SYNTH_LESION_PAPULE = 0,
-  SR_SYNTH_LESION_PLAQUE
+  SR_SYNTH_LESION_PLAQUE,
+  SR_SYNTH_LESION_SCALY,
+  SR_SYNTH_LESION_WRINKLED
 } SrSynthLesionKind;
+
+/* Body sites: the shape of the furrow network (docs/synthetic-skin.md). */
+typedef enum {
+  SR_SYNTH_SITE_FOREARM = 0,    /* cells 1.6 x longer along the limb */
+  SR_SYNTH_SITE_CHEEK,          /* fine, nearly isotropic, shallow */
+  SR_SYNTH_SITE_BACK,           /* coarse, deep, mildly stretched */
+  SR_SYNTH_SITE_ISOTROPIC       /* the parameters as given, no stretch */
+} SrSynthSite;
+
+#define SR_SYNTH_N_SITES 4
+
+/* Names: "normal", "papule", ... and "forearm", ...; NULL when out of
+ * range. Lesion kinds: "papule", "plaque", "scaly", "wrinkled". */
+const char *sr_synth_scene_name (SrSynthSceneKind k);
+const char *sr_synth_site_name (SrSynthSite s);
+const char *sr_synth_lesion_name (SrSynthLesionKind k);
 
 typedef enum {
   SR_SYNTH_FORM_DOME = 0,       /* h = C (1 - |x - c|^2 / rho^2) */
@@ -57,13 +84,22 @@ typedef struct {
   uint64_t seed;
   int width, height;            /* frame size, pixels (1..32767) */
   SrSynthSceneKind scene;
-  int n_lesions;                /* < 0: the scene's default (0, 1, 1, 2) */
-  double furrow_depth;          /* px, default 1.2 */
-  double furrow_width;          /* px, Gaussian-equivalent sigma of the valley, 1.6 */
-  double furrow_spacing;        /* px between parallel furrows, 28 */
-  double pore_density;          /* pores per 1000 px^2, default 1.5 */
-  double pore_depth;            /* px, default 0.8 */
-  double pore_radius;           /* px, Gaussian sigma, default 1.0 */
+  int n_lesions;                /* < 0: the scene's default (1; none for
+                                 * normal, 2 for mixed) */
+  SrSynthSite site;             /* default forearm */
+  double furrow_depth;          /* primary furrows, px, default 1.2 (times
+                                 * the site's factor) */
+  double furrow_width;          /* px, Gaussian-equivalent sigma, 1.6 */
+  double furrow_spacing;        /* px, mean primary cell size, 28 (times
+                                 * the site's factor) */
+  double secondary_depth;       /* fraction of the primary depth, 0.4 */
+  double secondary_width;       /* fraction of the primary width, 0.7 */
+  double pore_fraction;         /* junctions with a pore, 0..1, 0.35 */
+  double pore_depth;            /* px, default 1.0 */
+  double pore_radius;           /* px, Gaussian sigma, default 1.2 */
+  double hair_density;          /* hairs per 10000 px^2, default 0 */
+  double lesion_pigment;        /* factor on the lesions' pigment, 0..1,
+                                 * default 1 (0: uniform albedo) */
   SrSynthForm form;             /* default dome */
   double curvature;             /* C: form height at the centre, px, 3 */
   double lesion_size;           /* lesion radius / min(W, H), default 0.16 */
@@ -80,6 +116,7 @@ typedef struct {
   double elevation;             /* px: dome top (papule), plateau (plaque) */
   double texture;               /* px: amplitude of the fine texture */
   double pigment;               /* melanin-like pigment at the centre, 0..1 */
+  double dir;                   /* radians: the folds of a wrinkled patch */
 } SrSynthLesion;
 
 typedef struct {

@@ -138,27 +138,33 @@ START_TEST (test_deterministic)
 }
 END_TEST
 
+/* Counts the lesion metas by kind: papule, plaque, scaly, wrinkled. */
 static gint
-count_lesion_metas (GstBuffer * b, gint w, gint h, gint * papules,
-    gint * plaques)
+count_lesion_metas (GstBuffer * b, gint w, gint h, gint kinds[4])
 {
+  static const char *names[4] = { "papule", "plaque", "scaly", "wrinkled" };
   gpointer state = NULL;
   GstMeta *meta;
-  gint n = 0;
-  *papules = *plaques = 0;
+  gint n = 0, k;
+  for (k = 0; k < 4; k++)
+    kinds[k] = 0;
   while ((meta = gst_buffer_iterate_meta_filtered (b, &state,
               GST_VIDEO_REGION_OF_INTEREST_META_API_TYPE))) {
     GstVideoRegionOfInterestMeta *m = (GstVideoRegionOfInterestMeta *) meta;
     GstStructure *p = gst_video_region_of_interest_meta_get_param (m,
         "skin-lesion");
+    gboolean known = FALSE;
     ck_assert_str_eq (g_quark_to_string (m->roi_type), "lesion");
     ck_assert (m->w > 0 && m->h > 0);
     ck_assert (m->x + m->w <= (guint) w && m->y + m->h <= (guint) h);
     ck_assert (p != NULL);
-    if (g_str_equal (gst_structure_get_string (p, "kind"), "papule"))
-      (*papules)++;
-    else if (g_str_equal (gst_structure_get_string (p, "kind"), "plaque"))
-      (*plaques)++;
+    for (k = 0; k < 4; k++)
+      if (g_str_equal (gst_structure_get_string (p, "kind"), names[k])) {
+        kinds[k]++;
+        known = TRUE;
+      }
+    ck_assert_msg (known, "unknown lesion kind %s",
+        gst_structure_get_string (p, "kind"));
     n++;
   }
   return n;
@@ -168,25 +174,29 @@ START_TEST (test_roi_metas)
 {
   static const struct {
     const gchar *scene;
-    gint lesions, papules, plaques;
-  } cases[] = { {"normal", -1, 0, 0}, {"papule", -1, 1, 0},
-  {"plaque", -1, 0, 1}, {"mixed", -1, 1, 1}, {"mixed", 3, 2, 1}
+    gint lesions, kinds[4];
+  } cases[] = { {"normal", -1, {0, 0, 0, 0}}, {"papule", -1, {1, 0, 0, 0}},
+  {"plaque", -1, {0, 1, 0, 0}}, {"psoriasis", -1, {0, 0, 1, 0}},
+  {"wrinkled", -1, {0, 0, 0, 1}}, {"mixed", -1, {1, 1, 0, 0}},
+  {"mixed", 4, {1, 1, 1, 1}}
   };
   guint i;
   for (i = 0; i < G_N_ELEMENTS (cases); i++) {
     GstHarness *h = gst_harness_new ("skintestsrc");
     GstBuffer *b;
-    gint pa, pl;
+    gint got[4], k, total = 0;
     gst_util_set_object_arg (G_OBJECT (h->element), "scene", cases[i].scene);
     g_object_set (h->element, "lesions", cases[i].lesions, NULL);
     gst_harness_set_sink_caps_str (h, "video/x-raw, format=RGB, "
         "width=200, height=160, framerate=30/1");
     gst_harness_play (h);
     b = gst_harness_pull (h);
-    ck_assert_int_eq (count_lesion_metas (b, 200, 160, &pa, &pl),
-        cases[i].papules + cases[i].plaques);
-    ck_assert_int_eq (pa, cases[i].papules);
-    ck_assert_int_eq (pl, cases[i].plaques);
+    for (k = 0; k < 4; k++)
+      total += cases[i].kinds[k];
+    ck_assert_int_eq (count_lesion_metas (b, 200, 160, got), total);
+    for (k = 0; k < 4; k++)
+      ck_assert_msg (got[k] == cases[i].kinds[k], "scene %s: %d of kind %d, "
+          "expected %d", cases[i].scene, got[k], k, cases[i].kinds[k]);
     gst_buffer_unref (b);
     gst_harness_teardown (h);
   }
@@ -436,13 +446,13 @@ START_TEST (test_ground_truth_dir_unwritable)
 END_TEST
 
 /* The lesion meta reaches the roughness element through the whole chain,
- * which reports over it; a scaling plaque reads rougher than the frame. */
+ * which reports over it; a scaly psoriatic plaque reads rougher than the frame. */
 START_TEST (test_roi_reaches_roughness)
 {
   guint seed;
   for (seed = 1; seed <= 4; seed++) {
     gchar *desc = g_strdup_printf ("skintestsrc seed=%u num-buffers=1 "
-        "scene=plaque ! video/x-raw,width=160,height=120 ! tee name=t "
+        "scene=psoriasis ! video/x-raw,width=160,height=120 ! tee name=t "
         "t. ! queue ! appsink name=raw "
         "t. ! queue ! videoconvert ! video/x-raw,format=RGB ! skinstretch ! "
         "bilateral ! sobelgrad ! sfgblend ! roughness ! fakesink", seed);

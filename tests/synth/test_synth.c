@@ -63,13 +63,14 @@ check_gradient (SrSynthScene * s, uint64_t seed)
 START_TEST (test_gradient_matches_fd)
 {
   static const SrSynthSceneKind kinds[] = { SR_SYNTH_SCENE_NORMAL,
-    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED
+    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED,
+    SR_SYNTH_SCENE_PSORIASIS, SR_SYNTH_SCENE_WRINKLED
   };
   static const SrSynthForm forms[] = { SR_SYNTH_FORM_DOME,
     SR_SYNTH_FORM_CYLINDER, SR_SYNTH_FORM_FLAT
   };
   int k;
-  for (k = 0; k < 4; k++) {
+  for (k = 0; k < 6; k++) {
     SrSynthScene *s = make_scene (kinds[k], forms[k % 3],
         SR_SYNTH_MOTION_NONE, 11 + k, 160, 120);
     if (kinds[k] != SR_SYNTH_SCENE_NORMAL)
@@ -271,8 +272,10 @@ START_TEST (test_lesion_rects)
   ck_assert_int_eq (n, 3);
   for (i = 0; i < n; i++) {
     const SrSynthLesion *L = sr_synth_scene_lesion (s, i);
-    ck_assert_int_eq (L->kind, (i & 1) ? SR_SYNTH_LESION_PLAQUE :
-        SR_SYNTH_LESION_PAPULE);
+    static const SrSynthLesionKind order[3] = { SR_SYNTH_LESION_PAPULE,
+      SR_SYNTH_LESION_PLAQUE, SR_SYNTH_LESION_SCALY
+    };
+    ck_assert_int_eq (L->kind, order[i]);
     ck_assert (r[i].x >= 0 && r[i].y >= 0 && r[i].x + r[i].w <= 200
         && r[i].y + r[i].h <= 150);
     ck_assert (r[i].x <= L->cx - L->radius && r[i].x + 1 > L->cx - L->radius);

@@ -20,16 +20,19 @@ static const char help_text[] =
     "\n"
     "SYNOPSIS\n"
     "    skinsynth -o DIR [--count N] [--seed S] [--size WxH]\n"
-    "              [--scene normal|papule|plaque|mixed] [--lesions N]\n"
+    "              [--scene normal|papule|plaque|psoriasis|wrinkled|mixed]\n"
+    "              [--lesions N] [--site forearm|cheek|back|isotropic]\n"
     "              [--form dome|cylinder|flat] [--curvature C]\n"
     "              [--furrow-depth D] [--lesion-roughness F]\n"
+    "              [--lesion-pigment P] [--hairs N] [--relief K]\n"
     "              [--frames F] [--motion none|handheld]\n"
     "              [--light-azimuth A] [--light-elevation E] [--specular S]\n"
     "              [--pixel-size P] [--form-degree D] [--help]\n"
     "\n"
     "DESCRIPTION\n"
-    "    Builds COUNT scenes of synthetic skin (furrow network, pores, a\n"
-    "    global form, and papules or scaling plaques), sample i from seed\n"
+    "    Builds COUNT scenes of synthetic skin (a polygonal furrow network,\n"
+    "    pores, optional hairs, a global form, and papules, plaques, scaly\n"
+    "    psoriatic plaques or wrinkled patches), sample i from seed\n"
     "    S + i, renders each under the documented light model and writes,\n"
     "    for every sample (and every frame with --frames):\n"
     "\n"
@@ -58,12 +61,20 @@ static const char help_text[] =
     "    -n, --count N         number of samples (default 1)\n"
     "    --seed S              seed of the first sample (default 1)\n"
     "    --size WxH            image size in pixels (default 320x240)\n"
-    "    --scene KIND          normal, papule, plaque or mixed (default mixed)\n"
+    "    --scene KIND          normal, papule, plaque, psoriasis, wrinkled or\n"
+    "                          mixed (default mixed: papule, plaque, ...)\n"
     "    --lesions N           lesions per sample (default: 1, or 2 for mixed)\n"
+    "    --site S              body site shaping the furrow network: forearm\n"
+    "                          (default), cheek, back or isotropic\n"
     "    --form F              dome, cylinder or flat (default dome)\n"
     "    --curvature C         height of the form at the centre, px (3)\n"
     "    --furrow-depth D      mean furrow depth, px (1.2)\n"
     "    --lesion-roughness F  factor on lesion texture and plates (1)\n"
+    "    --lesion-pigment P    factor on lesion pigment 0..1 (1; 0 keeps the\n"
+    "                          skin's albedo, where grey level follows height)\n"
+    "    --hairs N             hairs per 10000 px^2 (default 0)\n"
+    "    --relief K            relief (cavity) term of the light model per px\n"
+    "                          of height (default 0.05)\n"
     "    --frames F            frames per sample (default 1)\n"
     "    --motion M            none or handheld (default none)\n"
     "    --light-azimuth A     light direction in the image plane, degrees\n"
@@ -84,7 +95,10 @@ static const char help_text[] =
     "    skinrough set/sample-0000.png -o out --roi $(jq -r \\\n"
     "        '.lesions[0].roi | join(\",\")' set/sample-0000.json)\n";
 
-static const char *scene_names[] = { "normal", "papule", "plaque", "mixed" };
+static const char *scene_names[] = { "normal", "papule", "plaque", "mixed",
+  "psoriasis", "wrinkled"
+};
+static const char *site_names[] = { "forearm", "cheek", "back", "isotropic" };
 static const char *form_names[] = { "dome", "cylinder", "flat" };
 static const char *motion_names[] = { "none", "handheld" };
 
@@ -120,7 +134,8 @@ static void
 parse_args (int argc, char **argv, Options * o)
 {
   enum { O_SEED = 256, O_SIZE, O_SCENE, O_LESIONS, O_FORM, O_CURV, O_FURROW,
-    O_LROUGH, O_FRAMES, O_MOTION, O_AZ, O_EL, O_SPEC, O_PIX, O_FDEG
+    O_LROUGH, O_FRAMES, O_MOTION, O_AZ, O_EL, O_SPEC, O_PIX, O_FDEG,
+    O_SITE, O_LPIG, O_HAIRS, O_RELIEF
   };
   static const struct option longopts[] = {
     {"output", required_argument, NULL, 'o'},
@@ -133,6 +148,10 @@ parse_args (int argc, char **argv, Options * o)
     {"curvature", required_argument, NULL, O_CURV},
     {"furrow-depth", required_argument, NULL, O_FURROW},
     {"lesion-roughness", required_argument, NULL, O_LROUGH},
+    {"site", required_argument, NULL, O_SITE},
+    {"lesion-pigment", required_argument, NULL, O_LPIG},
+    {"hairs", required_argument, NULL, O_HAIRS},
+    {"relief", required_argument, NULL, O_RELIEF},
     {"frames", required_argument, NULL, O_FRAMES},
     {"motion", required_argument, NULL, O_MOTION},
     {"light-azimuth", required_argument, NULL, O_AZ},
@@ -179,10 +198,31 @@ parse_args (int argc, char **argv, Options * o)
           usage_error ("--size wants WxH (1..32767 each), not", optarg);
         break;
       case O_SCENE:
-        if ((c = lookup (optarg, scene_names, 4)) < 0)
-          usage_error ("--scene is normal, papule, plaque or mixed, not",
-              optarg);
+        if ((c = lookup (optarg, scene_names, 6)) < 0)
+          usage_error ("--scene is normal, papule, plaque, psoriasis, "
+              "wrinkled or mixed, not", optarg);
         o->p.scene = c;
+        break;
+      case O_SITE:
+        if ((c = lookup (optarg, site_names, 4)) < 0)
+          usage_error ("--site is forearm, cheek, back or isotropic, not",
+              optarg);
+        o->p.site = c;
+        break;
+      case O_LPIG:
+        if (sr_parse_double (optarg, &o->p.lesion_pigment)
+            || o->p.lesion_pigment < 0 || o->p.lesion_pigment > 1)
+          usage_error ("--lesion-pigment wants 0..1, not", optarg);
+        break;
+      case O_HAIRS:
+        if (sr_parse_double (optarg, &o->p.hair_density)
+            || o->p.hair_density < 0 || o->p.hair_density > 100)
+          usage_error ("--hairs wants 0..100 per 10000 px^2, not", optarg);
+        break;
+      case O_RELIEF:
+        if (sr_parse_double (optarg, &o->light.relief)
+            || o->light.relief < 0 || o->light.relief > 1)
+          usage_error ("--relief wants 0..1, not", optarg);
         break;
       case O_LESIONS:
         if (sr_parse_int (optarg, 0, 64, &v))
@@ -268,9 +308,15 @@ json_params (GString * j, const Options * o, const SrSynthParams * p)
   NUM ("furrow_depth", p->furrow_depth);
   NUM ("furrow_width", p->furrow_width);
   NUM ("furrow_spacing", p->furrow_spacing);
-  NUM ("pore_density", p->pore_density);
+  sr_json_key (j, &f, "site");
+  sr_json_string (j, site_names[p->site]);
+  NUM ("secondary_depth", p->secondary_depth);
+  NUM ("secondary_width", p->secondary_width);
+  NUM ("pore_fraction", p->pore_fraction);
   NUM ("pore_depth", p->pore_depth);
   NUM ("pore_radius", p->pore_radius);
+  NUM ("hair_density", p->hair_density);
+  NUM ("lesion_pigment", p->lesion_pigment);
   sr_json_key (j, &f, "form");
   sr_json_string (j, form_names[p->form]);
   NUM ("curvature", p->curvature);
@@ -398,8 +444,7 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
       sr_synth_truth_roi_stats (w->truth, &roi, &roi_mean, &roi_var);
     g_string_append (j, i ? ",\n    {" : "\n    {");
     sr_json_key (j, &g, "kind");
-    sr_json_string (j, L->kind == SR_SYNTH_LESION_PAPULE ? "papule" :
-        "plaque");
+    sr_json_string (j, sr_synth_lesion_name (L->kind));
     g_string_append_printf (j, ", \"center\": [%.10g, %.10g], \"radius\": "
         "%.10g, \"elevation\": %.10g, \"texture\": %.10g, \"pigment\": %.10g",
         L->cx, L->cy, L->radius, L->elevation, L->texture, L->pigment);
