@@ -1,14 +1,22 @@
 #!/bin/sh
 # The main job: installs what is missing, builds skinrough, and runs the
 # whole method on synthetic skin that the project makes itself (no camera):
-#   1. skinsynth draws a skin image with lesions and its ground truth;
-#   2. skinrough turns that image into every stage's fields, a mesh, the
+#   1. skinsynth draws a skin image with a scaly (psoriatic) plaque and its
+#      exact ground truth, in the regime where the method's assumption holds
+#      (grey level follows height: uniform albedo, light along the view
+#      axis, no highlight; docs/synthetic-skin.md), and a second image with
+#      a pigmented papule, where it does not;
+#   2. skinrough turns each image into every stage's fields, a mesh, the
 #      annotated roughness map and statistics, over the whole image and over
-#      the first lesion;
-#   3. a live-style pipeline (skintestsrc with hand-held motion) runs the
-#      chain at 640x480, 30 fps, records the annotated roughness video as
-#      MP4, the statistics of every frame as CSV, and palpates the surface
-#      with the simulated haptic device, logging every servo tick.
+#      the lesion;
+#   3. a live pipeline (skintestsrc with hand-held motion, paced by the
+#      clock) runs the chain at 640x480, 30 fps, records the annotated
+#      roughness video as MP4, the statistics of every frame as CSV, and
+#      palpates the surface with the simulated haptic device, logging every
+#      servo tick;
+#   4. a summary: frames and frame rate, servo lateness, whole and lesion
+#      roughness of truth and estimate, and whether the lesion reads rougher
+#      in each.
 # Usage: tools/main-job.sh [OUTPUT_DIR]      (default: out)
 set -eu
 cd "$(dirname "$0")/.."
@@ -28,32 +36,109 @@ mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 T="$BUILD/tools"
 
-echo "== 1/3 synthetic skin image with ground truth"
-"$T/skinsynth" -o "$OUT/input" --count 1 --seed 7 --size 640x480 --scene mixed
+# The demonstration scene, the same for the image and the live stream.
+SCENE="--scene psoriasis --lesion-pigment 0 --relief 0.15 --form flat"
+SRC_SCENE="scene=psoriasis lesion-pigment=0 relief=0.15 form=flat"
 
-# The first lesion's rectangle, for the region of interest.
-ROI=$(python3 -c 'import json,sys; l=json.load(open(sys.argv[1]))["lesions"][0]["roi"]; print(",".join(str(int(v)) for v in l))' \
-  "$OUT/input/sample-0000.json")
+roi_of() {
+  python3 -c 'import json,sys; l=json.load(open(sys.argv[1]))["lesions"][0]["roi"]; print(",".join(str(int(v)) for v in l))' "$1"
+}
 
-echo "== 2/3 skinrough on the image (region of interest $ROI)"
+echo "== 1/4 synthetic skin images with ground truth"
+# shellcheck disable=SC2086
+"$T/skinsynth" -o "$OUT/input" --count 1 --seed 7 --size 640x480 $SCENE
+"$T/skinsynth" -o "$OUT/input-papule" --count 1 --seed 7 --size 640x480 \
+  --scene mixed --lesions 1
+ROI=$(roi_of "$OUT/input/sample-0000.json")
+ROI_P=$(roi_of "$OUT/input-papule/sample-0000.json")
+
+echo "== 2/4 skinrough on the images (lesion regions $ROI and $ROI_P)"
 "$T/skinrough" "$OUT/input/sample-0000.png" -o "$OUT/image" --roi "$ROI" --no-progress
+"$T/skinrough" "$OUT/input-papule/sample-0000.png" -o "$OUT/image-papule" \
+  --roi "$ROI_P" --no-progress
 
-echo "== 3/3 live chain: $FRAMES frames at 640x480, annotated video, per-frame stats, haptic palpation"
+echo "== 3/4 live chain: $FRAMES frames at 640x480, 30 fps, annotated video, per-frame stats, haptic palpation"
 mkdir -p "$OUT/video"
-"$T/skinlaunch" --stats "$OUT/video/stats.csv" \
+# hapticsink: sync and qos set here, so the branch behaves the same
+# whatever the element's defaults; it takes the newest surface (leaky
+# queue) and never holds the video back.
+t0=$(date +%s.%N)
+# shellcheck disable=SC2086
+"$T/skinlaunch" --quiet --stats "$OUT/video/stats.csv" \
   --haptic-stats "$OUT/video/haptic-stats.csv" \
-  skintestsrc scene=mixed motion=handheld seed=7 num-buffers="$FRAMES" is-live=true \
+  skintestsrc $SRC_SCENE motion=handheld seed=7 num-buffers="$FRAMES" is-live=true \
   ! video/x-raw,format=RGB,width=640,height=480,framerate=30/1 \
   ! skinstretch ! queue ! bilateral ! queue ! sobelgrad ! queue \
   ! sfgblend ! queue ! roughness scale-mode=fixed ! tee name=t \
-  t. ! queue ! videoconvert ! x264enc speed-preset=veryfast tune=zerolatency \
+  t. ! queue ! videoconvert ! x264enc speed-preset=ultrafast tune=zerolatency \
   ! mp4mux ! filesink location="$OUT/video/roughness.mp4" \
   t. ! queue leaky=downstream max-size-buffers=2 \
-  ! hapticsink device=sim log-file="$OUT/video/haptic.csv"
+  ! hapticsink device=sim sync=false qos=false log-file="$OUT/video/haptic.csv"
+t1=$(date +%s.%N)
+
+echo
+echo "== 4/4 summary"
+python3 - "$OUT" "$FRAMES" "$t0" "$t1" <<'EOF'
+import csv, json, math, os, sys
+out, want, t0, t1 = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+
+rows = list(csv.DictReader(open(os.path.join(out, "video", "stats.csv"))))
+frames = [int(r["frame"]) for r in rows]
+wall = t1 - t0
+missing = want - len(set(frames))
+print("Live stream: %d of %d frames processed in %.1f s (%.1f fps; the source "
+      "runs at 30 fps)%s." % (len(rows), want, wall, len(rows) / wall,
+      "" if missing == 0 else "; %d frames missing" % missing))
+hs = list(csv.DictReader(open(os.path.join(out, "video", "haptic-stats.csv"))))
+if hs:
+    ticks = int(hs[-1]["ticks"]); late = int(hs[-1]["missed_deadlines"])
+    print("Haptic servo: %d ticks, %d late (%.2f%%), %d statistics windows." %
+          (ticks, late, 100.0 * late / max(ticks, 1), len(hs)))
+else:
+    print("Haptic servo: no statistics were posted.")
+
+def verdict(what, roi, whole):
+    r = roi / whole if whole > 0 else float("nan")
+    word = "rougher" if r > 1 else "smoother"
+    return "%-9s whole %.4g, lesion %.4g: the lesion reads %s (x%.2f)" % (
+        what, whole, roi, word, r), r > 1
+
+def still(label, tdir, edir):
+    t = json.load(open(os.path.join(out, tdir, "sample-0000.json")))
+    e = json.load(open(os.path.join(out, edir, "stats.json")))
+    les = t["lesions"][0]
+    print("%s (%s, grey level vs true height r = %.2f):" % (label, les["kind"],
+          t["grey_height_correlation"]))
+    lt, ok_t = verdict("truth", les["roi_mean"], t["ground_truth"]["mean"])
+    le, ok_e = verdict("estimate", e["roi_mean"], e["mean"])
+    print("  " + lt)
+    print("  " + le)
+    if ok_t and ok_e:
+        print("  Both say the lesion is rougher: the method agrees with the truth here.")
+    elif ok_t:
+        print("  The truth says rougher, the estimate does NOT: the method misses this "
+              "lesion (see docs/synthetic-skin.md, when grey level follows height).")
+    else:
+        print("  The truth does not say rougher; the estimate %s." %
+              ("does" if ok_e else "agrees"))
+    return ok_t, ok_e
+
+still("Image 1, scaly plaque, uniform albedo", "input", "image")
+still("Image 2, pigmented papule", "input-papule", "image-papule")
+
+ratios = [float(r["roi_mean"]) / float(r["mean"]) for r in rows
+          if r.get("roi_mean") and float(r["mean"]) > 0]
+if ratios:
+    ratios.sort()
+    med = ratios[len(ratios) // 2]
+    n_r = sum(1 for r in ratios if r > 1)
+    print("Live stream (estimate, same scene as image 1, moving): the lesion reads "
+          "rougher in %d of %d frames, median ratio x%.2f." % (n_r, len(ratios), med))
+EOF
 
 echo
 echo "Results:"
-echo "  ground truth (image, height, mesh, roughness): $OUT/input/"
+echo "  ground truth (image, height, mesh, roughness): $OUT/input/ and $OUT/input-papule/"
 echo "  stage fields (.npy), mesh:                      $OUT/image/mesh.ply"
 echo "  annotated roughness map:                        $OUT/image/roughness.png"
 echo "  statistics of the image (whole and ROI):        $OUT/image/stats.json"

@@ -45,7 +45,9 @@ static const char help_text[] =
     "                          quality = R, 2WH triangles)\n"
     "      NAME.json           seed, parameters, light, pose, lesions with\n"
     "                          their rectangles (x, y, w, h in pixels, for\n"
-    "                          skinrough --roi) and ground-truth statistics\n"
+    "                          skinrough --roi), ground-truth statistics and\n"
+    "                          grey_height_correlation (Pearson r of grey\n"
+    "                          level and true height over the pixels)\n"
     "\n"
     "    NAME is sample-NNNN, or sample-NNNN-frame-NNNNNN with --frames > 1\n"
     "    (the names skintestsrc's ground-truth-dir uses, frame-NNNNNN, with\n"
@@ -358,6 +360,7 @@ typedef struct {
   double *vh;
   uint8_t *rgb;
   SrSynthTruth *truth;
+  double grey_height_r;
 } Work;
 
 static int
@@ -420,6 +423,34 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   if (rc)
     return -1;
 
+  /* How well grey level stands for height (the method's assumption):
+   * Pearson correlation of the image's BT.601 grey level with the true
+   * height at the pixel centres (mean of the four corners). */
+  {
+    const float *z = sr_synth_truth_height (w->truth);
+    double sg = 0, sh = 0, sgg = 0, shh = 0, sgh = 0, n = (double) W * H;
+    int x, y;
+    for (y = 0; y < H; y++)
+      for (x = 0; x < W; x++) {
+        const uint8_t *px = w->rgb + ((size_t) y * W + x) * 3;
+        double g = 0.299 * px[0] + 0.587 * px[1] + 0.114 * px[2];
+        double hh = 0.25 * (z[(size_t) y * (W + 1) + x]
+            + z[(size_t) y * (W + 1) + x + 1]
+            + z[(size_t) (y + 1) * (W + 1) + x]
+            + z[(size_t) (y + 1) * (W + 1) + x + 1]);
+        sg += g;
+        sh += hh;
+        sgg += g * g;
+        shh += hh * hh;
+        sgh += g * hh;
+      }
+    {
+      double cov = sgh / n - sg * sh / (n * n);
+      double vg = sgg / n - sg * sg / (n * n), vh = shh / n - sh * sh / (n * n);
+      w->grey_height_r = vg > 0 && vh > 0 ? cov / sqrt (vg * vh) : NAN;
+    }
+  }
+
   /* The description. */
   sr_synth_pose (scene, frame, &pose);
   n_les = sr_synth_lesion_rects (scene, frame, rects, 64);
@@ -457,6 +488,8 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
     g_string_append (j, "}");
   }
   g_string_append (j, n_les ? "\n  ]" : "]");
+  g_string_append (j, ",\n  \"grey_height_correlation\": ");
+  sr_json_double (j, w->grey_height_r);
   g_string_append (j, ",\n  \"ground_truth\": {");
   f = 1;
 #define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
