@@ -137,6 +137,57 @@ START_TEST (test_lesions_rougher)
 }
 END_TEST
 
+/* The newer scenes and options: lesion kinds and site in the JSON, and the
+ * documented grey/height correlation: high where the method's assumption
+ * holds (uniform albedo, strong relief term, flat form), lower with
+ * pigmented lesions. */
+START_TEST (test_scenes_and_options)
+{
+  static const struct {
+    const char *scene, *kind;
+  } cases[] = { {"psoriasis", "\"scaly\""}, {"wrinkled", "\"wrinkled\""},
+  {"plaque", "\"plaque\""}, {"papule", "\"papule\""}
+  };
+  guint i;
+  double r_holds = 0, r_pigment = 0;
+  for (i = 0; i < G_N_ELEMENTS (cases); i++) {
+    gchar *dir = g_dir_make_tmp ("skinsynth-XXXXXX", NULL), *p, *json;
+    ck_assert_int_eq (clitest_run (NULL, NULL, "skinsynth", "-o", dir,
+            "--size", "160x120", "--seed", "4", "--scene", cases[i].scene,
+            "--site", "cheek", "--hairs", "0", "--lesion-pigment", "0",
+            "--relief", "0.15", "--form", "flat", NULL), 0);
+    p = clitest_path (dir, "sample-0000", ".json");
+    json = clitest_slurp (p);
+    ck_assert (json != NULL);
+    ck_assert_msg (strstr (json, cases[i].kind) != NULL, "%s: no kind %s",
+        cases[i].scene, cases[i].kind);
+    ck_assert (strstr (json, "\"site\": \"cheek\"") != NULL);
+    r_holds = clitest_json_number (json, "grey_height_correlation");
+    ck_assert_msg (r_holds > 0.9 && r_holds <= 1, "%s: r = %g",
+        cases[i].scene, r_holds);
+    g_free (json);
+    g_free (p);
+    clitest_rmtree (dir);
+    g_free (dir);
+  }
+  {
+    gchar *dir = g_dir_make_tmp ("skinsynth-XXXXXX", NULL), *p, *json;
+    ck_assert_int_eq (clitest_run (NULL, NULL, "skinsynth", "-o", dir,
+            "--size", "160x120", "--seed", "4", "--scene", "psoriasis", NULL),
+        0);
+    p = clitest_path (dir, "sample-0000", ".json");
+    json = clitest_slurp (p);
+    r_pigment = clitest_json_number (json, "grey_height_correlation");
+    ck_assert_msg (r_pigment < r_holds - 0.1, "pigmented r = %g, uniform "
+        "albedo r = %g", r_pigment, r_holds);
+    g_free (json);
+    g_free (p);
+    clitest_rmtree (dir);
+    g_free (dir);
+  }
+}
+END_TEST
+
 START_TEST (test_bad_command_lines)
 {
   gchar *errs = NULL;
@@ -150,6 +201,14 @@ START_TEST (test_bad_command_lines)
   ck_assert_int_eq (clitest_run (NULL, &errs, "skinsynth", "-o", "/tmp/x",
           "--scene", "warts", NULL), 2);
   ck_assert (strstr (errs, "warts") != NULL);
+  g_free (errs);
+  ck_assert_int_eq (clitest_run (NULL, &errs, "skinsynth", "-o", "/tmp/x",
+          "--site", "elbow", NULL), 2);
+  ck_assert (strstr (errs, "--site") && strstr (errs, "elbow"));
+  g_free (errs);
+  ck_assert_int_eq (clitest_run (NULL, &errs, "skinsynth", "-o", "/tmp/x",
+          "--lesion-pigment", "2", NULL), 2);
+  ck_assert (strstr (errs, "--lesion-pigment") != NULL);
   g_free (errs);
   ck_assert_int_eq (clitest_run (NULL, &errs, "skinsynth", "-o",
           "/proc/no-such/dir", NULL), 1);
@@ -174,6 +233,7 @@ skinsynth_suite (void)
   tcase_add_test (tc, test_writes_files);
   tcase_add_test (tc, test_deterministic_and_motion);
   tcase_add_test (tc, test_lesions_rougher);
+  tcase_add_test (tc, test_scenes_and_options);
   tcase_add_test (tc, test_bad_command_lines);
   suite_add_tcase (s, tc);
   return s;
