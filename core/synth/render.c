@@ -325,9 +325,10 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
     double inv_step = 1.0 / r->step;
     double fx0 = (W / 2.0 + pose.tx + cs * u0 - sn * v0 - r->ox) * inv_step;
     double fy0 = (H / 2.0 + pose.ty + sn * u0 + cs * v0 - r->oy) * inv_step;
-    double dfx = cs * inv_step, dfy = sn * inv_step;
+    const float fx0f = (float) fx0, fy0f = (float) fy0;
+    const float dfx = (float) (cs * inv_step), dfy = (float) (sn * inv_step);
     for (i = 0; i < W; i++) {
-      float fx = (float) (fx0 + dfx * i), fy = (float) (fy0 + dfy * i);
+      float fx = fx0f + dfx * (float) i, fy = fy0f + dfy * (float) i;
       int ix = (int) fx, iy = (int) fy;
       float wx, wy, w00, w10, w01, w11, h, gx, gy;
       const float *a, *b;
