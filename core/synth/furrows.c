@@ -163,6 +163,18 @@ build_grid (SrFurrowNet * net, double x0, double y0, double x1, double y1,
   return 0;
 }
 
+/* The random stream of grid cell (i, j) of the network `key`: every draw
+ * of a cell (seed jitter, furrow depths and widths, chords, junction keys)
+ * comes from it, so the network over a larger rectangle contains the one
+ * over a smaller rectangle unchanged. */
+static uint64_t
+cell_stream (uint64_t key, long i, long j, uint64_t what)
+{
+  uint64_t z = key ^ ((uint64_t) i * 0x9E3779B97F4A7C15ull)
+      ^ ((uint64_t) j * 0xC2B2AE3D27D4EB4Full) ^ (what * 0x165667B19E3779F9ull);
+  return sr_synth_rng_u64 (&z);
+}
+
 int
 sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
     double x0, double y0, double x1, double y1, uint64_t * rng)
@@ -172,7 +184,9 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
   double s, umin = INFINITY, umax = -INFINITY, vmin = INFINITY,
       vmax = -INFINITY, margin, *seeds = NULL, dmax;
   int gw, gh, i, j, n_junc = 0, cap_junc = 0;
+  long gi0, gj0;
   double *junc = NULL;
+  uint64_t *jkey = NULL, key = sr_synth_rng_u64 (rng);
 
   memset (net, 0, sizeof (*net));
   t.ex = cos (p->orientation);
@@ -197,17 +211,21 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
       vmax = fmax (vmax, v);
     }
   }
-  gw = (int) ceil ((umax - umin) / s) + 1;
-  gh = (int) ceil ((vmax - vmin) / s) + 1;
+  /* The grid is anchored at the origin of the stretched plane. */
+  gi0 = (long) floor (umin / s);
+  gj0 = (long) floor (vmin / s);
+  gw = (int) (ceil (umax / s) - gi0) + 1;
+  gh = (int) (ceil (vmax / s) - gj0) + 1;
   seeds = malloc ((size_t) gw * gh * 2 * sizeof (double));
   if (!seeds)
     goto oom;
   for (j = 0; j < gh; j++)
     for (i = 0; i < gw; i++) {
       double *q = seeds + 2 * ((size_t) j * gw + i);
-      q[0] = umin + (i + 0.5 + p->jitter * sr_synth_rng_uniform (rng, -0.5,
+      uint64_t cs = cell_stream (key, gi0 + i, gj0 + j, 0);
+      q[0] = (gi0 + i + 0.5 + p->jitter * sr_synth_rng_uniform (&cs, -0.5,
               0.5)) * s;
-      q[1] = vmin + (j + 0.5 + p->jitter * sr_synth_rng_uniform (rng, -0.5,
+      q[1] = (gj0 + j + 0.5 + p->jitter * sr_synth_rng_uniform (&cs, -0.5,
               0.5)) * s;
     }
 
@@ -220,6 +238,7 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
       const double *q = seeds + 2 * (size_t) id;
       PolyV poly[MAX_POLY];
       double u, v;
+      uint64_t crng = cell_stream (key, gi0 + i, gj0 + j, 1);
       poly[0] = (PolyV) { q[0] - 2 * s, q[1] - 2 * s, -1 };
       poly[1] = (PolyV) { q[0] + 2 * s, q[1] - 2 * s, -1 };
       poly[2] = (PolyV) { q[0] + 2 * s, q[1] + 2 * s, -1 };
@@ -240,30 +259,36 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
         const PolyV *a = &poly[k], *b = &poly[(k + 1) % n];
         const PolyV *prev = &poly[(k + n - 1) % n];
         if (a->nb > id && add_seg (&sv, &t, a->x, a->y, b->x, b->y,
-                p->depth, p->rho, dmax, 1, rng) != 0)
+                p->depth, p->rho, dmax, 1, &crng) != 0)
           goto oom;
         if (a->nb > id && prev->nb > id) {
           if (n_junc == cap_junc) {
             int nc = cap_junc ? 2 * cap_junc : 512;
             double *nj = realloc (junc, (size_t) nc * 2 * sizeof (double));
+            uint64_t *nk;
             if (!nj)
               goto oom;
             junc = nj;
+            nk = realloc (jkey, (size_t) nc * sizeof (uint64_t));
+            if (!nk)
+              goto oom;
+            jkey = nk;
             cap_junc = nc;
           }
           to_x (&t, a->x, a->y, &junc[2 * n_junc], &junc[2 * n_junc + 1]);
+          jkey[n_junc] = sr_synth_rng_u64 (&crng);
           n_junc++;
         }
       }
       /* Secondary furrows: one chord across the cell, a second one in
        * about half of them, between points on two opposite edges. */
       if (p->depth2 > 0) {
-        int chords = 1 + (sr_synth_rng_uniform (rng, 0, 1) < 0.5), c;
+        int chords = 1 + (sr_synth_rng_uniform (&crng, 0, 1) < 0.5), c;
         for (c = 0; c < chords; c++) {
-          int e1 = (int) floor (sr_synth_rng_uniform (rng, 0, n));
+          int e1 = (int) floor (sr_synth_rng_uniform (&crng, 0, n));
           int e2 = (e1 + n / 2 + c) % n;
-          double t1 = sr_synth_rng_uniform (rng, 0.3, 0.7);
-          double t2 = sr_synth_rng_uniform (rng, 0.3, 0.7);
+          double t1 = sr_synth_rng_uniform (&crng, 0.3, 0.7);
+          double t2 = sr_synth_rng_uniform (&crng, 0.3, 0.7);
           const PolyV *a1 = &poly[e1], *b1 = &poly[(e1 + 1) % n];
           const PolyV *a2 = &poly[e2], *b2 = &poly[(e2 + 1) % n];
           if (e1 == e2)
@@ -272,7 +297,7 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
           v = a1->y + t1 * (b1->y - a1->y);
           if (add_seg (&sv, &t, u, v, a2->x + t2 * (b2->x - a2->x),
                   a2->y + t2 * (b2->y - a2->y), p->depth2, p->rho2, dmax, 0,
-                  rng) != 0)
+                  &crng) != 0)
             goto oom;
         }
       }
@@ -283,8 +308,10 @@ sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
   net->n_seg = sv.n;
   sv.v = NULL;
   net->junction = junc;
+  net->junction_key = jkey;
   net->n_junction = n_junc;
   junc = NULL;
+  jkey = NULL;
   if (build_grid (net, x0 - margin, y0 - margin, x1 + margin, y1 + margin,
           fmax (p->rho, p->rho2)) != 0)
     goto oom;
@@ -294,6 +321,7 @@ oom:
   free (seeds);
   free (sv.v);
   free (junc);
+  free (jkey);
   sr_furrow_net_clear (net);
   return -1;
 }
@@ -303,6 +331,7 @@ sr_furrow_net_clear (SrFurrowNet * net)
 {
   free (net->seg);
   free (net->junction);
+  free (net->junction_key);
   free (net->cell_start);
   free (net->cell_items);
   memset (net, 0, sizeof (*net));

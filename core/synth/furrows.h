@@ -38,6 +38,8 @@ typedef struct {
   SrFurrowSeg *seg;
   int n_seg;
   double *junction;             /* x, y pairs */
+  uint64_t *junction_key;       /* a random key per junction (pores,
+                                 * hairs), from its cell's stream */
   int n_junction;
   double depth_max;
   double x0, y0, cell;          /* look-up grid */
@@ -45,8 +47,11 @@ typedef struct {
   int *cell_start, *cell_items;
 } SrFurrowNet;
 
-/* Builds the network over the rectangle [x0, x1] x [y0, y1] from the
- * random stream rng (splitmix64 state). Returns 0, or -1 out of memory. */
+/* Builds the network over the rectangle [x0, x1] x [y0, y1]; one draw of
+ * the random stream rng (splitmix64 state) keys it, and each grid cell of
+ * the stretched plane has its own stream from that key, so a larger
+ * rectangle gives the same furrows where the two overlap (a moving frame
+ * sees the still frame's skin). Returns 0, or -1 out of memory. */
 int sr_furrow_net_build (SrFurrowNet * net, const SrFurrowParams * p,
     double x0, double y0, double x1, double y1, uint64_t * rng);
 void sr_furrow_net_clear (SrFurrowNet * net);

@@ -319,51 +319,63 @@ sr_synth_scene_new (const SrSynthParams * p, char *err, size_t errlen)
           &rng) != 0)
     goto oom;
 
-  /* Pores at a fraction of the junctions, slightly off the vertex. */
-  for (i = 0; i < s->net.n_junction && ok; i++) {
-    Bump b;
-    double u = sr_synth_rng_uniform (&rng, 0, 1);
-    b.x = s->net.junction[2 * i] + sr_synth_rng_uniform (&rng, -0.7, 0.7);
-    b.y = s->net.junction[2 * i + 1] + sr_synth_rng_uniform (&rng, -0.7, 0.7);
-    b.amp = -p->pore_depth * sr_synth_rng_uniform (&rng, 0.6, 1.4);
-    b.rho = p->pore_radius * sr_synth_rng_uniform (&rng, 0.7, 1.3)
-        * KERNEL_RHO_PER_SIGMA;
-    b.plate = 0;
-    if (u < p->pore_fraction)
-      ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+  /* Pores at a fraction of the junctions, slightly off the vertex, and
+   * hairs from follicles at junctions along a common direction; every
+   * draw from the junction's own key (the same skin whatever the margin
+   * of the domain). A junction stands for s^2 / 2 of skin. */
+  {
+    double s2 = fp.spacing * fp.spacing / 2;
+    double p_hair = p->hair_density * s2 / 10000.0;
+    double base = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
+    int cap_h = 0;
+    s->hair_height = 1.5;
+    for (i = 0; i < s->net.n_junction && ok; i++) {
+      uint64_t jr = s->net.junction_key[i], hr_rng = jr ^ 0x5DEECE66Dull;
+      double jx = s->net.junction[2 * i], jy = s->net.junction[2 * i + 1];
+      Bump b;
+      double u = sr_synth_rng_uniform (&jr, 0, 1);
+      b.x = jx + sr_synth_rng_uniform (&jr, -0.7, 0.7);
+      b.y = jy + sr_synth_rng_uniform (&jr, -0.7, 0.7);
+      b.amp = -p->pore_depth * sr_synth_rng_uniform (&jr, 0.6, 1.4);
+      b.rho = p->pore_radius * sr_synth_rng_uniform (&jr, 0.7, 1.3)
+          * KERNEL_RHO_PER_SIGMA;
+      b.plate = 0;
+      if (u < p->pore_fraction)
+        ok = add_bump (&s->bumps, &s->n_bumps, &cap, b);
+      if (ok && sr_synth_rng_uniform (&hr_rng, 0, 1) < p_hair) {
+        Hair *hr;
+        double a = base + sr_synth_rng_uniform (&hr_rng, -0.45, 0.45);
+        double len = sr_synth_rng_uniform (&hr_rng, 30, 120);
+        double r = sr_synth_rng_uniform (&hr_rng, 0.8, 1.3)
+            * KERNEL_RHO_PER_SIGMA;
+        if (s->n_hairs == cap_h) {
+          int nc = cap_h ? 2 * cap_h : 64;
+          Hair *nh = realloc (s->hairs, (size_t) nc * sizeof (Hair));
+          if (!nh)
+            goto oom;
+          s->hairs = nh;
+          cap_h = nc;
+        }
+        hr = &s->hairs[s->n_hairs++];
+        hr->ax = jx;
+        hr->ay = jy;
+        hr->ux = len * cos (a);
+        hr->uy = len * sin (a);
+        hr->len2 = len * len;
+        hr->rho2 = r * r;
+        hr->x0 = fmin (hr->ax, hr->ax + hr->ux) - r;
+        hr->x1 = fmax (hr->ax, hr->ax + hr->ux) + r;
+        hr->y0 = fmin (hr->ay, hr->ay + hr->uy) - r;
+        hr->y1 = fmax (hr->ay, hr->ay + hr->uy) + r;
+      }
+    }
   }
   if (!ok)
     goto oom;
 
-  /* Hairs: from follicles at junctions, along a common direction. */
-  {
-    double area = (s->x1 - s->x0) * (s->y1 - s->y0);
-    int nh = (int) floor (p->hair_density * area / 10000.0 + 0.5);
-    double base = sr_synth_rng_uniform (&rng, 0, 2 * M_PI);
-    if (nh > 0 && s->net.n_junction > 0) {
-      s->hairs = calloc ((size_t) nh, sizeof (Hair));
-      if (!s->hairs)
-        goto oom;
-    }
-    s->hair_height = 1.5;
-    for (i = 0; i < nh && s->net.n_junction > 0; i++) {
-      Hair *hr = &s->hairs[s->n_hairs++];
-      int k = (int) floor (sr_synth_rng_uniform (&rng, 0, s->net.n_junction));
-      double a = base + sr_synth_rng_uniform (&rng, -0.45, 0.45);
-      double len = sr_synth_rng_uniform (&rng, 30, 120);
-      double r = sr_synth_rng_uniform (&rng, 0.8, 1.3) * KERNEL_RHO_PER_SIGMA;
-      hr->ax = s->net.junction[2 * k];
-      hr->ay = s->net.junction[2 * k + 1];
-      hr->ux = len * cos (a);
-      hr->uy = len * sin (a);
-      hr->len2 = len * len;
-      hr->rho2 = r * r;
-      hr->x0 = fmin (hr->ax, hr->ax + hr->ux) - r;
-      hr->x1 = fmax (hr->ax, hr->ax + hr->ux) + r;
-      hr->y0 = fmin (hr->ay, hr->ay + hr->uy) - r;
-      hr->y1 = fmax (hr->ay, hr->ay + hr->uy) + r;
-    }
-  }
+  /* Form, lesions and motion draw from their own stream, so they do not
+   * depend on how much skin the furrow network covered. */
+  rng = p->seed * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
 
   /* Global form. */
   {

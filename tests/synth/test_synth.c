@@ -253,6 +253,43 @@ START_TEST (test_deterministic)
 }
 END_TEST
 
+/* The same seed gives the same skin whether the frame moves or not (the
+ * moving scene covers a wider margin): heights agree at every point of the
+ * frame, lesions sit at the same places, with hairs too. */
+START_TEST (test_same_skin_still_and_moving)
+{
+  SrSynthParams p;
+  SrSynthScene *a, *b;
+  int i, j;
+  double worst = 0;
+  sr_synth_params_init (&p, 160, 120);
+  p.scene = SR_SYNTH_SCENE_MIXED;
+  p.n_lesions = 3;
+  p.hair_density = 3;
+  p.seed = 8;
+  a = sr_synth_scene_new (&p, NULL, 0);
+  p.motion = SR_SYNTH_MOTION_HANDHELD;
+  b = sr_synth_scene_new (&p, NULL, 0);
+  ck_assert (a && b);
+  ck_assert_int_eq (sr_synth_scene_n_lesions (a), sr_synth_scene_n_lesions (b));
+  for (i = 0; i < sr_synth_scene_n_lesions (a); i++) {
+    ck_assert (sr_synth_scene_lesion (a, i)->cx == sr_synth_scene_lesion (b, i)->cx);
+    ck_assert (sr_synth_scene_lesion (a, i)->cy == sr_synth_scene_lesion (b, i)->cy);
+  }
+  for (j = 0; j <= 120; j += 3)
+    for (i = 0; i <= 160; i += 3) {
+      double x = i + 0.37, y = j + 0.61;
+      worst = fmax (worst, fabs (sr_synth_eval (a, x, y, NULL, NULL)
+              - sr_synth_eval (b, x, y, NULL, NULL)));
+      worst = fmax (worst, fabs (sr_synth_pigment (a, x, y)
+              - sr_synth_pigment (b, x, y)));
+    }
+  ck_assert_msg (worst < 1e-12, "still and moving scenes differ by %g", worst);
+  sr_synth_scene_free (a);
+  sr_synth_scene_free (b);
+}
+END_TEST
+
 /* Each rectangle holds its lesion's disc (centre +- radius) in frame 0
  * without motion, and lies in the frame. */
 START_TEST (test_lesion_rects)
@@ -433,6 +470,7 @@ synth_suite (void)
   tcase_add_test (tc, test_shade_view_axis);
   tcase_add_test (tc, test_deterministic);
   tcase_add_test (tc, test_lesion_rects);
+  tcase_add_test (tc, test_same_skin_still_and_moving);
   tcase_add_test (tc, test_bad_params);
   tcase_add_test (tc, test_raster_matches_reference);
   tcase_add_test (tc, test_noise_values);
