@@ -1,17 +1,21 @@
 /* synth/synth.h: synthetic skin with ground truth (no GStreamer).
  *
- * A scene is a smooth height field h(x, y) in pixel units (x = column to
- * the right, y = row downward, h towards the camera), built from a seed:
- *   - a furrow network: three families of straight valleys (about 60 deg
- *     apart, the rhombic pattern of skin lines) with a Gaussian
- *     cross-section whose depth varies slowly along the line;
- *   - pores: small Gaussian pits;
+ * A scene is a height field h(x, y) in pixel units (x = column to the
+ * right, y = row downward, h towards the camera), built from a seed:
+ *   - a polygonal furrow network (furrows.h): primary furrows on the edges
+ *     of a jittered Voronoi tessellation, stretched by body site, and
+ *     secondary furrows splitting each polygon, each with its own depth
+ *     and width;
+ *   - pores: pits at a fraction of the furrow junctions;
+ *   - optional hairs: raised dark strands from follicles at junctions;
  *   - global curvature: a gentle dome or cylinder;
- *   - lesions: papules (a raised smooth dome with fine sinusoidal texture,
- *     furrows flattened on it) and scaling plaques (a slightly raised patch
- *     covered with many small flat-topped plates and fine noise).
+ *   - lesions: papules (raised smooth dome, furrows flattened), plaques
+ *     (flat-topped plateau, furrows accentuated), scaly psoriatic plaques
+ *     (plateau covered with flat scales) and wrinkled patches (deep
+ *     parallel folds).
  * Every term is analytic, so sr_synth_eval returns the exact gradient.
- * docs/synthetic-skin.md gives the formulas and the light model.
+ * docs/synthetic-skin.md gives the formulas, the sources and the light
+ * model.
  *
  * Frames: frame pixel (u, v) sees scene point c + t + Rot(theta) (u - c),
  * c the frame centre, (t, theta) the frame's pose (identity without
@@ -33,14 +37,37 @@ extern "C" {
 typedef enum {
   SR_SYNTH_SCENE_NORMAL = 0,    /* furrows, pores, curvature; no lesion */
   SR_SYNTH_SCENE_PAPULE,        /* normal skin with papules */
-  SR_SYNTH_SCENE_PLAQUE,        /* normal skin with scaling plaques */
-  SR_SYNTH_SCENE_MIXED          /* papules and plaques, alternating */
+  SR_SYNTH_SCENE_PLAQUE,        /* normal skin with plain plaques */
+  SR_SYNTH_SCENE_MIXED,         /* papule, plaque, scaly plaque,
+                                 * wrinkled patch, in turn */
+  SR_SYNTH_SCENE_PSORIASIS,     /* scaly psoriatic plaques */
+  SR_SYNTH_SCENE_WRINKLED       /* wrinkled patches */
 } SrSynthSceneKind;
+
+#define SR_SYNTH_N_SCENES 6
 
 typedef enum {
   SR_SYNTH_LESION_PAPULE = 0,
-  SR_SYNTH_LESION_PLAQUE
+  SR_SYNTH_LESION_PLAQUE,
+  SR_SYNTH_LESION_SCALY,
+  SR_SYNTH_LESION_WRINKLED
 } SrSynthLesionKind;
+
+/* Body sites: the shape of the furrow network (docs/synthetic-skin.md). */
+typedef enum {
+  SR_SYNTH_SITE_FOREARM = 0,    /* cells 1.6 x longer along the limb */
+  SR_SYNTH_SITE_CHEEK,          /* fine, nearly isotropic, shallow */
+  SR_SYNTH_SITE_BACK,           /* coarse, deep, mildly stretched */
+  SR_SYNTH_SITE_ISOTROPIC       /* the parameters as given, no stretch */
+} SrSynthSite;
+
+#define SR_SYNTH_N_SITES 4
+
+/* Names: "normal", "papule", ... and "forearm", ...; NULL when out of
+ * range. Lesion kinds: "papule", "plaque", "scaly", "wrinkled". */
+const char *sr_synth_scene_name (SrSynthSceneKind k);
+const char *sr_synth_site_name (SrSynthSite s);
+const char *sr_synth_lesion_name (SrSynthLesionKind k);
 
 typedef enum {
   SR_SYNTH_FORM_DOME = 0,       /* h = C (1 - |x - c|^2 / rho^2) */
@@ -57,13 +84,22 @@ typedef struct {
   uint64_t seed;
   int width, height;            /* frame size, pixels (1..32767) */
   SrSynthSceneKind scene;
-  int n_lesions;                /* < 0: the scene's default (0, 1, 1, 2) */
-  double furrow_depth;          /* px, default 1.2 */
-  double furrow_width;          /* px, Gaussian-equivalent sigma of the valley, 1.6 */
-  double furrow_spacing;        /* px between parallel furrows, 28 */
-  double pore_density;          /* pores per 1000 px^2, default 1.5 */
-  double pore_depth;            /* px, default 0.8 */
-  double pore_radius;           /* px, Gaussian sigma, default 1.0 */
+  int n_lesions;                /* < 0: the scene's default (1; none for
+                                 * normal, 2 for mixed) */
+  SrSynthSite site;             /* default forearm */
+  double furrow_depth;          /* primary furrows, px, default 1.2 (times
+                                 * the site's factor) */
+  double furrow_width;          /* px, Gaussian-equivalent sigma, 1.6 */
+  double furrow_spacing;        /* px, mean primary cell size, 28 (times
+                                 * the site's factor) */
+  double secondary_depth;       /* fraction of the primary depth, 0.4 */
+  double secondary_width;       /* fraction of the primary width, 0.7 */
+  double pore_fraction;         /* junctions with a pore, 0..1, 0.35 */
+  double pore_depth;            /* px, default 1.0 */
+  double pore_radius;           /* px, Gaussian sigma, default 1.2 */
+  double hair_density;          /* hairs per 10000 px^2, default 0 */
+  double lesion_pigment;        /* factor on the lesions' pigment, 0..1,
+                                 * default 1 (0: uniform albedo) */
   SrSynthForm form;             /* default dome */
   double curvature;             /* C: form height at the centre, px, 3 */
   double lesion_size;           /* lesion radius / min(W, H), default 0.16 */
@@ -80,6 +116,7 @@ typedef struct {
   double elevation;             /* px: dome top (papule), plateau (plaque) */
   double texture;               /* px: amplitude of the fine texture */
   double pigment;               /* melanin-like pigment at the centre, 0..1 */
+  double dir;                   /* radians: the folds of a wrinkled patch */
 } SrSynthLesion;
 
 typedef struct {
@@ -104,6 +141,11 @@ void sr_synth_scene_free (SrSynthScene * s);
 const SrSynthParams *sr_synth_scene_params (const SrSynthScene * s);
 int sr_synth_scene_n_lesions (const SrSynthScene * s);
 const SrSynthLesion *sr_synth_scene_lesion (const SrSynthScene * s, int i);
+
+/* The scene rectangle that features cover: every frame's pixels map into
+ * it, whatever the motion. */
+void sr_synth_scene_domain (const SrSynthScene * s, double *x0, double *y0,
+    double *x1, double *y1);
 
 /* Height at scene point (x, y) and its exact gradient (hx, hy may be NULL). */
 double sr_synth_eval (const SrSynthScene * s, double x, double y,
@@ -153,6 +195,10 @@ typedef struct {
   double shininess;             /* m, default 30 */
   double skin_rgb[3];           /* default (0.90, 0.70, 0.58) */
   double pigment_rgb[3];        /* default (0.42, 0.25, 0.17) */
+  double noise;                 /* sensor noise: standard deviation added
+                                 * to each channel before clamping, 0..1
+                                 * of full scale, default 0 */
+  uint64_t noise_seed;          /* the noise of (seed, frame, pixel) */
 } SrSynthLight;
 
 void sr_synth_light_init (SrSynthLight * l);
@@ -170,6 +216,41 @@ double sr_synth_shade (const SrSynthLight * l, double h, double gx, double gy,
 void sr_synth_render (const SrSynthLight * l, int width, int height,
     const double *h, const double *gx, const double *gy,
     const double *pigment, uint8_t * out, size_t stride, int pixel_stride,
+    int r_off, int g_off, int b_off, int x_off);
+
+/* The noise value (zero mean, unit variance, within +-2 sqrt 3) both
+ * frame renders add, times SrSynthLight.noise, to channel c (0 R, 1 G,
+ * 2 B) of pixel j W + i of a frame. */
+double sr_synth_noise_value (uint64_t seed, int64_t frame, size_t pixel,
+    int channel);
+
+/* Reference render of frame n: the analytic height (not zero mean: the
+ * scene's own level), gradient and pigment at every pixel centre, shaded
+ * as above plus noise; the same layout arguments as sr_synth_render. */
+void sr_synth_render_reference (const SrSynthScene * s,
+    const SrSynthLight * l, int64_t frame, uint8_t * out, size_t stride,
+    int pixel_stride, int r_off, int g_off, int b_off, int x_off);
+
+/* ---- fast render -------------------------------------------------------
+ * A raster holds height, gradient and pigment of the scene on a one-pixel
+ * grid of scene points (half-integer coordinates) over everything a frame
+ * can see, built once per scene (it keeps a pointer to the scene, which
+ * must outlive it). A frame is then rendered by mapping every pixel centre
+ * through the pose, sampling the four planes bilinearly and shading as
+ * the reference does, in single precision. Without motion the pixel
+ * centres are the nodes, so the two renders agree up to rounding; under
+ * motion they differ by the bilinear interpolation of the field
+ * (tests/synth/test_synth.c bounds the difference). Ground truth is not
+ * taken from the raster: sr_synth_sample evaluates it exactly. */
+typedef struct SrSynthRaster SrSynthRaster;
+
+SrSynthRaster *sr_synth_raster_new (const SrSynthScene * s, char *err,
+    size_t errlen);
+void sr_synth_raster_free (SrSynthRaster * r);
+/* Returns 0, or -1 when the row work (36 bytes a pixel of a row) cannot
+ * be allocated. */
+int sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
+    int64_t frame, uint8_t * out, size_t stride, int pixel_stride,
     int r_off, int g_off, int b_off, int x_off);
 
 #ifdef __cplusplus

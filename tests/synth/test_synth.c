@@ -63,13 +63,14 @@ check_gradient (SrSynthScene * s, uint64_t seed)
 START_TEST (test_gradient_matches_fd)
 {
   static const SrSynthSceneKind kinds[] = { SR_SYNTH_SCENE_NORMAL,
-    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED
+    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED,
+    SR_SYNTH_SCENE_PSORIASIS, SR_SYNTH_SCENE_WRINKLED
   };
   static const SrSynthForm forms[] = { SR_SYNTH_FORM_DOME,
     SR_SYNTH_FORM_CYLINDER, SR_SYNTH_FORM_FLAT
   };
   int k;
-  for (k = 0; k < 4; k++) {
+  for (k = 0; k < 6; k++) {
     SrSynthScene *s = make_scene (kinds[k], forms[k % 3],
         SR_SYNTH_MOTION_NONE, 11 + k, 160, 120);
     if (kinds[k] != SR_SYNTH_SCENE_NORMAL)
@@ -252,6 +253,43 @@ START_TEST (test_deterministic)
 }
 END_TEST
 
+/* The same seed gives the same skin whether the frame moves or not (the
+ * moving scene covers a wider margin): heights agree at every point of the
+ * frame, lesions sit at the same places, with hairs too. */
+START_TEST (test_same_skin_still_and_moving)
+{
+  SrSynthParams p;
+  SrSynthScene *a, *b;
+  int i, j;
+  double worst = 0;
+  sr_synth_params_init (&p, 160, 120);
+  p.scene = SR_SYNTH_SCENE_MIXED;
+  p.n_lesions = 3;
+  p.hair_density = 3;
+  p.seed = 8;
+  a = sr_synth_scene_new (&p, NULL, 0);
+  p.motion = SR_SYNTH_MOTION_HANDHELD;
+  b = sr_synth_scene_new (&p, NULL, 0);
+  ck_assert (a && b);
+  ck_assert_int_eq (sr_synth_scene_n_lesions (a), sr_synth_scene_n_lesions (b));
+  for (i = 0; i < sr_synth_scene_n_lesions (a); i++) {
+    ck_assert (sr_synth_scene_lesion (a, i)->cx == sr_synth_scene_lesion (b, i)->cx);
+    ck_assert (sr_synth_scene_lesion (a, i)->cy == sr_synth_scene_lesion (b, i)->cy);
+  }
+  for (j = 0; j <= 120; j += 3)
+    for (i = 0; i <= 160; i += 3) {
+      double x = i + 0.37, y = j + 0.61;
+      worst = fmax (worst, fabs (sr_synth_eval (a, x, y, NULL, NULL)
+              - sr_synth_eval (b, x, y, NULL, NULL)));
+      worst = fmax (worst, fabs (sr_synth_pigment (a, x, y)
+              - sr_synth_pigment (b, x, y)));
+    }
+  ck_assert_msg (worst < 1e-12, "still and moving scenes differ by %g", worst);
+  sr_synth_scene_free (a);
+  sr_synth_scene_free (b);
+}
+END_TEST
+
 /* Each rectangle holds its lesion's disc (centre +- radius) in frame 0
  * without motion, and lies in the frame. */
 START_TEST (test_lesion_rects)
@@ -271,8 +309,10 @@ START_TEST (test_lesion_rects)
   ck_assert_int_eq (n, 3);
   for (i = 0; i < n; i++) {
     const SrSynthLesion *L = sr_synth_scene_lesion (s, i);
-    ck_assert_int_eq (L->kind, (i & 1) ? SR_SYNTH_LESION_PLAQUE :
-        SR_SYNTH_LESION_PAPULE);
+    static const SrSynthLesionKind order[3] = { SR_SYNTH_LESION_PAPULE,
+      SR_SYNTH_LESION_PLAQUE, SR_SYNTH_LESION_SCALY
+    };
+    ck_assert_int_eq (L->kind, order[i]);
     ck_assert (r[i].x >= 0 && r[i].y >= 0 && r[i].x + r[i].w <= 200
         && r[i].y + r[i].h <= 150);
     ck_assert (r[i].x <= L->cx - L->radius && r[i].x + 1 > L->cx - L->radius);
@@ -309,6 +349,116 @@ START_TEST (test_bad_params)
 }
 END_TEST
 
+/* The fast render (raster built once, bilinear samples per frame) against
+ * the reference render (the analytic field at every pixel centre): the
+ * same bytes up to rounding without motion, where pixel centres are
+ * raster nodes; under hand-held motion within the interpolation error,
+ * bounded here by the mean and the 99.9th percentile of the difference
+ * (measured on these scenes: mean 0.11-0.16 and p99.9 2-4 grey levels
+ * along the view axis; 0.44-0.60 and 9-17 with an oblique light and a
+ * highlight of shininess 30, which magnifies every error of the normal). */
+static void
+compare_renders (SrSynthScene * s, const SrSynthLight * l, int64_t frame,
+    int ps, int ro, int go, int bo, int xo, double *mean_diff, int *p999,
+    int *max_diff)
+{
+  const SrSynthParams *p = sr_synth_scene_params (s);
+  int W = p->width, H = p->height, i, n = W * H * (ro < 0 ? 1 : 3), k;
+  uint8_t *a = malloc ((size_t) W * H * ps), *b = malloc ((size_t) W * H * ps);
+  long hist[256] = { 0 }, acc = 0;
+  double sum = 0;
+  SrSynthRaster *r = sr_synth_raster_new (s, NULL, 0);
+  ck_assert (r != NULL);
+  sr_synth_render_reference (s, l, frame, a, (size_t) W * ps, ps, ro, go, bo,
+      xo);
+  ck_assert_int_eq (sr_synth_raster_render (r, l, frame, b, (size_t) W * ps,
+          ps, ro, go, bo, xo), 0);
+  *max_diff = 0;
+  for (i = 0; i < W * H; i++) {
+    int c;
+    for (c = 0; c < (ro < 0 ? 1 : 3); c++) {
+      int off = ro < 0 ? 0 : c == 0 ? ro : c == 1 ? go : bo;
+      int d = abs (a[i * ps + off] - b[i * ps + off]);
+      hist[d]++;
+      sum += d;
+      if (d > *max_diff)
+        *max_diff = d;
+    }
+    if (xo >= 0)
+      ck_assert_int_eq (b[i * ps + xo], 255);
+  }
+  for (k = 0; k < 256; k++) {
+    acc += hist[k];
+    if (acc >= 0.999 * n)
+      break;
+  }
+  *p999 = k;
+  *mean_diff = sum / n;
+  sr_synth_raster_free (r);
+  free (a);
+  free (b);
+}
+
+START_TEST (test_raster_matches_reference)
+{
+  static const SrSynthSceneKind kinds[] = { SR_SYNTH_SCENE_NORMAL,
+    SR_SYNTH_SCENE_PAPULE, SR_SYNTH_SCENE_PLAQUE, SR_SYNTH_SCENE_MIXED
+  };
+  int k;
+  for (k = 0; k < 4; k++) {
+    SrSynthLight l;
+    SrSynthScene *still = make_scene (kinds[k], SR_SYNTH_FORM_DOME,
+        SR_SYNTH_MOTION_NONE, 21 + k, 120, 90);
+    SrSynthScene *moving = make_scene (kinds[k], SR_SYNTH_FORM_DOME,
+        SR_SYNTH_MOTION_HANDHELD, 21 + k, 120, 90);
+    double md;
+    int p999, mx;
+    sr_synth_light_init (&l);
+    /* Still: RGB and grey, with noise and a highlight. */
+    compare_renders (still, &l, 4, 3, 0, 1, 2, -1, &md, &p999, &mx);
+    ck_assert_msg (mx <= 1, "still RGB: max difference %d", mx);
+    l.noise = 0.02;
+    l.noise_seed = 5;
+    l.specular = 0.3;
+    sr_synth_light_set_direction (&l, 30, 60);
+    compare_renders (still, &l, 4, 1, -1, -1, -1, -1, &md, &p999, &mx);
+    ck_assert_msg (mx <= 1, "still grey: max difference %d", mx);
+    /* Moving, BGRx: the interpolation error. */
+    compare_renders (moving, &l, 37, 4, 2, 1, 0, 3, &md, &p999, &mx);
+    ck_assert_msg (md < 0.8 && p999 <= 24, "moving, oblique light: mean "
+        "difference %.3f, 99.9th percentile %d, max %d", md, p999, mx);
+    sr_synth_light_init (&l);
+    compare_renders (moving, &l, 37, 3, 0, 1, 2, -1, &md, &p999, &mx);
+    ck_assert_msg (md < 0.25 && p999 <= 6, "moving: mean difference %.3f, "
+        "99.9th percentile %d, max %d", md, p999, mx);
+    sr_synth_scene_free (still);
+    sr_synth_scene_free (moving);
+  }
+}
+END_TEST
+
+/* The noise both renders add: zero mean, unit variance, bounded, and the
+ * same value for the same (seed, frame, pixel, channel). */
+START_TEST (test_noise_values)
+{
+  double sum = 0, sum2 = 0;
+  int i;
+  for (i = 0; i < 200000; i++) {
+    double v = sr_synth_noise_value (3, i / 1000, (size_t) i, i % 3);
+    ck_assert (fabs (v) <= 2 * sqrt (3) + 1e-6);
+    sum += v;
+    sum2 += v * v;
+  }
+  ck_assert_msg (fabs (sum / 200000) < 0.01, "noise mean %g", sum / 200000);
+  ck_assert_msg (fabs (sum2 / 200000 - 1) < 0.02, "noise variance %g",
+      sum2 / 200000);
+  ck_assert (sr_synth_noise_value (3, 7, 11, 1)
+      == sr_synth_noise_value (3, 7, 11, 1));
+  ck_assert (sr_synth_noise_value (3, 7, 11, 1)
+      != sr_synth_noise_value (3, 8, 11, 1));
+}
+END_TEST
+
 static Suite *
 synth_suite (void)
 {
@@ -320,7 +470,10 @@ synth_suite (void)
   tcase_add_test (tc, test_shade_view_axis);
   tcase_add_test (tc, test_deterministic);
   tcase_add_test (tc, test_lesion_rects);
+  tcase_add_test (tc, test_same_skin_still_and_moving);
   tcase_add_test (tc, test_bad_params);
+  tcase_add_test (tc, test_raster_matches_reference);
+  tcase_add_test (tc, test_noise_values);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -8,11 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/mesh.h"
-#include "io/npy.h"
-#include "io/ply.h"
-#include "rough/surface.h"
+#include "io/fileio.h"
+#include "rough/surfstats.h"
 #include "synth/synth.h"
+#include "synth/truth.h"
 #include "toolio.h"
 
 static const char help_text[] =
@@ -21,16 +20,19 @@ static const char help_text[] =
     "\n"
     "SYNOPSIS\n"
     "    skinsynth -o DIR [--count N] [--seed S] [--size WxH]\n"
-    "              [--scene normal|papule|plaque|mixed] [--lesions N]\n"
+    "              [--scene normal|papule|plaque|psoriasis|wrinkled|mixed]\n"
+    "              [--lesions N] [--site forearm|cheek|back|isotropic]\n"
     "              [--form dome|cylinder|flat] [--curvature C]\n"
     "              [--furrow-depth D] [--lesion-roughness F]\n"
+    "              [--lesion-pigment P] [--hairs N] [--relief K]\n"
     "              [--frames F] [--motion none|handheld]\n"
     "              [--light-azimuth A] [--light-elevation E] [--specular S]\n"
     "              [--pixel-size P] [--form-degree D] [--help]\n"
     "\n"
     "DESCRIPTION\n"
-    "    Builds COUNT scenes of synthetic skin (furrow network, pores, a\n"
-    "    global form, and papules or scaling plaques), sample i from seed\n"
+    "    Builds COUNT scenes of synthetic skin (a polygonal furrow network,\n"
+    "    pores, optional hairs, a global form, and papules, plaques, scaly\n"
+    "    psoriatic plaques or wrinkled patches), sample i from seed\n"
     "    S + i, renders each under the documented light model and writes,\n"
     "    for every sample (and every frame with --frames):\n"
     "\n"
@@ -43,9 +45,13 @@ static const char help_text[] =
     "                          quality = R, 2WH triangles)\n"
     "      NAME.json           seed, parameters, light, pose, lesions with\n"
     "                          their rectangles (x, y, w, h in pixels, for\n"
-    "                          skinrough --roi) and ground-truth statistics\n"
+    "                          skinrough --roi), ground-truth statistics and\n"
+    "                          grey_height_correlation (Pearson r of grey\n"
+    "                          level and true height over the pixels)\n"
     "\n"
-    "    NAME is sample-NNNN, or sample-NNNN-fFFFF with --frames > 1.\n"
+    "    NAME is sample-NNNN, or sample-NNNN-frame-NNNNNN with --frames > 1\n"
+    "    (the names skintestsrc's ground-truth-dir uses, frame-NNNNNN, with\n"
+    "    the sample in front).\n"
     "    DIR/index.json lists every NAME; DIR/samples.csv has one row a\n"
     "    sample (name, seed, frame, scene, form, curvature, width, height,\n"
     "    lesions, and the ground-truth mean, variance, sa, sq, ssk, sku,\n"
@@ -57,12 +63,20 @@ static const char help_text[] =
     "    -n, --count N         number of samples (default 1)\n"
     "    --seed S              seed of the first sample (default 1)\n"
     "    --size WxH            image size in pixels (default 320x240)\n"
-    "    --scene KIND          normal, papule, plaque or mixed (default mixed)\n"
+    "    --scene KIND          normal, papule, plaque, psoriasis, wrinkled or\n"
+    "                          mixed (default mixed: papule, plaque, ...)\n"
     "    --lesions N           lesions per sample (default: 1, or 2 for mixed)\n"
+    "    --site S              body site shaping the furrow network: forearm\n"
+    "                          (default), cheek, back or isotropic\n"
     "    --form F              dome, cylinder or flat (default dome)\n"
     "    --curvature C         height of the form at the centre, px (3)\n"
     "    --furrow-depth D      mean furrow depth, px (1.2)\n"
     "    --lesion-roughness F  factor on lesion texture and plates (1)\n"
+    "    --lesion-pigment P    factor on lesion pigment 0..1 (1; 0 keeps the\n"
+    "                          skin's albedo, where grey level follows height)\n"
+    "    --hairs N             hairs per 10000 px^2 (default 0)\n"
+    "    --relief K            relief (cavity) term of the light model per px\n"
+    "                          of height (default 0.05)\n"
     "    --frames F            frames per sample (default 1)\n"
     "    --motion M            none or handheld (default none)\n"
     "    --light-azimuth A     light direction in the image plane, degrees\n"
@@ -83,7 +97,10 @@ static const char help_text[] =
     "    skinrough set/sample-0000.png -o out --roi $(jq -r \\\n"
     "        '.lesions[0].roi | join(\",\")' set/sample-0000.json)\n";
 
-static const char *scene_names[] = { "normal", "papule", "plaque", "mixed" };
+static const char *scene_names[] = { "normal", "papule", "plaque", "mixed",
+  "psoriasis", "wrinkled"
+};
+static const char *site_names[] = { "forearm", "cheek", "back", "isotropic" };
 static const char *form_names[] = { "dome", "cylinder", "flat" };
 static const char *motion_names[] = { "none", "handheld" };
 
@@ -119,7 +136,8 @@ static void
 parse_args (int argc, char **argv, Options * o)
 {
   enum { O_SEED = 256, O_SIZE, O_SCENE, O_LESIONS, O_FORM, O_CURV, O_FURROW,
-    O_LROUGH, O_FRAMES, O_MOTION, O_AZ, O_EL, O_SPEC, O_PIX, O_FDEG
+    O_LROUGH, O_FRAMES, O_MOTION, O_AZ, O_EL, O_SPEC, O_PIX, O_FDEG,
+    O_SITE, O_LPIG, O_HAIRS, O_RELIEF
   };
   static const struct option longopts[] = {
     {"output", required_argument, NULL, 'o'},
@@ -132,6 +150,10 @@ parse_args (int argc, char **argv, Options * o)
     {"curvature", required_argument, NULL, O_CURV},
     {"furrow-depth", required_argument, NULL, O_FURROW},
     {"lesion-roughness", required_argument, NULL, O_LROUGH},
+    {"site", required_argument, NULL, O_SITE},
+    {"lesion-pigment", required_argument, NULL, O_LPIG},
+    {"hairs", required_argument, NULL, O_HAIRS},
+    {"relief", required_argument, NULL, O_RELIEF},
     {"frames", required_argument, NULL, O_FRAMES},
     {"motion", required_argument, NULL, O_MOTION},
     {"light-azimuth", required_argument, NULL, O_AZ},
@@ -178,10 +200,31 @@ parse_args (int argc, char **argv, Options * o)
           usage_error ("--size wants WxH (1..32767 each), not", optarg);
         break;
       case O_SCENE:
-        if ((c = lookup (optarg, scene_names, 4)) < 0)
-          usage_error ("--scene is normal, papule, plaque or mixed, not",
-              optarg);
+        if ((c = lookup (optarg, scene_names, 6)) < 0)
+          usage_error ("--scene is normal, papule, plaque, psoriasis, "
+              "wrinkled or mixed, not", optarg);
         o->p.scene = c;
+        break;
+      case O_SITE:
+        if ((c = lookup (optarg, site_names, 4)) < 0)
+          usage_error ("--site is forearm, cheek, back or isotropic, not",
+              optarg);
+        o->p.site = c;
+        break;
+      case O_LPIG:
+        if (sr_parse_double (optarg, &o->p.lesion_pigment)
+            || o->p.lesion_pigment < 0 || o->p.lesion_pigment > 1)
+          usage_error ("--lesion-pigment wants 0..1, not", optarg);
+        break;
+      case O_HAIRS:
+        if (sr_parse_double (optarg, &o->p.hair_density)
+            || o->p.hair_density < 0 || o->p.hair_density > 100)
+          usage_error ("--hairs wants 0..100 per 10000 px^2, not", optarg);
+        break;
+      case O_RELIEF:
+        if (sr_parse_double (optarg, &o->light.relief)
+            || o->light.relief < 0 || o->light.relief > 1)
+          usage_error ("--relief wants 0..1, not", optarg);
         break;
       case O_LESIONS:
         if (sr_parse_int (optarg, 0, 64, &v))
@@ -267,9 +310,15 @@ json_params (GString * j, const Options * o, const SrSynthParams * p)
   NUM ("furrow_depth", p->furrow_depth);
   NUM ("furrow_width", p->furrow_width);
   NUM ("furrow_spacing", p->furrow_spacing);
-  NUM ("pore_density", p->pore_density);
+  sr_json_key (j, &f, "site");
+  sr_json_string (j, site_names[p->site]);
+  NUM ("secondary_depth", p->secondary_depth);
+  NUM ("secondary_width", p->secondary_width);
+  NUM ("pore_fraction", p->pore_fraction);
   NUM ("pore_depth", p->pore_depth);
   NUM ("pore_radius", p->pore_radius);
+  NUM ("hair_density", p->hair_density);
+  NUM ("lesion_pigment", p->lesion_pigment);
   sr_json_key (j, &f, "form");
   sr_json_string (j, form_names[p->form]);
   NUM ("curvature", p->curvature);
@@ -308,47 +357,33 @@ json_params (GString * j, const Options * o, const SrSynthParams * p)
 
 typedef struct {
   int W, H;
-  double *vh, *ph, *gx, *gy, *pig;
-  float *z, *K, *R;
+  double *vh;
   uint8_t *rgb;
-  SrSurface *surf;
+  SrSynthTruth *truth;
+  double grey_height_r;
 } Work;
 
 static int
-work_init (Work * w, int W, int H, int degree)
+work_init (Work * w, int W, int H, int degree, double pixel_size, char *err,
+    size_t errlen)
 {
-  size_t np = (size_t) W * H, nv = (size_t) (W + 1) * (H + 1);
   memset (w, 0, sizeof (*w));
   w->W = W;
   w->H = H;
-  w->vh = malloc (nv * sizeof (double));
-  w->ph = malloc (np * sizeof (double));
-  w->gx = malloc (np * sizeof (double));
-  w->gy = malloc (np * sizeof (double));
-  w->pig = malloc (np * sizeof (double));
-  w->z = malloc (nv * sizeof (float));
-  w->K = malloc (nv * sizeof (float));
-  w->R = malloc (nv * sizeof (float));
-  w->rgb = malloc (np * 3);
-  w->surf = sr_surface_new (W + 1, H + 1, degree);
-  return w->vh && w->ph && w->gx && w->gy && w->pig && w->z && w->K && w->R
-      && w->rgb && w->surf ? 0 : -1;
+  w->vh = malloc ((size_t) (W + 1) * (H + 1) * sizeof (double));
+  w->rgb = malloc ((size_t) W * H * 3);
+  w->truth = sr_synth_truth_new (W, H, degree, pixel_size, err, errlen);
+  if (w->truth && (!w->vh || !w->rgb))
+    snprintf (err, errlen, "out of memory for %dx%d images", W, H);
+  return w->vh && w->rgb && w->truth ? 0 : -1;
 }
 
 static void
 work_clear (Work * w)
 {
   free (w->vh);
-  free (w->ph);
-  free (w->gx);
-  free (w->gy);
-  free (w->pig);
-  free (w->z);
-  free (w->K);
-  free (w->R);
   free (w->rgb);
-  if (w->surf)
-    sr_surface_free (w->surf);
+  sr_synth_truth_free (w->truth);
 }
 
 static int
@@ -364,8 +399,6 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
     size_t errlen)
 {
   int W = w->W, H = w->H, i, n_les, f = 1;
-  size_t nv = (size_t) (W + 1) * (H + 1);
-  size_t shape[2] = { (size_t) H + 1, (size_t) W + 1 };
   SrSynthRect rects[64];
   SrSynthPose pose;
   SrSurfStats st;
@@ -373,42 +406,49 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   gchar *path;
   int rc = 0;
 
-  sr_synth_sample (scene, frame, w->vh, w->ph, w->gx, w->gy, w->pig);
-  sr_synth_render (&o->light, W, H, w->ph, w->gx, w->gy, w->pig, w->rgb,
+  /* The image by the reference render (the analytic field at every pixel
+   * centre), the ground truth by the writer skintestsrc uses too. */
+  sr_synth_render_reference (scene, &o->light, frame, w->rgb,
       (size_t) W * 3, 3, 0, 1, 2, -1);
-  for (i = 0; i < (int) nv; i++)
-    w->z[i] = (float) w->vh[i];
-  if (sr_surface_compute (w->surf, w->z, W + 1, o->pixel_size, NULL, w->K,
-          w->R, &st) != 0) {
-    snprintf (err, errlen, "ground-truth roughness failed for %s", name);
+  sr_synth_sample (scene, frame, w->vh, NULL, NULL, NULL, NULL);
+  if (sr_synth_truth_compute (w->truth, w->vh, &st, err, errlen) != 0)
     return -1;
-  }
-
-#define OUT(suffix) (g_free (path), path = g_strdup_printf ("%s/%s%s", o->out, name, suffix))
-  path = NULL;
-  OUT (".png");
+  path = g_strdup_printf ("%s/%s.png", o->out, name);
   rc = sr_png_write_atomic (path, w->rgb, (size_t) W * 3, W, H, 3, err,
       errlen);
-  if (!rc) {
-    OUT (".height.npy");
-    rc = sr_npy_write (path, w->z, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".curvature.npy");
-    rc = sr_npy_write (path, w->K, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".roughness.npy");
-    rc = sr_npy_write (path, w->R, 2, shape, err, errlen);
-  }
-  if (!rc) {
-    OUT (".ply");
-    rc = sr_ply_write_grid (path, w->z, w->R, W + 1, H + 1, o->pixel_size,
-        err, errlen);
-  }
-  if (rc) {
-    g_free (path);
+  g_free (path);
+  path = NULL;
+  if (!rc)
+    rc = sr_synth_truth_write (w->truth, o->out, name, err, errlen);
+  if (rc)
     return -1;
+
+  /* How well grey level stands for height (the method's assumption):
+   * Pearson correlation of the image's BT.601 grey level with the true
+   * height at the pixel centres (mean of the four corners). */
+  {
+    const float *z = sr_synth_truth_height (w->truth);
+    double sg = 0, sh = 0, sgg = 0, shh = 0, sgh = 0, n = (double) W * H;
+    int x, y;
+    for (y = 0; y < H; y++)
+      for (x = 0; x < W; x++) {
+        const uint8_t *px = w->rgb + ((size_t) y * W + x) * 3;
+        double g = 0.299 * px[0] + 0.587 * px[1] + 0.114 * px[2];
+        double hh = 0.25 * (z[(size_t) y * (W + 1) + x]
+            + z[(size_t) y * (W + 1) + x + 1]
+            + z[(size_t) (y + 1) * (W + 1) + x]
+            + z[(size_t) (y + 1) * (W + 1) + x + 1]);
+        sg += g;
+        sh += hh;
+        sgg += g * g;
+        shh += hh * hh;
+        sgh += g * hh;
+      }
+    {
+      double cov = sgh / n - sg * sh / (n * n);
+      double vg = sgg / n - sg * sg / (n * n), vh = shh / n - sh * sh / (n * n);
+      w->grey_height_r = vg > 0 && vh > 0 ? cov / sqrt (vg * vh) : NAN;
+    }
   }
 
   /* The description. */
@@ -429,26 +469,27 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
   for (i = 0; i < n_les && i < 64; i++) {
     const SrSynthLesion *L = sr_synth_scene_lesion (scene, i);
     SrRoi roi = { rects[i].x, rects[i].y, rects[i].w, rects[i].h };
-    SrSurfStats ls;
+    double roi_mean = NAN, roi_var = NAN;
     int g = 1;
-    memset (&ls, 0, sizeof ls);
-    sr_roughness_stats (sr_surface_r (w->surf), W + 1, H + 1, &roi, &ls);
+    if (rects[i].w)
+      sr_synth_truth_roi_stats (w->truth, &roi, &roi_mean, &roi_var);
     g_string_append (j, i ? ",\n    {" : "\n    {");
     sr_json_key (j, &g, "kind");
-    sr_json_string (j, L->kind == SR_SYNTH_LESION_PAPULE ? "papule" :
-        "plaque");
+    sr_json_string (j, sr_synth_lesion_name (L->kind));
     g_string_append_printf (j, ", \"center\": [%.10g, %.10g], \"radius\": "
         "%.10g, \"elevation\": %.10g, \"texture\": %.10g, \"pigment\": %.10g",
         L->cx, L->cy, L->radius, L->elevation, L->texture, L->pigment);
     g_string_append_printf (j, ", \"roi\": [%d, %d, %d, %d]", rects[i].x,
         rects[i].y, rects[i].w, rects[i].h);
     g_string_append (j, ", \"roi_mean\": ");
-    sr_json_double (j, rects[i].w ? ls.roi_mean : NAN);
+    sr_json_double (j, roi_mean);
     g_string_append (j, ", \"roi_variance\": ");
-    sr_json_double (j, rects[i].w ? ls.roi_variance : NAN);
+    sr_json_double (j, roi_var);
     g_string_append (j, "}");
   }
   g_string_append (j, n_les ? "\n  ]" : "]");
+  g_string_append (j, ",\n  \"grey_height_correlation\": ");
+  sr_json_double (j, w->grey_height_r);
   g_string_append (j, ",\n  \"ground_truth\": {");
   f = 1;
 #define NUM(k, v) do { sr_json_key (j, &f, k); sr_json_double (j, v); } while (0)
@@ -465,11 +506,10 @@ write_frame (const Options * o, SrSynthScene * scene, Work * w, long frame,
       "\"height\": \"%s.height.npy\", \"curvature\": \"%s.curvature.npy\", "
       "\"roughness\": \"%s.roughness.npy\", \"mesh\": \"%s.ply\"}\n}\n",
       name, name, name, name, name);
-  OUT (".json");
+  path = g_strdup_printf ("%s/%s.json", o->out, name);
   rc = write_text_file (path, j, err, errlen);
   g_string_free (j, TRUE);
   g_free (path);
-#undef OUT
   if (index->len > 1)
     g_string_append (index, ", ");
   sr_json_string (index, name);
@@ -498,9 +538,9 @@ main (int argc, char **argv)
     fprintf (stderr, "skinsynth: %s\n", err);
     return 1;
   }
-  if (work_init (&w, o.p.width, o.p.height, (int) o.form_degree)) {
-    fprintf (stderr, "skinsynth: out of memory for %dx%d images\n",
-        o.p.width, o.p.height);
+  if (work_init (&w, o.p.width, o.p.height, (int) o.form_degree,
+          o.pixel_size, err, sizeof err)) {
+    fprintf (stderr, "skinsynth: %s\n", err);
     work_clear (&w);
     return 1;
   }
@@ -518,12 +558,11 @@ main (int argc, char **argv)
       return 2;
     }
     for (fr = 0; fr < o.frames; fr++) {
-      gchar *name = o.frames > 1 ?
-          g_strdup_printf ("sample-%04ld-f%04ld", i, fr) :
-          g_strdup_printf ("sample-%04ld", i);
-      int rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
+      char name[64];
+      int rc;
+      sr_synth_truth_name (name, sizeof name, i, fr, o.frames);
+      rc = write_frame (&o, scene, &w, fr, name, index, csv, err,
           sizeof err);
-      g_free (name);
       if (rc) {
         fprintf (stderr, "skinsynth: %s\n", err);
         sr_synth_scene_free (scene);
