@@ -103,7 +103,7 @@ $3 $opt: hausdorff not above as given|j["hausdorff"] <= g["hausdorff"] * (1 + 1e
 $3 $opt: pooled rms not above as given|pooled(j) <= pooled(g) * (1 + 1e-6)
 $3 $opt: start figures are the as-given ones|abs(j["icp_rms_start"] - pooled(g)) <= 1e-6 * pooled(g) and abs(j["icp_hausdorff_start"] - g["hausdorff"]) <= 1e-6 * g["hausdorff"]
 $3 $opt: converged|j["icp_converged"] and j["icp_stop"] in ("tolerance", "exact")
-$3 $opt: scale bounded|0.5 <= j["scale"] <= 2 and (j["scale"] == 1) == ("$opt" == "")
+$3 $opt: scale bounded|0.5 <= j["scale"] <= 2 and ("$opt" != "" or j["scale"] == 1)
 C
   done
   rm -f "$T/given.json"

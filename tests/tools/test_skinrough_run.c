@@ -30,9 +30,6 @@ static void
 make_inputs (void)
 {
   gchar *errs = NULL, *desc;
-  GstElement *pipe;
-  GstBus *bus;
-  GstMessage *m;
   int rc;
   if (set_dir)
     return;
@@ -43,19 +40,21 @@ make_inputs (void)
   g_free (errs);
   /* 10 fps, long enough that a signal always lands in the middle. */
   video = g_build_filename (set_dir, "clip.mkv", NULL);
-  desc = g_strdup_printf ("skintestsrc num-buffers=1500 motion=handheld ! "
-      "video/x-raw,format=RGB,width=64,height=48,framerate=10/1 ! "
-      "matroskamux ! filesink location=%s", video);
-  pipe = gst_parse_launch (desc, NULL);
-  bus = gst_element_get_bus (pipe);
-  gst_element_set_state (pipe, GST_STATE_PLAYING);
-  m = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
-  gst_message_unref (m);
-  gst_element_set_state (pipe, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipe);
+  /* Made by a gst-launch-1.0 child: a pipeline run in this process would
+   * leave GStreamer's thread pool with idle threads that the forked test
+   * processes do not have, and their pipelines would wait for them. */
+  desc = g_strdup_printf ("gst-launch-1.0 -q skintestsrc num-buffers=1500 "
+      "motion=handheld ! video/x-raw,format=RGB,width=64,height=48,"
+      "framerate=10/1 ! matroskamux ! filesink location=%s", video);
+  {
+    gint status = -1;
+    gchar *err_out = NULL;
+    gboolean ok = g_spawn_command_line_sync (desc, NULL, &err_out, &status,
+        NULL);
+    ck_assert_msg (ok && g_spawn_check_wait_status (status, NULL),
+        "making the test video failed: %s", err_out ? err_out : "");
+    g_free (err_out);
+  }
   g_free (desc);
 }
 
@@ -178,7 +177,7 @@ interrupt_run (int sig, int want_status, const char *name)
   csv = g_build_filename (res, "stats.csv", NULL);
   rows = read_csv (csv, &n_rows);
   ck_assert_int_eq (n_rows, n_dirs);
-  ck_assert_int_eq (count_entries (res, NULL), n_dirs + 2);
+  ck_assert_int_eq (count_entries (res, NULL), n_dirs + 3);  /* + stats.csv, stats.jsonl, stats.png */
   for (i = 0; i < n_dirs; i++) {
     gchar name_[32], *d, *p, *json;
     size_t nv, nf;
@@ -247,7 +246,13 @@ START_TEST (test_outputs_every)
   gst_element_set_state (pipe, GST_STATE_PLAYING);
   m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND, GST_MESSAGE_EOS |
       GST_MESSAGE_ERROR);
-  ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
+  if (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_ERROR) {
+    GError *e = NULL;
+    gst_message_parse_error (m, &e, NULL);
+    ck_abort_msg ("making the test clip: %s", e->message);
+  }
+  ck_assert_msg (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS,
+      "making the test clip: no EOS in 30 s");
   gst_message_unref (m);
   gst_element_set_state (pipe, GST_STATE_NULL);
   gst_object_unref (bus);
