@@ -1,15 +1,18 @@
 /* gstsfgblend.c: sfgblend element, gradient -> height. The solvers are
- * core/sfg/dgp.c (method dgp) and core/sfg/frankot_chellappa.c, core/sfg/poisson_dct.c (the baselines);
- * this file is properties, plan lifetime and glue.
+ * core/sfg (one entry point, sfg/sfg.h); this file is properties, the
+ * solver's lifetime and glue.
  *
- * Plans depend on the frame size only. They are made in setup() for the
- * current method (and lazily for another method chosen while PLAYING),
- * kept for the size, and dropped on renegotiation and stop. Only the
- * streaming thread touches them. */
+ * The per-frame path is chosen at negotiation: setup() makes the solver of
+ * the current method and size (FFTW plans from the wisdom cache, else
+ * FFTW_ESTIMATE, so it never stalls), and process() only runs it. A
+ * solver worker thread (a one-thread pool) prepares what would stall the
+ * stream: the solver of a method chosen while PLAYING, and a measured
+ * replacement for an estimated plan (which also fills the wisdom cache).
+ * The streaming thread swaps a prepared solver in at the top of a frame;
+ * until then it keeps using the one it has. Old solvers are freed on the
+ * worker too, since freeing an FFTW plan waits for the planner. */
 #include "gstsfgblend.h"
 #include "skinelements.h"
-#include "sfg/dgp.h"
-#include "sfg/baselines.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sfg_blend_debug);
 #define GST_CAT_DEFAULT sr_sfg_blend_debug
@@ -23,16 +26,27 @@ enum {
   PROP_HEIGHT_SCALE
 };
 
+typedef struct {
+  SrSfgBlend *self;
+  SrSfgMethod method;
+  gint width, height;
+  gboolean quick;               /* wisdom-or-estimate first, then measured */
+  SrSfgSolver *free_me;         /* or: only free this solver */
+} SolverJob;
+
 struct _SrSfgBlend {
   SrFieldFilter parent;
   /* properties, under the object lock */
   SrSfgMethod method;
   gdouble height_scale;
-  /* per size, streaming thread only */
+  /* streaming thread only */
   gint width, height;
-  SrDgpPlan *dgp;
-  SrFcPlan *fc;
-  SrPoissonPlan *poisson;
+  SrSfgSolver *solver;
+  SrSfgMethod requested;        /* method last asked of the worker */
+  /* hand-over from the worker, under `lock` */
+  GMutex lock;
+  SrSfgSolver *ready;
+  GThreadPool *pool;
 };
 
 G_DEFINE_TYPE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER);
@@ -59,46 +73,127 @@ sr_sfg_method_get_type (void)
   return (GType) id;
 }
 
+/* ---- solver worker ----------------------------------------------------- */
+
+/* Offers a prepared solver to the streaming thread; the one it replaces
+ * (not yet taken) goes back to the pool to be freed. */
 static void
-free_plans (SrSfgBlend * self)
+offer (SrSfgBlend * self, SrSfgSolver * s)
 {
-  g_clear_pointer (&self->dgp, sr_dgp_plan_free);
-  g_clear_pointer (&self->fc, sr_fc_plan_free);
-  g_clear_pointer (&self->poisson, sr_poisson_plan_free);
+  SrSfgSolver *old;
+  g_mutex_lock (&self->lock);
+  old = self->ready;
+  self->ready = s;
+  g_mutex_unlock (&self->lock);
+  sr_sfg_solver_free (old);     /* we are on the worker */
 }
 
-static const gchar *const method_names[] = { "dgp", "fc", "poisson" };
-
-/* Makes the plan of `method` for the current size if it is missing. */
-static gboolean
-ensure_plan (SrSfgBlend * self, SrSfgMethod method)
+static void
+worker (gpointer data, gpointer user)
 {
-  gchar err[256] = "";
-  gint w = self->width, h = self->height;
-  gboolean ok = TRUE;
+  SolverJob *job = data;
+  SrSfgBlend *self = job->self;
+  SrSfgOptions o;
+  SrError err;
+  SrSfgSolver *s;
 
-  switch (method) {
-    case SR_SFG_METHOD_DGP:
-      if (!self->dgp)
-        ok = (self->dgp = sr_dgp_plan_new (w, h, 0, 1, err, sizeof err)) != NULL;
-      break;
-    case SR_SFG_METHOD_FC:
-      if (!self->fc)
-        ok = (self->fc = sr_fc_plan_new (w, h, 0, 1, err, sizeof err)) != NULL;
-      break;
-    case SR_SFG_METHOD_POISSON:
-      if (!self->poisson)
-        ok = (self->poisson = sr_poisson_plan_new (w, h, 0, 1, err,
-                sizeof err)) != NULL;
-      break;
+  (void) user;
+  if (job->free_me) {
+    sr_sfg_solver_free (job->free_me);
+    g_free (job);
+    return;
   }
-  if (!ok) {
-    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
-        ("Cannot prepare the %s surface solver for a %dx%d gradient field: "
-            "%s", method_names[method], w, h, err), (NULL));
+  sr_sfg_options_init (&o);
+  if (job->quick) {
+    o.planning = SR_SFG_PLANNING_WISDOM;
+    s = sr_sfg_solver_new (job->method, job->width, job->height, &o, &err);
+    if (!s) {
+      GST_ELEMENT_WARNING (self, RESOURCE, FAILED,
+          ("Cannot prepare the %s surface solver for a %dx%d gradient "
+              "field: %s", sr_sfg_method_name (job->method), job->width,
+              job->height, err.msg), (NULL));
+      g_free (job);
+      return;
+    }
+    if (sr_sfg_solver_measured (s)) {
+      offer (self, s);
+      g_free (job);
+      return;
+    }
+    offer (self, s);
   }
-  return ok;
+  /* a measured plan (seconds the first time on a machine; the wisdom
+   * cache makes later starts instant) */
+  o.planning = SR_SFG_PLANNING_MEASURE;
+  s = sr_sfg_solver_new (job->method, job->width, job->height, &o, &err);
+  if (s)
+    offer (self, s);
+  else
+    GST_WARNING_OBJECT (self, "no measured plan: %s", err.msg);
+  g_free (job);
 }
+
+static void
+push_job (SrSfgBlend * self, SrSfgMethod method, gboolean quick,
+    SrSfgSolver * free_me)
+{
+  SolverJob *job = g_new0 (SolverJob, 1);
+  job->self = self;
+  job->method = method;
+  job->width = self->width;
+  job->height = self->height;
+  job->quick = quick;
+  job->free_me = free_me;
+  g_thread_pool_push (self->pool, job, NULL);
+}
+
+/* Drops the current and any prepared solver (on the worker). */
+static void
+drop_solvers (SrSfgBlend * self)
+{
+  SrSfgSolver *r;
+  g_mutex_lock (&self->lock);
+  r = self->ready;
+  self->ready = NULL;
+  g_mutex_unlock (&self->lock);
+  if (r)
+    push_job (self, 0, FALSE, r);
+  if (self->solver)
+    push_job (self, 0, FALSE, self->solver);
+  self->solver = NULL;
+}
+
+/* Takes a prepared solver when it fits the current size and method (a
+ * measured one replaces an estimated one of the same method); one made
+ * for an earlier size or method is dropped. */
+static void
+take_ready (SrSfgBlend * self, SrSfgMethod method)
+{
+  SrSfgSolver *r;
+  gint w, h;
+  if (!g_mutex_trylock (&self->lock))
+    return;                     /* the worker is handing one over */
+  r = self->ready;
+  self->ready = NULL;
+  g_mutex_unlock (&self->lock);
+  if (!r)
+    return;
+  sr_sfg_solver_size (r, &w, &h);
+  if (sr_sfg_solver_method (r) != method || w != self->width ||
+      h != self->height) {
+    /* made for a size or method no longer wanted */
+    push_job (self, 0, FALSE, r);
+    return;
+  }
+  if (self->solver)
+    push_job (self, 0, FALSE, self->solver);
+  self->solver = r;
+  GST_DEBUG_OBJECT (self, "now using the %s solver (%s plan)",
+      sr_sfg_method_name (method),
+      sr_sfg_solver_measured (r) ? "measured" : "estimated");
+}
+
+/* ---- negotiation and frames --------------------------------------------- */
 
 static gboolean
 sr_sfg_blend_setup (SrFieldFilter * filter, const SrFieldInfo * in,
@@ -106,17 +201,39 @@ sr_sfg_blend_setup (SrFieldFilter * filter, const SrFieldInfo * in,
 {
   SrSfgBlend *self = SR_SFG_BLEND (filter);
   SrSfgMethod method;
+  SrSfgOptions o;
+  SrError err;
 
   GST_OBJECT_LOCK (self);
   method = self->method;
   GST_OBJECT_UNLOCK (self);
 
-  if (in->width != self->width || in->height != self->height) {
-    free_plans (self);
-    self->width = in->width;
-    self->height = in->height;
+  if (self->solver && in->width == self->width &&
+      in->height == self->height)
+    return TRUE;
+  drop_solvers (self);
+  self->width = in->width;
+  self->height = in->height;
+  if (sr_sfg_check_memory (method, in->width, in->height, &err) != SR_OK) {
+    GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT,
+        ("Cannot integrate a %dx%d gradient field: %s", in->width,
+            in->height, err.msg), (NULL));
+    return FALSE;
   }
-  return ensure_plan (self, method);
+  sr_sfg_options_init (&o);
+  o.planning = SR_SFG_PLANNING_WISDOM;
+  self->solver = sr_sfg_solver_new (method, in->width, in->height, &o, &err);
+  if (!self->solver) {
+    GST_ELEMENT_ERROR (self, RESOURCE, FAILED,
+        ("Cannot prepare the %s surface solver for a %dx%d gradient field: "
+            "%s", sr_sfg_method_name (method), in->width, in->height,
+            err.msg), (NULL));
+    return FALSE;
+  }
+  self->requested = method;
+  if (!sr_sfg_solver_measured (self->solver))
+    push_job (self, method, FALSE, NULL);
+  return TRUE;
 }
 
 static GstFlowReturn
@@ -127,40 +244,33 @@ sr_sfg_blend_process (SrFieldFilter * filter, const gfloat * in,
   gsize n = (gsize) self->width * self->height;
   SrSfgMethod method;
   gdouble scale;
+  SrError err;
 
   GST_OBJECT_LOCK (self);
   method = self->method;
   scale = self->height_scale;
   GST_OBJECT_UNLOCK (self);
 
-  /* a method chosen while PLAYING gets its plan here, once per size */
-  if (!ensure_plan (self, method))
+  if (method != self->requested) {
+    /* a method chosen while PLAYING: prepared on the worker, the current
+     * solver runs until it is ready */
+    self->requested = method;
+    push_job (self, method, TRUE, NULL);
+  }
+  take_ready (self, method);
+  if (!self->solver)
+    return GST_FLOW_NOT_NEGOTIATED;
+  if (sr_sfg_solver_solve (self->solver, in, in + n, scale, out, &err)
+      != SR_OK) {
+    GST_ELEMENT_ERROR (self, CORE, FAILED,
+        ("Surface from gradients failed on a %dx%d field: %s",
+            self->width, self->height, err.msg), (NULL));
     return GST_FLOW_ERROR;
-
-  switch (method) {
-    case SR_SFG_METHOD_DGP:{
-      SrDgpStats st;
-      if (sr_dgp_solve (self->dgp, in, in + n, scale, out) != 0) {
-        GST_ELEMENT_ERROR (self, CORE, FAILED,
-            ("Surface from gradients failed on a %dx%d field: %s",
-                self->width, self->height, sr_dgp_plan_error (self->dgp)),
-            (NULL));
-        return GST_FLOW_ERROR;
-      }
-      sr_dgp_plan_get_stats (self->dgp, &st);
-      GST_LOG_OBJECT (self, "%s path, %d missing facets, %d parts, "
-          "%d isolated vertices, refactorised %d, %d updown columns, "
-          "residual %.3g", st.masked ? "CHOLMOD" : "DCT", st.missing,
-          st.components, st.isolated, st.refactorised, st.updown_columns,
-          st.residual);
-      break;
-    }
-    case SR_SFG_METHOD_FC:
-      sr_fc_solve (self->fc, in, in + n, scale, out);
-      break;
-    case SR_SFG_METHOD_POISSON:
-      sr_poisson_solve (self->poisson, in, in + n, scale, out);
-      break;
+  }
+  if (gst_debug_category_get_threshold (GST_CAT_DEFAULT) >= GST_LEVEL_LOG) {
+    gchar line[256];
+    sr_sfg_solver_describe (self->solver, line, sizeof line);
+    GST_LOG_OBJECT (self, "%s", line);
   }
   return GST_FLOW_OK;
 }
@@ -169,7 +279,7 @@ static gboolean
 sr_sfg_blend_stop (GstBaseTransform * trans)
 {
   SrSfgBlend *self = SR_SFG_BLEND (trans);
-  free_plans (self);
+  drop_solvers (self);
   self->width = self->height = 0;
   return GST_BASE_TRANSFORM_CLASS (sr_sfg_blend_parent_class)->stop (trans);
 }
@@ -177,7 +287,11 @@ sr_sfg_blend_stop (GstBaseTransform * trans)
 static void
 sr_sfg_blend_finalize (GObject * object)
 {
-  free_plans (SR_SFG_BLEND (object));
+  SrSfgBlend *self = SR_SFG_BLEND (object);
+  drop_solvers (self);
+  /* waits for the jobs, which free what they hold */
+  g_thread_pool_free (self->pool, FALSE, TRUE);
+  g_mutex_clear (&self->lock);
   G_OBJECT_CLASS (sr_sfg_blend_parent_class)->finalize (object);
 }
 
@@ -241,8 +355,9 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
       g_param_spec_enum ("method", "Method",
           "Integrator: dgp (the exact DGP minimiser of eq. 16, holes "
           "allowed), fc (Frankot-Chellappa) or poisson (DCT Poisson, Neumann "
-          "borders). May change while PLAYING; the first frame after a "
-          "change prepares the new solver. Default dgp",
+          "borders). May change while PLAYING: the new solver is prepared "
+          "beside the stream, which keeps the old one until it is ready. "
+          "Default dgp",
           SR_TYPE_SFG_METHOD, DEFAULT_METHOD, flags));
   g_object_class_install_property (oc, PROP_HEIGHT_SCALE,
       g_param_spec_double ("height-scale", "Height scale",
@@ -269,5 +384,8 @@ static void
 sr_sfg_blend_init (SrSfgBlend * self)
 {
   self->method = DEFAULT_METHOD;
+  self->requested = DEFAULT_METHOD;
   self->height_scale = DEFAULT_HEIGHT_SCALE;
+  g_mutex_init (&self->lock);
+  self->pool = g_thread_pool_new (worker, NULL, 1, FALSE, NULL);
 }

@@ -5,14 +5,9 @@
 #define SR_SFG_BLEND_H
 
 #include "gstfieldfilter.h"
+#include "sfg/sfg.h"           /* SrSfgMethod */
 
 G_BEGIN_DECLS
-
-typedef enum {
-  SR_SFG_METHOD_DGP = 0,
-  SR_SFG_METHOD_FC,
-  SR_SFG_METHOD_POISSON
-} SrSfgMethod;
 
 #define SR_TYPE_SFG_METHOD (sr_sfg_method_get_type ())
 GType sr_sfg_method_get_type (void);

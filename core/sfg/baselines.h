@@ -13,18 +13,21 @@
 #ifndef SR_SFG_BASELINES_H
 #define SR_SFG_BASELINES_H
 
+#include "common/status.h"
+
 #include <stddef.h>
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-enum { SR_SFG_FFTW_ESTIMATE = 1 << 1 };
+/* Planning flags (the same bits as dgp.h's). */
+enum { SR_SFG_FFTW_ESTIMATE = 1 << 1, SR_SFG_FFTW_WISDOM = 1 << 5 };
 
 /* Frankot-Chellappa: least squares in the Fourier domain, periodic. */
 typedef struct SrFcPlan SrFcPlan;
 SrFcPlan *sr_fc_plan_new (int w, int h, unsigned flags, int threads,
-    char *err, size_t errlen);
+    SrError * err);
 void sr_fc_solve (SrFcPlan * plan, const float *gx, const float *gy,
     double scale, float *z);
 void sr_fc_plan_free (SrFcPlan * plan);
@@ -32,7 +35,7 @@ void sr_fc_plan_free (SrFcPlan * plan);
 /* Poisson with Neumann borders, solved by the DCT-II. */
 typedef struct SrPoissonPlan SrPoissonPlan;
 SrPoissonPlan *sr_poisson_plan_new (int w, int h, unsigned flags,
-    int threads, char *err, size_t errlen);
+    int threads, SrError * err);
 void sr_poisson_solve (SrPoissonPlan * plan, const float *gx,
     const float *gy, double scale, float *z);
 void sr_poisson_plan_free (SrPoissonPlan * plan);

@@ -11,15 +11,22 @@
  *      valid facet, times `scale`.
  *
  * A plan holds everything that depends on the size only and is reused for
- * every frame: a full grid goes through a 2-D DCT-I (the exact
- * eigen-decomposition of the normal matrix), a grid with missing facets
- * through a CHOLMOD factorisation of the full-grid pattern that is updated
- * or downdated when the mask changes a little. Steady-state frames (same
- * size, same mask) allocate nothing. A plan is used by one thread at a
- * time; plans may be created in several threads.
+ * every frame. The phases (dgp_phases.h): local shaping and the scatter of
+ * the targets; a full grid goes through a 2-D DCT-I (the exact
+ * eigen-decomposition of the normal matrix); a grid with missing facets
+ * through conjugate gradients preconditioned by a multigrid V-cycle on the
+ * masked operator, warm-started from the previous frame, to a relative
+ * residual of 1e-6 (the live path), or with SR_DGP_MASKED_CHOLMOD through
+ * a CHOLMOD factorisation of the full-grid pattern, updated or downdated
+ * when the mask changes a little (the exact reference path). Nothing
+ * masked is prepared before the first frame with a hole. Frames after
+ * the first of their kind allocate nothing. A plan is used by one thread
+ * at a time; plans may be created in several threads.
  */
 #ifndef SR_DGP_H
 #define SR_DGP_H
+
+#include "common/status.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -36,19 +43,24 @@ enum {
   SR_DGP_FFTW_ESTIMATE = 1 << 1,   /* plan the DCT with FFTW_ESTIMATE
                                       instead of FFTW_MEASURE (fast set-up) */
   SR_DGP_NO_UPDOWN = 1 << 2,       /* always refactorise on a mask change */
-  SR_DGP_LAZY_CHOLMOD = 1 << 3,    /* analyse at the first masked frame,
-                                      not in sr_dgp_plan_new */
+  SR_DGP_LAZY_CHOLMOD = 1 << 3,    /* kept for callers: CHOLMOD is now
+                                      always prepared at its first use */
+  SR_DGP_MASKED_CHOLMOD = 1 << 4,  /* masked frames by CHOLMOD (exact,
+                                      slow first frame) instead of MG-PCG */
+  SR_DGP_FFTW_WISDOM = 1 << 5,     /* measured DCT plan only if the wisdom
+                                      cache has it, else FFTW_ESTIMATE */
 };
 
 /* What the last sr_dgp_solve did (for tests, benchmarks and logs). */
 typedef struct {
-  int masked;           /* 1: CHOLMOD path, 0: DCT path */
+  int masked;           /* 0: DCT path, 1: CHOLMOD path, 2: MG-PCG path */
   int missing;          /* missing facets in the frame */
   int components;       /* connected parts of the valid facets */
   int isolated;         /* vertices of no valid facet (NaN out) */
   int refactorised;     /* 1 if this frame ran cholmod_factorize */
   int updown_columns;   /* rank-1 terms applied by cholmod_updown */
   int refinements;      /* iterative-refinement steps taken */
+  int iterations;       /* MG-PCG iterations */
   double residual;      /* ||b - M z|| / ||b|| of the masked solve */
 } SrDgpStats;
 
@@ -56,15 +68,20 @@ typedef struct {
  * threads for the DCT (1 = none). Returns NULL and a sentence in err on
  * failure. */
 SrDgpPlan *sr_dgp_plan_new (int w, int h, unsigned flags, int threads,
-    char *err, size_t errlen);
+    SrError * err);
 void sr_dgp_plan_free (SrDgpPlan * plan);
 
-/* Solves one frame. Returns 0, or -1 with a sentence in
- * sr_dgp_plan_error (). */
-int sr_dgp_solve (SrDgpPlan * plan, const float *gx, const float *gy,
-    double scale, float *z);
-const char *sr_dgp_plan_error (const SrDgpPlan * plan);
+/* Solves one frame. Returns SR_OK, or an error with a sentence in err. */
+SrStatus sr_dgp_solve (SrDgpPlan * plan, const float *gx, const float *gy,
+    double scale, float *z, SrError * err);
 void sr_dgp_plan_get_stats (const SrDgpPlan * plan, SrDgpStats * stats);
+/* 1 if the DCT plan is a measured one (wisdom or FFTW_MEASURE). */
+int sr_dgp_plan_measured (const SrDgpPlan * plan);
+/* Relative residual target of the MG-PCG path (default 1e-6). */
+void sr_dgp_plan_set_tolerance (SrDgpPlan * plan, double tol);
+/* Bytes a plan needs for a W x H field: the DCT path, and with the
+ * masked solver that the first hole brings in. */
+double sr_dgp_plan_bytes (int w, int h, int masked);
 
 /* Mask changes: refactorise instead of cholmod_updown when more than
  * max_rank rank-1 terms would be needed, or when more than max_accum

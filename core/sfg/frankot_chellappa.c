@@ -11,13 +11,12 @@
  * method, not a defect of this implementation.
  */
 #include "sfg/baselines.h"
-#include "common/fftw_lock.h"
 
+/* <complex.h> before <fftw3.h>: fftw_complex is then double complex */
 #include <complex.h>
+#include "sfg/fftw_wisdom.h"
 #include <fftw3.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 
 struct SrFcPlan {
@@ -30,32 +29,42 @@ struct SrFcPlan {
   fftw_plan fx, fy, inv;
 };
 
-static void
-fc_err (char *err, size_t len, const char *fmt, ...)
+static fftw_plan
+make_fx (void *ctx, unsigned flags)
 {
-  va_list ap;
-  if (!err || !len)
-    return;
-  va_start (ap, fmt);
-  vsnprintf (err, len, fmt, ap);
-  va_end (ap);
+  SrFcPlan *p = ctx;
+  return fftw_plan_dft_r2c_2d (p->h, p->w, p->gx, p->cx, flags);
+}
+
+static fftw_plan
+make_fy (void *ctx, unsigned flags)
+{
+  SrFcPlan *p = ctx;
+  return fftw_plan_dft_r2c_2d (p->h, p->w, p->gy, p->cy, flags);
+}
+
+static fftw_plan
+make_inv (void *ctx, unsigned flags)
+{
+  SrFcPlan *p = ctx;
+  return fftw_plan_dft_c2r_2d (p->h, p->w, p->cx, p->zc, flags);
 }
 
 SrFcPlan *
-sr_fc_plan_new (int w, int h, unsigned flags, int threads, char *err,
-    size_t errlen)
+sr_fc_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
 {
   SrFcPlan *p;
   size_t n, ncx;
-  unsigned pf = (flags & SR_SFG_FFTW_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+  SrSfgPlanMode mode = (flags & SR_SFG_FFTW_ESTIMATE) ? SR_SFG_PLAN_ESTIMATE
+      : (flags & SR_SFG_FFTW_WISDOM) ? SR_SFG_PLAN_WISDOM : SR_SFG_PLAN_MEASURE;
 
   if (w < 1 || h < 1 || w > 32767 || h > 32767) {
-    fc_err (err, errlen, "a gradient field of %dx%d is not supported", w, h);
+    sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is not supported", w, h);
     return NULL;
   }
   p = calloc (1, sizeof *p);
   if (!p) {
-    fc_err (err, errlen, "out of memory");
+    sr_error_set (err, SR_ERR_NOMEM, "out of memory");
     return NULL;
   }
   p->w = w;
@@ -74,7 +83,7 @@ sr_fc_plan_new (int w, int h, unsigned flags, int threads, char *err,
   p->cnt = malloc ((size_t) (w + 1) * (h + 1));
   if (!p->gx || !p->gy || !p->zc || !p->cx || !p->cy || !p->wx || !p->wy ||
       !p->acc || !p->cnt) {
-    fc_err (err, errlen, "out of memory for a %dx%d Frankot-Chellappa plan",
+    sr_error_set (err, SR_ERR_NOMEM, "out of memory for a %dx%d Frankot-Chellappa plan",
         w, h);
     sr_fc_plan_free (p);
     return NULL;
@@ -85,13 +94,11 @@ sr_fc_plan_new (int w, int h, unsigned flags, int threads, char *err,
     int s = l <= h / 2 ? l : l - h;
     p->wy[l] = (h % 2 == 0 && l == h / 2) ? 0.0 : 2.0 * M_PI * s / h;
   }
-  sr_fftw_lock (threads);
-  p->fx = fftw_plan_dft_r2c_2d (h, w, p->gx, p->cx, pf);
-  p->fy = fftw_plan_dft_r2c_2d (h, w, p->gy, p->cy, pf);
-  p->inv = fftw_plan_dft_c2r_2d (h, w, p->cx, p->zc, pf);
-  sr_fftw_unlock ();
+  p->fx = sr_sfg_fftw_plan (mode, threads, make_fx, p, NULL);
+  p->fy = sr_sfg_fftw_plan (mode, threads, make_fy, p, NULL);
+  p->inv = sr_sfg_fftw_plan (mode, threads, make_inv, p, NULL);
   if (!p->fx || !p->fy || !p->inv) {
-    fc_err (err, errlen, "FFTW could not plan a %dx%d transform", w, h);
+    sr_error_set (err, SR_ERR_NUMERIC, "FFTW could not plan a %dx%d transform", w, h);
     sr_fc_plan_free (p);
     return NULL;
   }
@@ -131,14 +138,9 @@ sr_fc_plan_free (SrFcPlan * p)
 {
   if (!p)
     return;
-  sr_fftw_lock (1);
-  if (p->fx)
-    fftw_destroy_plan (p->fx);
-  if (p->fy)
-    fftw_destroy_plan (p->fy);
-  if (p->inv)
-    fftw_destroy_plan (p->inv);
-  sr_fftw_unlock ();
+  sr_sfg_fftw_destroy (p->fx);
+  sr_sfg_fftw_destroy (p->fy);
+  sr_sfg_fftw_destroy (p->inv);
   fftw_free (p->gx);
   fftw_free (p->gy);
   fftw_free (p->zc);

@@ -1,8 +1,15 @@
-# sfg/: surface from gradients. dgp.c: local shaping and global blending
-# (Xie et al. 2014); frankot_chellappa.c and poisson_dct.c: the study's
-# baseline integrators; baselines.c what those two share.
-sr_sfg_lib = static_library('sr_sfg', files('dgp.c', 'frankot_chellappa.c',
-    'poisson_dct.c', 'baselines.c'),
+# sfg/: surface from gradients. sfg.c is the stage's entry point (one
+# solver object, the method named by the caller). DGP (Xie et al. 2014) in
+# its phases: dgp_local_shaping.c (facet targets, right-hand side),
+# dgp_full_grid.c (DCT-I solve), dgp_parts.c (connected parts),
+# dgp_masked_mg.c (MG-preconditioned CG over holes), dgp_masked_cholmod.c
+# (exact CHOLMOD reference), dgp.c (the plan over them). The baselines:
+# frankot_chellappa.c, poisson_dct.c, baselines.c. fftw_wisdom.c: FFTW
+# plans from the user's wisdom cache.
+sr_sfg_lib = static_library('sr_sfg', files('sfg.c', 'dgp.c',
+    'dgp_local_shaping.c', 'dgp_full_grid.c', 'dgp_parts.c',
+    'dgp_masked_mg.c', 'dgp_masked_cholmod.c', 'fftw_wisdom.c',
+    'frankot_chellappa.c', 'poisson_dct.c', 'baselines.c'),
   include_directories : core_inc,
   dependencies : [sr_common_dep, cholmod_dep, fftw_dep, fftw_threads_dep],
   pic : true)

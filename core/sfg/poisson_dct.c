@@ -13,12 +13,10 @@
  * axis); REDFT10 forward, REDFT01 back.
  */
 #include "sfg/baselines.h"
-#include "common/fftw_lock.h"
+#include "sfg/fftw_wisdom.h"
 
 #include <fftw3.h>
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -31,32 +29,37 @@ struct SrPoissonPlan {
   fftw_plan fwd, bwd;
 };
 
-static void
-ps_err (char *err, size_t len, const char *fmt, ...)
+static fftw_plan
+make_fwd (void *ctx, unsigned flags)
 {
-  va_list ap;
-  if (!err || !len)
-    return;
-  va_start (ap, fmt);
-  vsnprintf (err, len, fmt, ap);
-  va_end (ap);
+  SrPoissonPlan *p = ctx;
+  return fftw_plan_r2r_2d (p->h, p->w, p->f, p->f, FFTW_REDFT10,
+      FFTW_REDFT10, flags);
+}
+
+static fftw_plan
+make_bwd (void *ctx, unsigned flags)
+{
+  SrPoissonPlan *p = ctx;
+  return fftw_plan_r2r_2d (p->h, p->w, p->f, p->f, FFTW_REDFT01,
+      FFTW_REDFT01, flags);
 }
 
 SrPoissonPlan *
-sr_poisson_plan_new (int w, int h, unsigned flags, int threads, char *err,
-    size_t errlen)
+sr_poisson_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
 {
   SrPoissonPlan *p;
   size_t n;
-  unsigned pf = (flags & SR_SFG_FFTW_ESTIMATE) ? FFTW_ESTIMATE : FFTW_MEASURE;
+  SrSfgPlanMode mode = (flags & SR_SFG_FFTW_ESTIMATE) ? SR_SFG_PLAN_ESTIMATE
+      : (flags & SR_SFG_FFTW_WISDOM) ? SR_SFG_PLAN_WISDOM : SR_SFG_PLAN_MEASURE;
 
   if (w < 1 || h < 1 || w > 32767 || h > 32767) {
-    ps_err (err, errlen, "a gradient field of %dx%d is not supported", w, h);
+    sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is not supported", w, h);
     return NULL;
   }
   p = calloc (1, sizeof *p);
   if (!p) {
-    ps_err (err, errlen, "out of memory");
+    sr_error_set (err, SR_ERR_NOMEM, "out of memory");
     return NULL;
   }
   p->w = w;
@@ -69,7 +72,7 @@ sr_poisson_plan_new (int w, int h, unsigned flags, int threads, char *err,
   p->acc = malloc (sizeof (double) * (w + 1) * (h + 1));
   p->cnt = malloc ((size_t) (w + 1) * (h + 1));
   if (!p->gx || !p->gy || !p->f || !p->inv || !p->acc || !p->cnt) {
-    ps_err (err, errlen, "out of memory for a %dx%d Poisson plan", w, h);
+    sr_error_set (err, SR_ERR_NOMEM, "out of memory for a %dx%d Poisson plan", w, h);
     sr_poisson_plan_free (p);
     return NULL;
   }
@@ -80,12 +83,10 @@ sr_poisson_plan_new (int w, int h, unsigned flags, int threads, char *err,
       p->inv[(size_t) l * w + k] = (k == 0 && l == 0) ? 0.0 :
           1.0 / (mu * 4.0 * (double) w * h);
     }
-  sr_fftw_lock (threads);
-  p->fwd = fftw_plan_r2r_2d (h, w, p->f, p->f, FFTW_REDFT10, FFTW_REDFT10, pf);
-  p->bwd = fftw_plan_r2r_2d (h, w, p->f, p->f, FFTW_REDFT01, FFTW_REDFT01, pf);
-  sr_fftw_unlock ();
+  p->fwd = sr_sfg_fftw_plan (mode, threads, make_fwd, p, NULL);
+  p->bwd = sr_sfg_fftw_plan (mode, threads, make_bwd, p, NULL);
   if (!p->fwd || !p->bwd) {
-    ps_err (err, errlen, "FFTW could not plan a %dx%d DCT-II", w, h);
+    sr_error_set (err, SR_ERR_NUMERIC, "FFTW could not plan a %dx%d DCT-II", w, h);
     sr_poisson_plan_free (p);
     return NULL;
   }
@@ -128,12 +129,8 @@ sr_poisson_plan_free (SrPoissonPlan * p)
 {
   if (!p)
     return;
-  sr_fftw_lock (1);
-  if (p->fwd)
-    fftw_destroy_plan (p->fwd);
-  if (p->bwd)
-    fftw_destroy_plan (p->bwd);
-  sr_fftw_unlock ();
+  sr_sfg_fftw_destroy (p->fwd);
+  sr_sfg_fftw_destroy (p->bwd);
   free (p->gx);
   free (p->gy);
   fftw_free (p->f);

@@ -145,22 +145,27 @@ check_against_dense (int w, int h, const float *gx, const float *gy,
   int n = (w + 1) * (h + 1);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
   float *z = malloc (sizeof (float) * n);
-  char err[256];
+  SrError err;
 
   dense_reference (w, h, gx, gy, ref);
-  for (int forced = 0; forced <= 1; forced++) {
-    SrDgpPlan *p = sr_dgp_plan_new (w, h,
-        SR_DGP_FFTW_ESTIMATE | (forced ? SR_DGP_FORCE_CHOLMOD : 0), 1, err,
-        sizeof err);
+  /* forced: 0 the default (DCT, or MG-PCG with holes), 1 every frame by
+   * CHOLMOD, 2 holes by CHOLMOD */
+  for (int forced = 0; forced <= 2; forced++) {
+    static const unsigned fl[3] = { 0, SR_DGP_FORCE_CHOLMOD,
+      SR_DGP_MASKED_CHOLMOD
+    };
+    SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | fl[forced],
+        1, &err);
     double diff, tol;
-    ck_assert_msg (p != NULL, "%s", err);
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    ck_assert_msg (p != NULL, "%s", err.msg);
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
     for (int v = 0; v < n; v++)
       zd[v] = z[v];
     diff = sr_test_max_abs_diff_d (zd, ref, n);
     tol = 1e-5 * range_of (ref, n);
     printf ("dense %-28s %dx%d %s: max diff %.3g (tol %.3g)\n", what, w, h,
-        forced ? "cholmod" : "auto   ", diff, tol);
+        forced == 1 ? "cholmod" : forced == 2 ? "masked cholmod" : "auto   ",
+        diff, tol);
     ck_assert_msg (diff <= tol, "%s %dx%d forced=%d: max diff %g", what, w, h,
         forced, diff);
     sr_dgp_plan_free (p);
@@ -275,7 +280,7 @@ START_TEST (test_plane_exact)
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
   double mean = 0.0, tol;
-  char err[256];
+  SrError err;
 
   for (int f = 0; f < w * h; f++) {
     gx[f] = (float) a;
@@ -293,14 +298,14 @@ START_TEST (test_plane_exact)
     double diff;
     if (method < 2) {
       SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
-          (method ? SR_DGP_FORCE_CHOLMOD : 0), 1, err, sizeof err);
-      ck_assert_msg (p != NULL, "%s", err);
-      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+          (method ? SR_DGP_FORCE_CHOLMOD : 0), 1, &err);
+      ck_assert_msg (p != NULL, "%s", err.msg);
+      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
       sr_dgp_plan_free (p);
     } else {
       SrPoissonPlan *p = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1,
-          err, sizeof err);
-      ck_assert_msg (p != NULL, "%s", err);
+          &err);
+      ck_assert_msg (p != NULL, "%s", err.msg);
       sr_poisson_solve (p, gx, gy, 1.0, z);
       sr_poisson_plan_free (p);
     }
@@ -372,7 +377,7 @@ START_TEST (test_plane_with_holes)
   double sum[600], cnt[600];
   SrDgpPlan *p;
   SrDgpStats st;
-  char err[256];
+  SrError err;
 
   for (int f = 0; f < w * h; f++) {
     int i = f % w;
@@ -390,9 +395,10 @@ START_TEST (test_plane_with_holes)
       sum[vcomp[v]] += 0.5 * (v % nx) + 0.25 * (v / nx);
       cnt[vcomp[v]] += 1;
     }
-  p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 2.0, z), 0);
+  p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_MASKED_CHOLMOD, 1,
+      &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 2.0, z, NULL), 0);
   sr_dgp_plan_get_stats (p, &st);
   ck_assert_int_eq (st.masked, 1);
   ck_assert_int_eq (st.components, nc);
@@ -472,21 +478,20 @@ START_TEST (test_all_missing_is_nan)
 {
   int w = 9, h = 4, n = 50;
   float gx[36], gy[36], z[50];
-  char err[256];
-  SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err,
-      sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
+  SrError err;
+  SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
   for (int f = 0; f < 36; f++) {
     gx[f] = NAN;
     gy[f] = 0.0f;
   }
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   for (int v = 0; v < n; v++)
     ck_assert (isnan (z[v]));
   /* and the plan still works afterwards */
   for (int f = 0; f < 36; f++)
     gx[f] = 1.0f;
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   ck_assert_double_eq_tol (z[1] - z[0], 1.0, 1e-5);
   sr_dgp_plan_free (p);
 }
@@ -494,12 +499,12 @@ END_TEST
 
 START_TEST (test_bad_sizes)
 {
-  char err[256] = "";
-  ck_assert (sr_dgp_plan_new (0, 5, 0, 1, err, sizeof err) == NULL);
-  ck_assert_msg (strstr (err, "0x5") != NULL, "message: %s", err);
-  ck_assert (sr_dgp_plan_new (5, -2, 0, 1, err, sizeof err) == NULL);
-  ck_assert (sr_fc_plan_new (0, 0, 0, 1, err, sizeof err) == NULL);
-  ck_assert (sr_poisson_plan_new (40000, 2, 0, 1, err, sizeof err) == NULL);
+  SrError err;
+  ck_assert (sr_dgp_plan_new (0, 5, 0, 1, &err) == NULL);
+  ck_assert_msg (strstr (err.msg, "0x5") != NULL, "message: %s", err.msg);
+  ck_assert (sr_dgp_plan_new (5, -2, 0, 1, &err) == NULL);
+  ck_assert (sr_fc_plan_new (0, 0, 0, 1, &err) == NULL);
+  ck_assert (sr_poisson_plan_new (40000, 2, 0, 1, &err) == NULL);
 }
 END_TEST
 
@@ -524,17 +529,18 @@ run_sequence (int w, int h, int frames, int with_dense, int limits)
   float *gx = malloc (sizeof (float) * nf);
   float *za = malloc (sizeof (float) * n), *zb = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
-  char err[256];
+  SrError err;
   SrTestRng r;
   SrDgpPlan *pa, *pb;
 
   sr_test_rng_seed (&r, 1234 + w);
   random_gradients (&r, nf, g0x, gy);
-  pa = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (pa != NULL, "%s", err);
-  pb = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_NO_UPDOWN, 1,
-      err, sizeof err);
-  ck_assert_msg (pb != NULL, "%s", err);
+  pa = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_MASKED_CHOLMOD,
+      1, &err);
+  ck_assert_msg (pa != NULL, "%s", err.msg);
+  pb = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_NO_UPDOWN |
+      SR_DGP_MASKED_CHOLMOD, 1, &err);
+  ck_assert_msg (pb != NULL, "%s", err.msg);
   /* limits: 0 the plan's (adaptive) defaults, 1 updown always, 2 tight */
   if (limits == 1)
     sr_dgp_plan_set_updown_limits (pa, 100000, 1000000);
@@ -554,12 +560,12 @@ run_sequence (int w, int h, int frames, int with_dense, int limits)
     }
     if (t % 5 == 4)
       gx[0] = gx[1] = gx[w] = gx[w + 1] = NAN;   /* isolates vertex (1,1) */
-    ck_assert_int_eq (sr_dgp_solve (pa, gx, gy, 1.0, za), 0);
+    ck_assert_int_eq (sr_dgp_solve (pa, gx, gy, 1.0, za, NULL), 0);
     sr_dgp_plan_get_stats (pa, &st);
     ck_assert_msg (st.residual < 1e-9, "frame %d residual %g", t, st.residual);
     updowns += st.updown_columns > 0 && !st.refactorised;
     refacts += st.refactorised;
-    ck_assert_int_eq (sr_dgp_solve (pb, gx, gy, 1.0, zb), 0);
+    ck_assert_int_eq (sr_dgp_solve (pb, gx, gy, 1.0, zb, NULL), 0);
     for (int v = 0; v < n; v++)
       ref[v] = zb[v];
     rng = range_of (ref, n);
@@ -701,12 +707,11 @@ START_TEST (test_analytic_rmse)
   float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), mean = 0.0, rng, gmax = 0.0;
-  char err[256];
+  SrError err;
   SrDgpPlan *pd = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
-      SR_DGP_LAZY_CHOLMOD, 1, err, sizeof err);
-  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
-  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
-      sizeof err);
+      SR_DGP_LAZY_CHOLMOD, 1, &err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
   SrTestRng r;
 
   ck_assert (pd && pf && pp);
@@ -733,7 +738,7 @@ START_TEST (test_analytic_rmse)
     for (int m = 0; m < 3; m++) {
       double acc = 0.0;
       if (m == 0)
-        ck_assert_int_eq (sr_dgp_solve (pd, gx, gy, 1.0, z), 0);
+        ck_assert_int_eq (sr_dgp_solve (pd, gx, gy, 1.0, z, NULL), 0);
       else if (m == 1)
         sr_fc_solve (pf, gx, gy, 1.0, z);
       else
@@ -769,9 +774,9 @@ START_TEST (test_fc_periodic)
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), mean = 0.0, acc = 0.0;
   const double kx = 2 * M_PI * 2 / w, ky = 2 * M_PI * 1 / h;
-  char err[256];
-  SrFcPlan *p = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
+  SrError err;
+  SrFcPlan *p = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
   for (int f = 0; f < nf; f++) {
     double x = f % w + 0.5, y = f / w + 0.5;
     gx[f] = (float) (kx * cos (kx * x) * sin (ky * y));
@@ -799,10 +804,9 @@ START_TEST (test_baselines_nan)
 {
   int w = 8, h = 6, nx = 9, n = 63;
   float gx[48], gy[48], z[63];
-  char err[256];
-  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
-      sizeof err);
-  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  SrError err;
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
   ck_assert (pp && pf);
   for (int f = 0; f < 48; f++) {
     gx[f] = 0.2f;

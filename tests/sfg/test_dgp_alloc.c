@@ -11,6 +11,7 @@
 
 #include "sfg/dgp.h"
 #include "sfg/baselines.h"
+#include "sfg/sfg.h"
 
 extern void *__libc_malloc (size_t);
 extern void *__libc_calloc (size_t, size_t);
@@ -55,19 +56,19 @@ fill (void)
 
 START_TEST (test_dgp_steady_state)
 {
-  char err[256];
+  SrError err;
   long before, used;
   int rc = 0, cols = 0, refs = 0;
-  SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE, 1, err,
-      sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
+  SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE |
+      SR_DGP_MASKED_CHOLMOD, 1, &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
   fill ();
 
   /* full grid: DCT */
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   before = n_alloc;
   for (int k = 0; k < 5; k++)
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
   used = n_alloc - before;
   ck_assert_int_eq (rc, 0);
   ck_assert_int_eq (used, 0);
@@ -75,10 +76,10 @@ START_TEST (test_dgp_steady_state)
   /* same mask, supernodal factor */
   for (int f = 0; f < W * H; f += 37)
     gx[f] = NAN;
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   before = n_alloc;
   for (int k = 0; k < 5; k++)
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
   used = n_alloc - before;
   ck_assert_int_eq (rc, 0);
   ck_assert_int_eq (used, 0);
@@ -86,16 +87,16 @@ START_TEST (test_dgp_steady_state)
   /* after an updown (simplicial factor), then more updown frames */
   sr_dgp_plan_set_updown_limits (p, 100000, 1000000);
   gx[5] = NAN;
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   before = n_alloc;
   for (int k = 0; k < 5; k++) {
     SrDgpStats st;
     gx[200 + 3 * k] = NAN;
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
     sr_dgp_plan_get_stats (p, &st);
     cols += st.updown_columns > 0;
     refs += st.refactorised;
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z);
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
   }
   used = n_alloc - before;
   ck_assert_int_eq (rc, 0);
@@ -108,11 +109,10 @@ END_TEST
 
 START_TEST (test_baselines_steady_state)
 {
-  char err[256];
+  SrError err;
   long before, used;
-  SrFcPlan *f = sr_fc_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
-  SrPoissonPlan *q = sr_poisson_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, err,
-      sizeof err);
+  SrFcPlan *f = sr_fc_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  SrPoissonPlan *q = sr_poisson_plan_new (W, H, SR_SFG_FFTW_ESTIMATE, 1, &err);
   ck_assert (f && q);
   fill ();
   gy[17] = NAN;
@@ -130,13 +130,51 @@ START_TEST (test_baselines_steady_state)
 }
 END_TEST
 
+/* MG-PCG through the stage's entry point: after the first frame with
+ * holes, frames whose holes move every frame (and full frames between
+ * them) allocate nothing. */
+START_TEST (test_mg_moving_holes)
+{
+  SrError err;
+  SrSfgOptions o;
+  SrSfgSolver *s;
+  long before, used;
+  int rc = 0, its = 0;
+
+  sr_sfg_options_init (&o);
+  o.planning = SR_SFG_PLANNING_ESTIMATE;
+  s = sr_sfg_solver_new (SR_SFG_METHOD_DGP, W, H, &o, &err);
+  ck_assert_msg (s != NULL, "%s", err.msg);
+  fill ();
+  for (int f = 0; f < W * H; f += 41)
+    gx[f] = NAN;
+  ck_assert_int_eq (sr_sfg_solver_solve (s, gx, gy, 1.0, z, &err), SR_OK);
+  before = n_alloc;
+  for (int k = 0; k < 6; k++) {
+    SrDgpStats st;
+    fill ();
+    for (int f = 3 * k; f < W * H; f += 37 + k)
+      gx[f] = NAN;
+    if (k == 3)
+      fill ();                  /* a frame without holes */
+    rc |= sr_sfg_solver_solve (s, gx, gy, 1.0, z, &err);
+    sr_dgp_plan_get_stats (sr_sfg_solver_dgp (s), &st);
+    its += st.iterations;
+  }
+  used = n_alloc - before;
+  ck_assert_int_eq (rc, 0);
+  ck_assert_int_gt (its, 0);    /* the masked path did run */
+  ck_assert_int_eq (used, 0);
+  sr_sfg_solver_free (s);
+}
+END_TEST
+
 /* the counter works: a plan does allocate */
 START_TEST (test_counter_counts)
 {
-  char err[256];
+  SrError err;
   long before = n_alloc;
-  SrDgpPlan *p = sr_dgp_plan_new (8, 8, SR_DGP_FFTW_ESTIMATE, 1, err,
-      sizeof err);
+  SrDgpPlan *p = sr_dgp_plan_new (8, 8, SR_DGP_FFTW_ESTIMATE, 1, &err);
   ck_assert (p != NULL);
   ck_assert_int_gt (n_alloc - before, 0);
   sr_dgp_plan_free (p);
@@ -153,6 +191,7 @@ main (void)
   tcase_add_test (tc, test_counter_counts);
   tcase_add_test (tc, test_dgp_steady_state);
   tcase_add_test (tc, test_baselines_steady_state);
+  tcase_add_test (tc, test_mg_moving_holes);
   suite_add_tcase (s, tc);
   sr = srunner_create (s);
   srunner_run_all (sr, CK_NORMAL);

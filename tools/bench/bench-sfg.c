@@ -1,51 +1,39 @@
-/* bench-sfg: per-frame cost of the surface-from-gradient solvers, side by
- * side in one run (docs/sfgblend.md quotes its output).
+/* bench-sfg: per-frame cost of the surface-from-gradients solvers, side by
+ * side in one run (docs/sfgblend.md quotes its output). Every solver is
+ * made through the stage's entry point (sfg/sfg.h).
  *
- *   bench-sfg [--frames N] [--threads T] [--sizes WxH,WxH...] [--no-gemm]
+ *   bench-sfg [--frames N] [--threads T] [--sizes WxH,WxH...] [--gemm]
+ *             [--holes P,P...] [--tol T]
  *
- * For each size: dgp on a full grid (DCT-I), the same system solved by
- * CHOLMOD per frame after a one-time factorisation (the baseline), the
- * masked path with a static 2% random mask, with 10 of its facets flipped
- * a frame, and with a 2% disc that moves one pixel a frame (the last two
- * by cholmod_updown), the GEMM route of the
- * same eigen-decomposition (four dgemm), fc and poisson. Median and p95 in
- * ms, and ratios to dgp. */
+ * For each size: dgp on a full grid (DCT-I); then, for each hole fraction
+ * (default 1% and 3%), highlight-like holes (discs of radius 1-4 px at new
+ * random places every frame) on a field that drifts one pixel a frame:
+ * the first frame with holes of a fresh solver, the frames after it
+ * (MG-PCG, warm-started), their ratio to the full-grid frame, and the
+ * largest difference to the exact CHOLMOD minimiser over the range, with
+ * the NaN vertices compared; the first masked frame by CHOLMOD (the old
+ * live path); fc and poisson; with --gemm the GEMM route of the full-grid
+ * eigen-decomposition. Median and p95 in ms. */
+#include "sfg/sfg.h"
 #include "sfg/dgp.h"
-#include "sfg/baselines.h"
+#include "benchutil.h"
 
 #include <cblas.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-static double
-now_ms (void)
-{
-  struct timespec t;
-  clock_gettime (CLOCK_MONOTONIC, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
-
-static int
-cmp_double (const void *a, const void *b)
-{
-  double x = *(const double *) a, y = *(const double *) b;
-  return x < y ? -1 : x > y;
-}
 
 typedef struct {
   double median, p95;
 } Stat;
 
 static Stat
-stat_of (double *t, int n)
+stat_of (const double *t, int n)
 {
   Stat s;
-  qsort (t, n, sizeof (double), cmp_double);
-  s.median = n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-  s.p95 = t[(int) ceil (0.95 * n) - 1 < 0 ? 0 : (int) ceil (0.95 * n) - 1];
+  s.median = sr_bench_median (t, n);
+  s.p95 = sr_bench_quantile (t, n, 0.95);
   return s;
 }
 
@@ -59,14 +47,40 @@ uniform (void)
   return (rng_state >> 11) * (1.0 / 9007199254740992.0);
 }
 
+/* A smooth surface with texture, shifted by `shift` pixels (a frame of a
+ * slowly moving scene). */
 static void
-field (int w, int h, float *gx, float *gy)
+field (int w, int h, double shift, float *gx, float *gy)
 {
   for (int j = 0; j < h; j++)
     for (int i = 0; i < w; i++) {
-      gx[j * w + i] = (float) (0.3 * sin (0.05 * i) + 0.1 * (uniform () - 0.5));
-      gy[j * w + i] = (float) (0.2 * cos (0.07 * j) + 0.1 * (uniform () - 0.5));
+      double x = i + shift, y = j;
+      gx[j * w + i] = (float) (0.3 * cos (0.05 * x) * (1 + 0.2 * sin (0.03 * y))
+          + 0.05 * sin (0.9 * x + 0.7 * y));
+      gy[j * w + i] = (float) (0.2 * cos (0.07 * y) + 0.006 * sin (0.05 * x)
+          * cos (0.03 * y) * 10 + 0.05 * cos (0.8 * x - 0.6 * y));
     }
+}
+
+/* Discs of radius 1-4 px at random places until `frac` of the facets are
+ * missing. */
+static void
+holes (int w, int h, double frac, float *gx)
+{
+  long nf = (long) w * h, want = (long) (frac * nf), got = 0;
+  while (got < want) {
+    double r = 1.0 + 3.0 * uniform (), cx = uniform () * w, cy = uniform () * h;
+    for (int j = (int) (cy - r); j <= (int) (cy + r); j++)
+      for (int i = (int) (cx - r); i <= (int) (cx + r); i++) {
+        double dx = i + 0.5 - cx, dy = j + 0.5 - cy;
+        if (i < 0 || j < 0 || i >= w || j >= h || dx * dx + dy * dy > r * r)
+          continue;
+        if (!isnan (gx[j * w + i])) {
+          gx[j * w + i] = NAN;
+          got++;
+        }
+      }
+  }
 }
 
 /* The GEMM route: z = V_y (F o (V_y B V_x)) V_x with the dense cosine
@@ -145,182 +159,193 @@ gemm_free (Gemm * g)
 static void
 row (const char *name, Stat s, Stat ref)
 {
-  printf ("  %-34s median %8.2f ms   p95 %8.2f ms   x%.2f of dgp\n", name,
+  printf ("  %-40s median %8.2f ms   p95 %8.2f ms   x%.2f of dgp\n", name,
       s.median, s.p95, s.median / ref.median);
 }
 
-static double
-max_diff (const float *a, const float *b, int n)
+static double tolerance = 0.0;        /* 0: the solver's default */
+
+static SrSfgSolver *
+solver (SrSfgMethod m, int w, int h, SrSfgPlanning pl, SrSfgMasked mk,
+    int threads)
 {
-  double m = 0;
-  for (int v = 0; v < n; v++)
-    if (!isnan (a[v]) && !isnan (b[v]))
-      m = fmax (m, fabs ((double) a[v] - b[v]));
-  return m;
+  SrSfgOptions o;
+  SrError err;
+  SrSfgSolver *s;
+  sr_sfg_options_init (&o);
+  o.planning = pl;
+  o.masked = mk;
+  o.threads = threads;
+  o.tolerance = tolerance;
+  s = sr_sfg_solver_new (m, w, h, &o, &err);
+  if (!s) {
+    fprintf (stderr, "bench-sfg: %s\n", err.msg);
+    exit (1);
+  }
+  return s;
 }
 
 static void
-bench_size (int w, int h, int frames, int threads, int do_gemm)
+solve (SrSfgSolver * s, const float *gx, const float *gy, float *z)
 {
-  int nf = w * h, nv = (w + 1) * (h + 1), slow = frames < 10 ? frames : 10;
-  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
-  float *gm = malloc (sizeof (float) * nf);
-  float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
-  double *t = malloc (sizeof (double) * (frames + 1)), t0, t_an, t_fact;
-  char err[256];
-  Stat dgp, s;
-  SrDgpPlan *p, *pc;
-  SrDgpStats st;
+  SrError err;
+  if (sr_sfg_solver_solve (s, gx, gy, 1.0, z, &err) != SR_OK) {
+    fprintf (stderr, "bench-sfg: %s\n", err.msg);
+    exit (1);
+  }
+}
 
-  field (w, h, gx, gy);
+/* max |a - b| over the range of b, and the count of vertices NaN in one
+ * but not the other */
+static double
+rel_diff (const float *a, const float *b, int n, int *nan_mismatch)
+{
+  double m = 0, lo = INFINITY, hi = -INFINITY;
+  *nan_mismatch = 0;
+  for (int v = 0; v < n; v++) {
+    if (isnan (a[v]) != isnan (b[v])) {
+      (*nan_mismatch)++;
+      continue;
+    }
+    if (isnan (b[v]))
+      continue;
+    m = fmax (m, fabs ((double) a[v] - b[v]));
+    lo = fmin (lo, b[v]);
+    hi = fmax (hi, b[v]);
+  }
+  return hi > lo ? m / (hi - lo) : m;
+}
+
+static void
+bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp)
+{
+  int nf = w * h, nv = (w + 1) * (h + 1), checks = 3, iters = 0;
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
+  double *t = malloc (sizeof (double) * frames), t0, first, worst = 0;
+  int nanbad = 0, mism;
+  SrSfgSolver *s = solver (SR_SFG_METHOD_DGP, w, h, SR_SFG_PLANNING_WISDOM,
+      SR_SFG_MASKED_MG, threads);
+  SrSfgSolver *c = solver (SR_SFG_METHOD_DGP, w, h, SR_SFG_PLANNING_ESTIMATE,
+      SR_SFG_MASKED_CHOLMOD, 1);
+  SrDgpStats st;
+  char name[64];
+  Stat sh;
+
+  field (w, h, 0, gx, gy);
+  holes (w, h, frac, gx);
+  t0 = sr_bench_now_ms ();
+  solve (s, gx, gy, z);
+  first = sr_bench_now_ms () - t0;
+  for (int k = 0; k < frames; k++) {
+    field (w, h, k + 1, gx, gy);
+    holes (w, h, frac, gx);
+    t0 = sr_bench_now_ms ();
+    solve (s, gx, gy, z);
+    t[k] = sr_bench_now_ms () - t0;
+    sr_dgp_plan_get_stats (sr_sfg_solver_dgp (s), &st);
+    iters += st.iterations;
+    if (k >= frames - checks) {
+      solve (c, gx, gy, z2);
+      worst = fmax (worst, rel_diff (z, z2, nv, &mism));
+      nanbad += mism;
+    }
+  }
+  sh = stat_of (t, frames);
+  snprintf (name, sizeof name, "masked %.0f%% moving holes (MG-PCG)",
+      100 * frac);
+  row (name, sh, dgp);
+  printf ("    first frame with holes %.1f ms (x%.2f of dgp); frame with "
+      "holes x%.2f of one without; %.1f PCG iterations a frame\n", first,
+      first / dgp.median, sh.median / dgp.median, (double) iters / frames);
+  printf ("    vs exact CHOLMOD on the last %d frames: max |diff| %.2g of "
+      "the range, %d NaN vertices differ\n", checks, worst, nanbad);
+  sr_sfg_solver_free (s);
+  sr_sfg_solver_free (c);
+  free (gx);
+  free (gy);
+  free (z);
+  free (z2);
+  free (t);
+}
+
+static void
+bench_size (int w, int h, int frames, int threads, int do_gemm,
+    const double *fracs, int nfracs)
+{
+  int nf = w * h, nv = (w + 1) * (h + 1);
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
+  double *t = malloc (sizeof (double) * (frames + 1)), t0;
+  Stat dgp;
+  SrSfgSolver *p;
+
+  field (w, h, 0, gx, gy);
   printf ("%dx%d (%d vertices), %d frames, FFTW threads %d\n", w, h, nv,
       frames, threads);
 
-  t0 = now_ms ();
-  p = sr_dgp_plan_new (w, h, SR_DGP_LAZY_CHOLMOD, threads, err, sizeof err);
-  if (!p) {
-    fprintf (stderr, "bench-sfg: %s\n", err);
-    exit (1);
-  }
-  printf ("  plan dgp (FFTW_MEASURE DCT-I)      %8.1f ms, once per size\n",
-      now_ms () - t0);
-  sr_dgp_solve (p, gx, gy, 1.0, z);
+  t0 = sr_bench_now_ms ();
+  p = solver (SR_SFG_METHOD_DGP, w, h, SR_SFG_PLANNING_MEASURE,
+      SR_SFG_MASKED_MG, threads);
+  printf ("  plan dgp (FFTW_MEASURE or wisdom)        %8.1f ms, once per "
+      "size\n", sr_bench_now_ms () - t0);
+  solve (p, gx, gy, z);
   for (int k = 0; k < frames; k++) {
-    t0 = now_ms ();
-    sr_dgp_solve (p, gx, gy, 1.0, z);
-    t[k] = now_ms () - t0;
+    t0 = sr_bench_now_ms ();
+    solve (p, gx, gy, z);
+    t[k] = sr_bench_now_ms () - t0;
   }
   dgp = stat_of (t, frames);
   row ("dgp full grid (DCT-I)", dgp, dgp);
+  sr_sfg_solver_free (p);
 
-  /* the baseline: the same system by CHOLMOD, one pinned vertex */
-  t0 = now_ms ();
-  pc = sr_dgp_plan_new (w, h, SR_DGP_FORCE_CHOLMOD | SR_DGP_FFTW_ESTIMATE, 1,
-      err, sizeof err);
-  t_an = now_ms () - t0;
-  t0 = now_ms ();
-  sr_dgp_solve (pc, gx, gy, 1.0, z2);
-  t_fact = now_ms () - t0;
-  for (int k = 0; k < slow; k++) {
-    t0 = now_ms ();
-    sr_dgp_solve (pc, gx, gy, 1.0, z2);
-    t[k] = now_ms () - t0;
-  }
-  s = stat_of (t, slow);
-  printf ("  CHOLMOD analyse %.0f ms, factorise + first solve %.0f ms "
-      "(once)\n", t_an, t_fact);
-  row ("CHOLMOD per-frame solve", s, dgp);
-  printf ("  dgp vs CHOLMOD: %.2fx faster, max |diff| %.2g\n",
-      s.median / dgp.median, max_diff (z, z2, nv));
-  sr_dgp_plan_free (pc);
+  for (int q = 0; q < nfracs; q++)
+    bench_holes (w, h, fracs[q], frames, threads, dgp);
 
-  /* masked, static 2% random facets: one factorisation, then solves */
-  memcpy (gm, gx, sizeof (float) * nf);
-  for (int f = 0; f < nf; f++)
-    if (uniform () < 0.02)
-      gm[f] = NAN;
-  t0 = now_ms ();
-  sr_dgp_solve (p, gm, gy, 1.0, z);
-  printf ("  masked: analyse + factorise + solve %.0f ms (first frame)\n",
-      now_ms () - t0);
-  for (int k = 0; k < slow; k++) {
-    t0 = now_ms ();
-    sr_dgp_solve (p, gm, gy, 1.0, z);
-    t[k] = now_ms () - t0;
-  }
-  row ("masked 2% random, static mask", stat_of (t, slow), dgp);
-
-  /* the same mask with 10 facets flipped a frame: a mask that barely
-   * changes */
+  /* the old live path: the first masked frame by CHOLMOD */
   {
-    int cols = 0, refs = 0;
-    for (int k = 0; k < slow; k++) {
-      for (int q = 0; q < 10; q++) {
-        int f = (int) (uniform () * nf);
-        gm[f] = isnan (gm[f]) ? gx[f] : NAN;
-      }
-      t0 = now_ms ();
-      sr_dgp_solve (p, gm, gy, 1.0, z);
-      t[k] = now_ms () - t0;
-      sr_dgp_plan_get_stats (p, &st);
-      cols += st.updown_columns;
-      refs += st.refactorised;
-    }
-    row ("masked 2%, 10 facets flip a frame", stat_of (t, slow), dgp);
-    printf ("    (%d updown columns a frame, %d of %d frames "
-        "refactorised)\n", cols / slow, refs, slow);
+    SrSfgSolver *c = solver (SR_SFG_METHOD_DGP, w, h,
+        SR_SFG_PLANNING_ESTIMATE, SR_SFG_MASKED_CHOLMOD, 1);
+    float *gm = malloc (sizeof (float) * nf);
+    memcpy (gm, gx, sizeof (float) * nf);
+    holes (w, h, 0.02, gm);
+    t0 = sr_bench_now_ms ();
+    solve (c, gm, gy, z2);
+    t[0] = sr_bench_now_ms () - t0;
+    printf ("  CHOLMOD first masked frame (analyse, factorise, solve) "
+        "%.0f ms (x%.0f of dgp)\n", t[0], t[0] / dgp.median);
+    free (gm);
+    sr_sfg_solver_free (c);
   }
-
-  /* masked, a 2% disc moving one pixel a frame: cholmod_updown */
-  {
-    double rad = sqrt (0.02 * nf / M_PI);
-    int cols = 0, refs = 0;
-    for (int k = -1; k < slow; k++) {
-      memcpy (gm, gx, sizeof (float) * nf);
-      for (int j = 0; j < h; j++)
-        for (int i = 0; i < w; i++) {
-          double dx = i + 0.5 - (0.4 * w + k + 1), dy = j + 0.5 - 0.5 * h;
-          if (dx * dx + dy * dy < rad * rad)
-            gm[j * w + i] = NAN;
-        }
-      t0 = now_ms ();
-      sr_dgp_solve (p, gm, gy, 1.0, z);
-      if (k >= 0) {
-        t[k] = now_ms () - t0;
-        sr_dgp_plan_get_stats (p, &st);
-        cols += st.updown_columns;
-        refs += st.refactorised;
-      }
-    }
-    s = stat_of (t, slow);
-    row ("masked 2% disc moving 1 px/frame", s, dgp);
-    printf ("    (%d updown columns a frame, %d of %d frames "
-        "refactorised)\n", cols / slow, refs, slow);
-  }
-  sr_dgp_plan_free (p);
 
   if (do_gemm) {
     Gemm *g = gemm_new (w, h);
+    int slow = frames < 10 ? frames : 10;
     gemm_solve (g, w, h, gx, gy, z2);
     for (int k = 0; k < slow; k++) {
-      t0 = now_ms ();
+      t0 = sr_bench_now_ms ();
       gemm_solve (g, w, h, gx, gy, z2);
-      t[k] = now_ms () - t0;
+      t[k] = sr_bench_now_ms () - t0;
     }
     row ("GEMM route (4 dgemm, OpenBLAS)", stat_of (t, slow), dgp);
-    {
-      SrDgpPlan *q = sr_dgp_plan_new (w, h, SR_DGP_LAZY_CHOLMOD, 1, err,
-          sizeof err);
-      sr_dgp_solve (q, gx, gy, 1.0, z);
-      printf ("    (GEMM vs DCT max |diff| %.2g)\n", max_diff (z, z2, nv));
-      sr_dgp_plan_free (q);
-    }
     gemm_free (g);
   }
 
-  {
-    SrFcPlan *f = sr_fc_plan_new (w, h, 0, threads, err, sizeof err);
-    SrPoissonPlan *q = sr_poisson_plan_new (w, h, 0, threads, err, sizeof err);
-    sr_fc_solve (f, gx, gy, 1.0, z);
+  for (int m = SR_SFG_METHOD_FC; m <= SR_SFG_METHOD_POISSON; m++) {
+    SrSfgSolver *b = solver (m, w, h, SR_SFG_PLANNING_MEASURE,
+        SR_SFG_MASKED_MG, threads);
+    solve (b, gx, gy, z);
     for (int k = 0; k < frames; k++) {
-      t0 = now_ms ();
-      sr_fc_solve (f, gx, gy, 1.0, z);
-      t[k] = now_ms () - t0;
+      t0 = sr_bench_now_ms ();
+      solve (b, gx, gy, z);
+      t[k] = sr_bench_now_ms () - t0;
     }
-    row ("fc (Frankot-Chellappa)", stat_of (t, frames), dgp);
-    sr_poisson_solve (q, gx, gy, 1.0, z);
-    for (int k = 0; k < frames; k++) {
-      t0 = now_ms ();
-      sr_poisson_solve (q, gx, gy, 1.0, z);
-      t[k] = now_ms () - t0;
-    }
-    row ("poisson (DCT-II, Neumann)", stat_of (t, frames), dgp);
-    sr_fc_plan_free (f);
-    sr_poisson_plan_free (q);
+    row (m == SR_SFG_METHOD_FC ? "fc (Frankot-Chellappa)" :
+        "poisson (DCT-II, Neumann)", stat_of (t, frames), dgp);
+    sr_sfg_solver_free (b);
   }
   free (gx);
   free (gy);
-  free (gm);
   free (z);
   free (z2);
   free (t);
@@ -329,8 +354,9 @@ bench_size (int w, int h, int frames, int threads, int do_gemm)
 int
 main (int argc, char **argv)
 {
-  int frames = 30, threads = 1, do_gemm = 1;
-  const char *sizes = "640x480,1280x720";
+  int frames = 30, threads = 1, do_gemm = 0, nfracs = 0;
+  const char *sizes = "640x480,1280x720", *hl = "0.01,0.03";
+  double fracs[8];
   char *copy, *tok, *save = NULL;
 
   for (int a = 1; a < argc; a++) {
@@ -340,11 +366,17 @@ main (int argc, char **argv)
       threads = atoi (argv[++a]);
     else if (!strcmp (argv[a], "--sizes") && a + 1 < argc)
       sizes = argv[++a];
+    else if (!strcmp (argv[a], "--holes") && a + 1 < argc)
+      hl = argv[++a];
+    else if (!strcmp (argv[a], "--tol") && a + 1 < argc)
+      tolerance = atof (argv[++a]);
+    else if (!strcmp (argv[a], "--gemm"))
+      do_gemm = 1;
     else if (!strcmp (argv[a], "--no-gemm"))
       do_gemm = 0;
     else {
       fprintf (stderr, "usage: %s [--frames N] [--threads T] "
-          "[--sizes WxH,...] [--no-gemm]\n", argv[0]);
+          "[--sizes WxH,...] [--holes P,...] [--tol T] [--gemm]\n", argv[0]);
       return 2;
     }
   }
@@ -352,7 +384,23 @@ main (int argc, char **argv)
     fprintf (stderr, "bench-sfg: --frames and --threads must be >= 1\n");
     return 2;
   }
+  copy = strdup (hl);
+  for (tok = strtok_r (copy, ",", &save); tok && nfracs < 8;
+      tok = strtok_r (NULL, ",", &save)) {
+    double f = atof (tok);
+    if (!(f > 0 && f < 0.5)) {
+      fprintf (stderr, "bench-sfg: hole fraction '%s' is not in (0, 0.5)\n",
+          tok);
+      return 2;
+    }
+    fracs[nfracs++] = f;
+  }
+  free (copy);
   setvbuf (stdout, NULL, _IOLBF, 0);
+  /* CHOLMOD's BLAS threads spin after each call and would take the cores
+   * from the solvers timed next to them */
+  openblas_set_num_threads (1);
+  save = NULL;
   copy = strdup (sizes);
   for (tok = strtok_r (copy, ",", &save); tok; tok = strtok_r (NULL, ",", &save)) {
     int w, h;
@@ -360,7 +408,7 @@ main (int argc, char **argv)
       fprintf (stderr, "bench-sfg: size '%s' is not WxH\n", tok);
       return 2;
     }
-    bench_size (w, h, frames, threads, do_gemm);
+    bench_size (w, h, frames, threads, do_gemm, fracs, nfracs);
   }
   free (copy);
   return 0;

@@ -18,11 +18,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "sfg/dgp.h"
+#include "sfg/sfg.h"
 #include "io/mesh.h"
 #include "io/npy.h"
 #include "io/ply.h"
-#include "sfg/baselines.h"
 #include "rough/surface.h"
 
 static const char *usage_text =
@@ -123,8 +122,7 @@ cmd_gtsfg (int argc, char **argv)
   }
   if (!method || !hpath || !dir)
     return usage_error ("gtsfg needs --method, --height and -o");
-  if (strcmp (method, "dgp") && strcmp (method, "fc")
-      && strcmp (method, "poisson"))
+  if (sr_sfg_method_from_name (method) < 0)
     return usage_error ("gtsfg: --method must be dgp, fc or poisson");
   if (read_grid (hpath, &gt) != 0)
     return 1;
@@ -146,36 +144,21 @@ cmd_gtsfg (int argc, char **argv)
   }
   gt_gradient (gt.data, w, h, gx, gy);
 
-  /* FFTW_ESTIMATE: each plan solves one frame, so measuring would cost
+  /* FFTW_ESTIMATE: each solver runs one frame, so measuring would cost
    * more than it saves. */
-  if (!strcmp (method, "dgp")) {
-    SrDgpPlan *pl = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err,
-        sizeof err);
-    if (!pl || sr_dgp_solve (pl, gx, gy, 1.0, z) != 0) {
-      fprintf (stderr, "skineval-helper: dgp: %s\n",
-          pl ? sr_dgp_plan_error (pl) : err);
-      sr_dgp_plan_free (pl);
+  {
+    SrSfgOptions o;
+    SrError se;
+    SrSfgSolver *sv;
+    sr_sfg_options_init (&o);
+    o.planning = SR_SFG_PLANNING_ESTIMATE;
+    sv = sr_sfg_solver_new (sr_sfg_method_from_name (method), w, h, &o, &se);
+    if (!sv || sr_sfg_solver_solve (sv, gx, gy, 1.0, z, &se) != SR_OK) {
+      fprintf (stderr, "skineval-helper: %s: %s\n", method, se.msg);
+      sr_sfg_solver_free (sv);
       goto done;
     }
-    sr_dgp_plan_free (pl);
-  } else if (!strcmp (method, "fc")) {
-    SrFcPlan *pl = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
-        sizeof err);
-    if (!pl) {
-      fprintf (stderr, "skineval-helper: fc: %s\n", err);
-      goto done;
-    }
-    sr_fc_solve (pl, gx, gy, 1.0, z);
-    sr_fc_plan_free (pl);
-  } else {
-    SrPoissonPlan *pl = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1,
-        err, sizeof err);
-    if (!pl) {
-      fprintf (stderr, "skineval-helper: poisson: %s\n", err);
-      goto done;
-    }
-    sr_poisson_solve (pl, gx, gy, 1.0, z);
-    sr_poisson_plan_free (pl);
+    sr_sfg_solver_free (sv);
   }
 
   surf = sr_surface_new (w + 1, h + 1, 2);

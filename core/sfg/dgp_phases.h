@@ -1,0 +1,91 @@
+/* sfg/dgp_phases.h: the phases of the DGP solve, as dgp.c strings them
+ * together (internal to core/sfg; tests and benchmarks may use them).
+ *
+ *   dgp_local_shaping.c   the facet targets and the right-hand side b
+ *   dgp_full_grid.c       L z = b on the full grid: DCT-I, exact
+ *   dgp_parts.c           connected parts of the valid facets
+ *   dgp_masked_mg.c       L_valid z = b: conjugate gradients preconditioned
+ *                         by a multigrid V-cycle (the live path)
+ *   dgp_masked_cholmod.c  L_valid z = b: CHOLMOD (exact reference path)
+ *
+ * Vertex v = j*(W+1)+i; facet f = j*W+i has the corners v, v+1, v+nx,
+ * v+nx+1 (nx = W+1).
+ */
+#ifndef SR_SFG_DGP_PHASES_H
+#define SR_SFG_DGP_PHASES_H
+
+#include "common/status.h"
+#include "sfg/dgp.h"
+#include "sfg/fftw_wisdom.h"
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- full grid (dgp_full_grid.c) ---- */
+typedef struct SrDgpDct SrDgpDct;
+SrDgpDct *sr_dgp_dct_new (int w, int h, SrSfgPlanMode mode, int threads,
+    SrError * err);
+void sr_dgp_dct_free (SrDgpDct * d);
+/* The (W+1)(H+1) doubles the solve works in (FFTW-aligned). */
+double *sr_dgp_dct_buffer (SrDgpDct * d);
+/* buf holds b on entry, the solution with zero plain mean on return. */
+void sr_dgp_dct_solve (SrDgpDct * d);
+/* 1 if the plan is a measured one (from wisdom or planned). */
+int sr_dgp_dct_measured (const SrDgpDct * d);
+
+/* ---- connected parts (dgp_parts.c) ---- */
+typedef struct {
+  int w, h, nx, nv, nf;
+  uint8_t *mask;        /* nf: 1 valid facet */
+  int *comp;            /* nv: part of the vertex, -1 no valid facet */
+  int *uf;              /* nv: union-find scratch */
+  uint8_t *pin;         /* nv: 1 first vertex of its part, or isolated */
+  int *count;           /* nv (ncomp used): vertices of each part */
+  double *sum;          /* nv (ncomp used): scratch for the means */
+  int ncomp, nisolated;
+} SrDgpParts;
+
+SrStatus sr_dgp_parts_init (SrDgpParts * p, int w, int h, SrError * err);
+void sr_dgp_parts_clear (SrDgpParts * p);
+/* Reads the mask from gx, gy; returns the number of missing facets. */
+int sr_dgp_parts_mask (SrDgpParts * p, const float *gx, const float *gy);
+/* Labels the parts of p->mask (8-neighbour facets share a vertex). */
+void sr_dgp_parts_label (SrDgpParts * p);
+/* Subtracts each part's mean from x and writes z = x * scale, NaN at
+ * vertices of no valid facet. */
+void sr_dgp_parts_output (SrDgpParts * p, const double *x, double scale,
+    float *z);
+/* y = L_valid x (the masked normal matrix, matrix-free from p->mask). */
+void sr_dgp_apply_masked (const SrDgpParts * p, const double *x, double *y);
+
+/* ---- masked, multigrid-preconditioned CG (dgp_masked_mg.c) ---- */
+typedef struct SrDgpMg SrDgpMg;
+SrDgpMg *sr_dgp_mg_new (int w, int h, SrError * err);
+void sr_dgp_mg_free (SrDgpMg * m);
+/* Solves L_valid x = b for the labelled parts, x warm-started from its
+ * content (NaN or isolated entries are reset). Relative residual target
+ * tol; stops after max_iter. */
+SrStatus sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * parts,
+    const double *b, double *x, double tol, int max_iter, SrDgpStats * st,
+    SrError * err);
+/* Bytes the solver needs for a W x H field (before allocating it). */
+double sr_dgp_mg_bytes (int w, int h);
+
+/* ---- masked, CHOLMOD (dgp_masked_cholmod.c) ---- */
+typedef struct SrDgpCholmod SrDgpCholmod;
+SrDgpCholmod *sr_dgp_cholmod_new (int w, int h, unsigned flags,
+    SrError * err);
+void sr_dgp_cholmod_free (SrDgpCholmod * c);
+/* Solves M x = b (M = L_valid + pins), x overwritten. */
+SrStatus sr_dgp_cholmod_solve (SrDgpCholmod * c, const SrDgpParts * parts,
+    const double *b, double *x, SrDgpStats * st, SrError * err);
+void sr_dgp_cholmod_set_updown_limits (SrDgpCholmod * c, int max_rank,
+    int max_accum);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
