@@ -17,6 +17,10 @@
 GST_DEBUG_CATEGORY_STATIC (sr_sfg_blend_debug);
 #define GST_CAT_DEFAULT sr_sfg_blend_debug
 
+/* Above this many pixels no measured plan is prepared: FFTW_MEASURE would
+ * take longer than the solves of a still photo it could speed up. */
+#define MAX_MEASURED_PIXELS (4 << 20)
+
 #define DEFAULT_METHOD SR_SFG_METHOD_DGP
 #define DEFAULT_HEIGHT_SCALE 1.0
 
@@ -121,6 +125,10 @@ worker (gpointer data, gpointer user)
       return;
     }
     offer (self, s);
+  }
+  if ((gint64) job->width * job->height > MAX_MEASURED_PIXELS) {
+    g_free (job);
+    return;
   }
   /* a measured plan (seconds the first time on a machine; the wisdom
    * cache makes later starts instant) */
@@ -231,7 +239,8 @@ sr_sfg_blend_setup (SrFieldFilter * filter, const SrFieldInfo * in,
     return FALSE;
   }
   self->requested = method;
-  if (!sr_sfg_solver_measured (self->solver))
+  if (!sr_sfg_solver_measured (self->solver) &&
+      (gint64) in->width * in->height <= MAX_MEASURED_PIXELS)
     push_job (self, method, FALSE, NULL);
   return TRUE;
 }

@@ -162,6 +162,10 @@ check_against_dense (int w, int h, const float *gx, const float *gy,
     for (int v = 0; v < n; v++)
       zd[v] = z[v];
     diff = sr_test_max_abs_diff_d (zd, ref, n);
+    for (int v = 0; v < n; v++)
+      ck_assert_msg (isnan (zd[v]) == isnan (ref[v]), "%s %dx%d forced=%d: "
+          "vertex %d is %g, the dense solve gives %g", what, w, h, forced, v,
+          zd[v], ref[v]);
     tol = 1e-5 * range_of (ref, n);
     printf ("dense %-28s %dx%d %s: max diff %.3g (tol %.3g)\n", what, w, h,
         forced == 1 ? "cholmod" : forced == 2 ? "masked cholmod" : "auto   ",
@@ -833,6 +837,134 @@ START_TEST (test_baselines_nan)
   sr_fc_plan_free (pf);
 }
 END_TEST
+/* ---- the masked solver (MG-PCG) against the dense solve ----------------- */
+
+/* 24x18 (four multigrid levels) with every kind of mask; check_against_dense
+ * runs the default path (MG-PCG with holes), CHOLMOD for every frame and
+ * CHOLMOD for holes, each against dgelsd on the energy rows. */
+START_TEST (test_masked_dense_cases)
+{
+  enum { W = 24, H = 18 };
+  float gx[W * H], gy[W * H], g0[W * H];
+  SrTestRng r;
+  sr_test_rng_seed (&r, 11);
+  random_gradients (&r, W * H, g0, gy);
+  /* a smooth part too, so the solution is not only noise */
+  for (int f = 0; f < W * H; f++)
+    g0[f] += (float) (0.5 * sin (0.3 * (f % W)));
+
+  memcpy (gx, g0, sizeof gx);
+  check_against_dense (W, H, gx, gy, "24x18 no holes");
+
+  memcpy (gx, g0, sizeof gx);
+  for (int f = 0; f < W * H; f++)
+    if (sr_test_rng_uniform (&r) < 0.05)
+      gx[f] = NAN;
+  check_against_dense (W, H, gx, gy, "24x18 scattered 5%");
+
+  memcpy (gx, g0, sizeof gx);
+  blob_mask (W, H, 7.5, 6.0, 3.2, gx);
+  blob_mask (W, H, 17.0, 12.5, 2.5, gx);
+  check_against_dense (W, H, gx, gy, "24x18 two blobs");
+
+  /* a full missing column and row: four parts; a missing 2x2 block leaves
+   * an isolated vertex */
+  memcpy (gx, g0, sizeof gx);
+  for (int j = 0; j < H; j++)
+    gx[j * W + 10] = NAN;
+  for (int i = 0; i < W; i++)
+    gx[8 * W + i] = NAN;
+  gx[3 * W + 3] = gx[3 * W + 4] = gx[4 * W + 3] = gx[4 * W + 4] = NAN;
+  {
+    int vcomp[(W + 1) * (H + 1)];
+    ck_assert_int_eq (facet_components (W, H, gx, gy, vcomp), 4);
+    ck_assert_int_eq (vcomp[4 * (W + 1) + 4], -1);
+  }
+  check_against_dense (W, H, gx, gy, "24x18 four parts + isolated");
+
+  /* holes on the border: the first row, the last column, a corner */
+  memcpy (gx, g0, sizeof gx);
+  for (int i = 0; i < W; i++)
+    gx[i] = NAN;
+  for (int j = 0; j < H; j++)
+    gy[j * W + W - 1] = NAN;
+  gx[(H - 1) * W] = NAN;
+  check_against_dense (W, H, gx, gy, "24x18 border holes");
+}
+END_TEST
+
+/* Convergence of MG-PCG on 160x120 with blobs that move every frame:
+ * iterations, residual and error against CHOLMOD per tolerance, cold and
+ * warm-started. The default tolerance must stay within 1e-5 of the range
+ * (the contract asks 1e-4) with the same NaN vertices. */
+START_TEST (test_masked_convergence)
+{
+  enum { W = 160, H = 120 };
+  int nf = W * H, n = (W + 1) * (H + 1);
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *za = malloc (sizeof (float) * n), *zc = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n);
+  static const double tols[4] = { 1e-4, 1e-6, 1e-8, 0.0 };
+  SrError err;
+  SrDgpPlan *pc = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE |
+      SR_DGP_MASKED_CHOLMOD, 1, &err);
+  ck_assert_msg (pc != NULL, "%s", err.msg);
+
+  for (int t = 0; t < 4; t++) {
+    SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE, 1, &err);
+    int its[4], bad = 0;
+    double worst = 0.0, res = 0.0;
+    ck_assert_msg (p != NULL, "%s", err.msg);
+    if (tols[t] > 0.0)
+      sr_dgp_plan_set_tolerance (p, tols[t]);
+    for (int k = 0; k < 4; k++) {
+      SrDgpStats st;
+      double d, rng;
+      for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++) {
+          double x = i + 0.7 * k, y = j;
+          gx[j * W + i] = (float) (0.4 * cos (0.06 * x) + 0.1 * sin (0.5 * y));
+          gy[j * W + i] = (float) (0.3 * sin (0.05 * y) * cos (0.02 * x));
+        }
+      blob_mask (W, H, 30 + 9 * k, 40, 6, gx);
+      blob_mask (W, H, 110 - 5 * k, 80 + 3 * k, 9, gx);
+      blob_mask (W, H, 2, 60 + k, 4, gx);       /* on the border */
+      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, za, &err), SR_OK);
+      sr_dgp_plan_get_stats (p, &st);
+      ck_assert_int_eq (st.masked, 2);
+      its[k] = st.iterations;
+      res = fmax (res, st.residual);
+      ck_assert_int_eq (sr_dgp_solve (pc, gx, gy, 1.0, zc, &err), SR_OK);
+      for (int v = 0; v < n; v++) {
+        bad += isnan (za[v]) != isnan (zc[v]);
+        ref[v] = zc[v];
+      }
+      rng = range_of (ref, n);
+      d = sr_test_max_abs_diff_f (za, zc, n) / rng;
+      worst = fmax (worst, d);
+    }
+    printf ("MG-PCG 160x120 moving blobs, tol %-7s: iterations %d (cold), "
+        "%d %d %d (warm); residual <= %.2g; max error %.2g of the range\n",
+        tols[t] > 0 ? (t == 0 ? "1e-4" : t == 1 ? "1e-6" : "1e-8") :
+        "default", its[0], its[1], its[2], its[3], res, worst);
+    ck_assert_int_eq (bad, 0);
+    ck_assert_int_lt (its[0], 100);
+    if (tols[t] == 0.0) {
+      ck_assert_msg (worst <= 1e-5, "default tolerance: error %g", worst);
+      ck_assert_int_le (its[3], its[0]);        /* warm start helps */
+    }
+    if (tols[t] == 1e-8)
+      ck_assert_msg (worst <= 1e-7, "tol 1e-8: error %g", worst);
+    sr_dgp_plan_free (p);
+  }
+  sr_dgp_plan_free (pc);
+  free (gx);
+  free (gy);
+  free (za);
+  free (zc);
+  free (ref);
+}
+END_TEST
 
 static Suite *
 dgp_suite (void)
@@ -854,6 +986,8 @@ dgp_suite (void)
       sizeof dense_sizes / sizeof dense_sizes[0]);
   tcase_add_test (tc, test_dense_masked);
   tcase_add_test (tc, test_dense_components_and_isolated);
+  tcase_add_test (tc, test_masked_dense_cases);
+  tcase_add_test (tc, test_masked_convergence);
   tcase_add_test (tc, test_all_missing_is_nan);
   tcase_add_test (tc, test_bad_sizes);
   suite_add_tcase (s, tc);
