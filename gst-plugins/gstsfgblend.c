@@ -222,7 +222,7 @@ sr_sfg_blend_setup (SrFieldFilter * filter, const SrFieldInfo * in,
   drop_solvers (self);
   self->width = in->width;
   self->height = in->height;
-  if (sr_sfg_check_memory (method, in->width, in->height, &err) != SR_OK) {
+  if (sr_sfg_check_memory (method, in->width, in->height, 0.0, &err) != SR_OK) {
     GST_ELEMENT_ERROR (self, RESOURCE, NO_SPACE_LEFT,
         ("Cannot integrate a %dx%d gradient field: %s", in->width,
             in->height, err.msg), (NULL));

@@ -60,7 +60,8 @@ sr_sfg_solver_bytes (SrSfgMethod method, int w, int h, int with_holes)
 }
 
 SrStatus
-sr_sfg_check_memory (SrSfgMethod method, int w, int h, SrError * err)
+sr_sfg_check_memory (SrSfgMethod method, int w, int h, double limit,
+    SrError * err)
 {
   double need, have;
   long pages = sysconf (_SC_PHYS_PAGES), psz = sysconf (_SC_PAGESIZE);
@@ -69,12 +70,24 @@ sr_sfg_check_memory (SrSfgMethod method, int w, int h, SrError * err)
         "supported (width and height must be positive)", w, h);
   need = sr_sfg_solver_bytes (method, w, h, 0);
   have = pages > 0 && psz > 0 ? (double) pages * psz : 0.0;
-  /* half the machine: the rest of the pipeline holds frames too */
-  if (have > 0.0 && need > 0.5 * have)
+  if (w > 32767 || h > 32767 || (double) (w + 1) * (h + 1) > 268435456.0)
+    return sr_error_set (err, SR_ERR_NOMEM, "a %dx%d gradient field would "
+        "need %.1f GiB for the %s solver; the largest supported is 32767 "
+        "pixels a side and 2^28 vertices", w, h, need / 1073741824.0,
+        sr_sfg_method_name (method));
+  if (limit <= 0.0 && have > 0.0) {
+    /* half the machine: the rest of the pipeline holds frames too */
+    if (need > 0.5 * have)
+      return sr_error_set (err, SR_ERR_NOMEM, "a %dx%d gradient field needs "
+          "%.1f GiB for the %s solver, more than half of the %.1f GiB of "
+          "this machine", w, h, need / 1073741824.0,
+          sr_sfg_method_name (method), have / 1073741824.0);
+  } else if (limit > 0.0 && need > limit) {
     return sr_error_set (err, SR_ERR_NOMEM, "a %dx%d gradient field needs "
-        "%.1f GiB for the %s solver, more than half of the %.1f GiB of this "
-        "machine", w, h, need / 1073741824.0, sr_sfg_method_name (method),
-        have / 1073741824.0);
+        "%.1f GiB for the %s solver, more than the %.1f GiB allowed", w, h,
+        need / 1073741824.0, sr_sfg_method_name (method),
+        limit / 1073741824.0);
+  }
   return SR_OK;
 }
 

@@ -86,10 +86,11 @@ int sr_sfg_method_from_name (const char *name);
  * of dgp that the first hole brings in when with_holes. */
 double sr_sfg_solver_bytes (SrSfgMethod method, int w, int h,
     int with_holes);
-/* Checks that a solver of W x H fits in memory: SR_OK, or SR_ERR_NOMEM
- * with a sentence naming the size, the memory it would need and what the
- * machine has. */
-SrStatus sr_sfg_check_memory (SrSfgMethod method, int w, int h,
+/* Checks that a solver of W x H fits in `limit` bytes (0: half of this
+ * machine's memory, the rest being for the pipeline's frames): SR_OK, or
+ * SR_ERR_NOMEM with a sentence naming the size, the memory it would need
+ * and the limit. */
+SrStatus sr_sfg_check_memory (SrSfgMethod method, int w, int h, double limit,
     SrError * err);
 
 #ifdef __cplusplus

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "sfg/dgp.h"
+#include "sfg/sfg.h"
 #include "sfg/baselines.h"
 #include "testutil.h"
 
@@ -965,6 +966,25 @@ START_TEST (test_masked_convergence)
   free (ref);
 }
 END_TEST
+/* The memory check names the size and what it would need: dgp keeps two
+ * doubles a vertex for the DCT (6001 x 4001 x 16 bytes = 0.36 GiB). */
+START_TEST (test_memory_check)
+{
+  SrError err;
+  double need = sr_sfg_solver_bytes (SR_SFG_METHOD_DGP, 6000, 4000, 0);
+  ck_assert (fabs (need - 6001.0 * 4001.0 * 16.0) < 1.0);
+  ck_assert (sr_sfg_solver_bytes (SR_SFG_METHOD_DGP, 6000, 4000, 1) > need);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_DGP, 6000, 4000,
+          1e9, &err), SR_OK);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_DGP, 6000, 4000,
+          0.25 * 1073741824.0, &err), SR_ERR_NOMEM);
+  ck_assert_msg (strstr (err.msg, "6000x4000") && strstr (err.msg, "0.4 GiB"),
+      "%s", err.msg);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_POISSON, 40000, 20,
+          0.0, &err), SR_ERR_NOMEM);
+  ck_assert_msg (strstr (err.msg, "40000x20") != NULL, "%s", err.msg);
+}
+END_TEST
 
 static Suite *
 dgp_suite (void)
@@ -988,6 +1008,7 @@ dgp_suite (void)
   tcase_add_test (tc, test_dense_components_and_isolated);
   tcase_add_test (tc, test_masked_dense_cases);
   tcase_add_test (tc, test_masked_convergence);
+  tcase_add_test (tc, test_memory_check);
   tcase_add_test (tc, test_all_missing_is_nan);
   tcase_add_test (tc, test_bad_sizes);
   suite_add_tcase (s, tc);

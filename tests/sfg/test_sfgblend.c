@@ -413,6 +413,84 @@ GST_START_TEST (test_renegotiation)
 }
 GST_END_TEST;
 
+/* renegotiation across sizes with holes (blobs, 1% facets, an isolated
+ * vertex) that change every frame: each frame against the test's own CG */
+GST_START_TEST (test_renegotiation_holes)
+{
+  static const int sizes[][2] = { {96, 64}, {130, 77}, {96, 64}, {41, 29} };
+  GstHarness *hs = gst_harness_new ("sfgblend");
+  SrTestRng rng;
+  sr_test_rng_seed (&rng, 99);
+  for (int s = 0; s < 4; s++) {
+    int w = sizes[s][0], h = sizes[s][1];
+    size_t nf = (size_t) w * h, nv = (size_t) (w + 1) * (h + 1);
+    float *gx = g_new (float, nf), *gy = g_new (float, nf);
+    double *ref = g_new (double, nv);
+    gst_harness_set_src_caps (hs, grad_caps (w, h));
+    for (int k = 0; k < 3; k++) {
+      GstBuffer *out;
+      GstMapInfo m;
+      gchar what[64];
+      random_field (&rng, w, h, 1, gx, gy);
+      cg_reference (w, h, gx, gy, ref);
+      out = gst_harness_push_and_pull (hs, grad_buffer (w, h, gx, gy));
+      fail_unless (out != NULL);
+      fail_unless (gst_buffer_map (out, &m, GST_MAP_READ));
+      fail_unless_equals_uint64 (m.size, nv * sizeof (float));
+      g_snprintf (what, sizeof what, "renegotiated %dx%d frame %d", w, h, k);
+      compare ((const float *) m.data, ref, nv, what);
+      gst_buffer_unmap (out, &m);
+      gst_buffer_unref (out);
+    }
+    g_free (gx);
+    g_free (gy);
+    g_free (ref);
+  }
+  gst_harness_teardown (hs);
+}
+GST_END_TEST;
+
+/* A method chosen while PLAYING is prepared beside the stream: frames keep
+ * coming from the old solver (the exact dgp plane), then the new method's
+ * output appears (fc bends a plane at the borders, so it differs). */
+GST_START_TEST (test_method_switch_takes_effect)
+{
+  int w = 64, h = 48, frames = 0, switched = -1;
+  GstHarness *hs = gst_harness_new ("sfgblend");
+  gst_harness_set_src_caps (hs, grad_caps (w, h));
+  gst_buffer_unref (gst_harness_push_and_pull (hs, plane_buffer (w, h, 0.3f,
+              0.2f)));
+  gst_util_set_object_arg (G_OBJECT (hs->element), "method", "fc");
+  for (frames = 0; frames < 200 && switched < 0; frames++) {
+    GstBuffer *out = gst_harness_push_and_pull (hs, plane_buffer (w, h, 0.3f,
+            0.2f));
+    GstMapInfo m;
+    double mean = 0.0, worst = 0.0;
+    size_t nx = w + 1, n = nx * (h + 1);
+    gst_buffer_map (out, &m, GST_MAP_READ);
+    for (size_t v = 0; v < n; v++)
+      mean += 0.3 * (v % nx) + 0.2 * (v / nx);
+    mean /= n;
+    for (size_t v = 0; v < n; v++)
+      worst = fmax (worst, fabs (((float *) m.data)[v] - (0.3 * (v % nx) +
+                  0.2 * (v / nx) - mean)));
+    gst_buffer_unmap (out, &m);
+    gst_buffer_unref (out);
+    if (worst > 0.1)
+      switched = frames;        /* not the plane: fc is running */
+    else
+      fail_unless (worst < 1e-3, "frame %d is neither method (%g)", frames,
+          worst);
+    if (switched < 0)
+      g_usleep (10000);         /* give the solver worker a moment */
+  }
+  g_print ("method switch: fc output from frame %d after the change\n",
+      switched);
+  fail_unless (switched >= 0, "fc never took over");
+  gst_harness_teardown (hs);
+}
+GST_END_TEST;
+
 /* odd and degenerate sizes, every method that is exact on planes */
 GST_START_TEST (test_sizes_planes)
 {
@@ -534,6 +612,8 @@ sfgblend_suite (void)
   tcase_add_test (tc, test_properties_while_playing);
   tcase_add_test (tc, test_all_missing);
   tcase_add_test (tc, test_plan_failure_is_an_error);
+  tcase_add_test (tc, test_renegotiation_holes);
+  tcase_add_test (tc, test_method_switch_takes_effect);
   suite_add_tcase (s, tc);
   tc = tcase_create ("exact");
   tcase_set_timeout (tc, 600);
