@@ -530,6 +530,11 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
   /* No projection inside the loop: r stays orthogonal to each part's
    * constants, so what B adds along them never reaches L p or r.z; the
    * output removes each part's mean. */
+  if (rn <= tol * bn) {
+    st->iterations = 0;
+    st->residual = rn / bn;
+    return SR_OK;               /* the warm start already solves it */
+  }
   precondition (m, r, z);
   memcpy (p, z, sizeof (double) * nv);
   rz = dot (r, z, nv);

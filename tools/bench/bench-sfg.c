@@ -23,10 +23,21 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 typedef struct {
   double median, p95;
 } Stat;
+
+/* CPU time of this thread in ms: on a loaded machine the wall clock also
+ * counts the time other processes held the cores. */
+static double
+cpu_ms (void)
+{
+  struct timespec t;
+  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
 
 static Stat
 stat_of (const double *t, int n)
@@ -217,12 +228,14 @@ rel_diff (const float *a, const float *b, int n, int *nan_mismatch)
 }
 
 static void
-bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp)
+bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
+    Stat dgp_cpu)
 {
   int nf = w * h, nv = (w + 1) * (h + 1), checks = 3, iters = 0;
   float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
   float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
   double *t = malloc (sizeof (double) * frames), t0, first, worst = 0;
+  double *tc = malloc (sizeof (double) * frames), c0, first_cpu;
   int nanbad = 0, mism;
   SrSfgSolver *s = solver (SR_SFG_METHOD_DGP, w, h, SR_SFG_PLANNING_WISDOM,
       SR_SFG_MASKED_MG, threads);
@@ -235,14 +248,18 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp)
   field (w, h, 0, gx, gy);
   holes (w, h, frac, gx);
   t0 = sr_bench_now_ms ();
+  c0 = cpu_ms ();
   solve (s, gx, gy, z);
   first = sr_bench_now_ms () - t0;
+  first_cpu = cpu_ms () - c0;
   for (int k = 0; k < frames; k++) {
     field (w, h, k + 1, gx, gy);
     holes (w, h, frac, gx);
     t0 = sr_bench_now_ms ();
+    c0 = cpu_ms ();
     solve (s, gx, gy, z);
     t[k] = sr_bench_now_ms () - t0;
+    tc[k] = cpu_ms () - c0;
     sr_dgp_plan_get_stats (sr_sfg_solver_dgp (s), &st);
     iters += st.iterations;
     if (k >= frames - checks) {
@@ -255,9 +272,20 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp)
   snprintf (name, sizeof name, "masked %.0f%% moving holes (MG-PCG)",
       100 * frac);
   row (name, sh, dgp);
-  printf ("    first frame with holes %.1f ms (x%.2f of dgp); frame with "
-      "holes x%.2f of one without; %.1f PCG iterations a frame\n", first,
-      first / dgp.median, sh.median / dgp.median, (double) iters / frames);
+  {
+    Stat sc = stat_of (tc, frames), f1 = { first, first }, f2 = { first_cpu,
+      first_cpu
+    };
+    snprintf (name, sizeof name, "masked %.0f%% moving holes [cpu]",
+        100 * frac);
+    row (name, sc, dgp_cpu);
+    snprintf (name, sizeof name, "first frame with holes %.0f%%", 100 * frac);
+    row (name, f1, dgp);
+    snprintf (name, sizeof name, "first frame with holes %.0f%% [cpu]",
+        100 * frac);
+    row (name, f2, dgp_cpu);
+  }
+  printf ("    %.1f PCG iterations a frame\n", (double) iters / frames);
   printf ("    vs exact CHOLMOD on the last %d frames: max |diff| %.2g of "
       "the range, %d NaN vertices differ\n", checks, worst, nanbad);
   sr_sfg_solver_free (s);
@@ -267,6 +295,7 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp)
   free (z);
   free (z2);
   free (t);
+  free (tc);
 }
 
 static void
@@ -277,7 +306,8 @@ bench_size (int w, int h, int frames, int threads, int do_gemm,
   float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
   float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
   double *t = malloc (sizeof (double) * (frames + 1)), t0;
-  Stat dgp;
+  Stat dgp, dgp_cpu;
+  double *tc = malloc (sizeof (double) * (frames + 1)), c0;
   SrSfgSolver *p;
 
   field (w, h, 0, gx, gy);
@@ -292,15 +322,20 @@ bench_size (int w, int h, int frames, int threads, int do_gemm,
   solve (p, gx, gy, z);
   for (int k = 0; k < frames; k++) {
     t0 = sr_bench_now_ms ();
+    c0 = cpu_ms ();
     solve (p, gx, gy, z);
     t[k] = sr_bench_now_ms () - t0;
+    tc[k] = cpu_ms () - c0;
   }
   dgp = stat_of (t, frames);
+  dgp_cpu = stat_of (tc, frames);
   row ("dgp full grid (DCT-I)", dgp, dgp);
+  row ("dgp full grid [cpu]", dgp_cpu, dgp_cpu);
+  free (tc);
   sr_sfg_solver_free (p);
 
   for (int q = 0; q < nfracs; q++)
-    bench_holes (w, h, fracs[q], frames, threads, dgp);
+    bench_holes (w, h, fracs[q], frames, threads, dgp, dgp_cpu);
 
   /* the old live path: the first masked frame by CHOLMOD */
   {

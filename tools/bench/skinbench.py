@@ -5,8 +5,8 @@
 
 Runs bench-pre (640x480, the size it measures; bench-chain's "pre" rows
 give bilateral and sobel against OpenCV at every size), bench-sfg (by default at
-320x240 and 640x480: its CHOLMOD baseline and masked paths take minutes at
-1280x720; --sfg-sizes adds it) and bench-rough once per size, and
+640x480 and 1280x720: frames with moving holes and the first frame with holes
+against a frame without, in wall and CPU time) and bench-rough once per size, and
 bench-chain (one child process per size, servo at SCHED_FIFO 50, OpenCV on
 one thread), each in its own process so its peak resident memory
 (ru_maxrss) is its own. Prints one table
@@ -44,9 +44,9 @@ PAIRS = [
     ("bench-pre", r"^sobelgrad element", r"^cv::Sobel"),
     ("bench-pre", r"^cv::", None),
     ("bench-pre", r".", None),
-    ("bench-sfg", r"^dgp", r"^CHOLMOD per-frame"),
-    ("bench-sfg", r"^masked", r"^CHOLMOD per-frame"),
-    ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full"),
+    ("bench-sfg", r"^(masked|first frame).*\[cpu\]", r"^dgp full grid \[cpu\]"),
+    ("bench-sfg", r"^masked|^first frame", r"^dgp full grid \("),
+    ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full grid \("),
     ("bench-sfg", r".", None),
     ("bench-rough", r"^surface field.*\[cpu\]", r"^baseline double loop.*\[cpu\]"),
     ("bench-rough", r"^surface field", r"^baseline double loop"),
@@ -145,8 +145,8 @@ def main():
     ap.add_argument("--csv", default="skinbench.csv",
                     help="CSV output path (default skinbench.csv)")
     ap.add_argument("--sizes", default="320x240,640x480,1280x720")
-    ap.add_argument("--sfg-sizes", default="320x240,640x480",
-                    help="sizes for bench-sfg (default 320x240,640x480)")
+    ap.add_argument("--sfg-sizes", default="640x480,1280x720",
+                    help="sizes for bench-sfg (default 640x480,1280x720)")
     ap.add_argument("--priority", default="50",
                     help="SCHED_FIFO priority of the servo in bench-chain "
                     "(0: leave it; default 50)")
