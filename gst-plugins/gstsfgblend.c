@@ -80,11 +80,19 @@ sr_sfg_method_get_type (void)
 /* ---- solver worker ----------------------------------------------------- */
 
 /* Offers a prepared solver to the streaming thread; the one it replaces
- * (not yet taken) goes back to the pool to be freed. */
+ * (not yet taken) goes back to the pool to be freed. Video sizes get their
+ * masked solver ready too, so the first frame with holes pays no
+ * allocation. */
 static void
 offer (SrSfgBlend * self, SrSfgSolver * s)
 {
   SrSfgSolver *old;
+  SrError err;
+  gint w, h;
+  sr_sfg_solver_size (s, &w, &h);
+  if ((gint64) w * h <= MAX_MEASURED_PIXELS &&
+      sr_sfg_solver_prepare_holes (s, &err) != SR_OK)
+    GST_WARNING_OBJECT (self, "masked solver not prepared: %s", err.msg);
   g_mutex_lock (&self->lock);
   old = self->ready;
   self->ready = s;
@@ -239,8 +247,9 @@ sr_sfg_blend_setup (SrFieldFilter * filter, const SrFieldInfo * in,
     return FALSE;
   }
   self->requested = method;
-  if (!sr_sfg_solver_measured (self->solver) &&
-      (gint64) in->width * in->height <= MAX_MEASURED_PIXELS)
+  /* video sizes: the worker makes a measured solver with its masked part
+   * ready (from the wisdom cache when it has the plan) and offers it */
+  if ((gint64) in->width * in->height <= MAX_MEASURED_PIXELS)
     push_job (self, method, FALSE, NULL);
   return TRUE;
 }

@@ -116,6 +116,27 @@ masked_setup (SrDgpPlan * p, SrError * err)
   return SR_OK;
 }
 
+SrStatus
+sr_dgp_plan_prepare_masked (SrDgpPlan * p, SrError * err)
+{
+  SrStatus s;
+  if (p->flags & (SR_DGP_MASKED_CHOLMOD | SR_DGP_FORCE_CHOLMOD))
+    return SR_OK;               /* CHOLMOD is prepared at its first use */
+  if ((s = masked_setup (p, err)) != SR_OK)
+    return s;
+  if (!p->mg && !(p->mg = sr_dgp_mg_new (p->w, p->h, err)))
+    return err ? err->status : SR_ERR_NOMEM;
+  sr_dgp_mg_touch (p->mg);
+  memset (p->parts.mask, 0, p->parts.nf);
+  memset (p->parts.comp, 0, sizeof (int) * p->nv);
+  memset (p->parts.uf, 0, sizeof (int) * p->nv);
+  memset (p->parts.pin, 0, p->nv);
+  memset (p->parts.count, 0, sizeof (int) * p->nv);
+  memset (p->parts.sum, 0, sizeof (double) * p->nv);
+  memset (p->b, 0, sizeof (double) * p->nv);
+  return SR_OK;
+}
+
 static SrStatus
 use_cholmod (SrDgpPlan * p, SrError * err)
 {

@@ -75,6 +75,10 @@ void sr_dgp_plan_free (SrDgpPlan * plan);
 SrStatus sr_dgp_solve (SrDgpPlan * plan, const float *gx, const float *gy,
     double scale, float *z, SrError * err);
 void sr_dgp_plan_get_stats (const SrDgpPlan * plan, SrDgpStats * stats);
+/* Prepares the masked solver now (allocated and its memory touched)
+ * rather than at the first frame with a hole; for a thread that prepares
+ * plans beside a stream. */
+SrStatus sr_dgp_plan_prepare_masked (SrDgpPlan * plan, SrError * err);
 /* 1 if the DCT plan is a measured one (wisdom or FFTW_MEASURE). */
 int sr_dgp_plan_measured (const SrDgpPlan * plan);
 /* Relative residual target of the MG-PCG path (default 1e-6). */

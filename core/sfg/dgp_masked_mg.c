@@ -210,6 +210,28 @@ sr_dgp_mg_new (int w, int h, SrError * err)
   return m;
 }
 
+void
+sr_dgp_mg_touch (SrDgpMg * m)
+{
+  size_t nv = (size_t) (m->w + 1) * (m->h + 1);
+  memset (m->mp, 0, (size_t) (m->w + 2) * (m->h + 2));
+  memset (m->r, 0, sizeof (double) * nv);
+  memset (m->z, 0, sizeof (double) * nv);
+  memset (m->p, 0, sizeof (double) * nv);
+  memset (m->q, 0, sizeof (double) * nv);
+  for (int l = 0; l < m->nlev; l++) {
+    Level *L = &m->lev[l];
+    memset (L->r, 0, sizeof (double) * L->nv);
+    if (l > 0) {
+      memset (L->st, 0, sizeof (float) * 9 * L->nv);
+      memset (L->cell, 0, sizeof (double) * 10 * (L->nx - 1) * (L->ny - 1));
+      memset (L->inv, 0, sizeof (double) * L->nv);
+      memset (L->x, 0, sizeof (double) * L->nv);
+      memset (L->b, 0, sizeof (double) * L->nv);
+    }
+  }
+}
+
 /* ---- operators per mask ------------------------------------------------- */
 
 static void

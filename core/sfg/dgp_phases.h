@@ -73,6 +73,9 @@ SrStatus sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * parts,
     SrError * err);
 /* Bytes the solver needs for a W x H field (before allocating it). */
 double sr_dgp_mg_bytes (int w, int h);
+/* Writes every buffer once, so the first frame does not pay the page
+ * faults of fresh memory. */
+void sr_dgp_mg_touch (SrDgpMg * m);
 
 /* ---- masked, CHOLMOD (dgp_masked_cholmod.c) ---- */
 typedef struct SrDgpCholmod SrDgpCholmod;

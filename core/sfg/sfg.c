@@ -186,6 +186,12 @@ sr_sfg_solver_size (const SrSfgSolver * s, int *w, int *h)
   *h = s->h;
 }
 
+SrStatus
+sr_sfg_solver_prepare_holes (SrSfgSolver * s, SrError * err)
+{
+  return s->dgp ? sr_dgp_plan_prepare_masked (s->dgp, err) : SR_OK;
+}
+
 int
 sr_sfg_solver_measured (const SrSfgSolver * s)
 {

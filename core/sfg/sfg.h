@@ -71,6 +71,9 @@ void sr_sfg_solver_free (SrSfgSolver * s);
 SrSfgMethod sr_sfg_solver_method (const SrSfgSolver * s);
 /* The gradient field size the solver was made for. */
 void sr_sfg_solver_size (const SrSfgSolver * s, int *w, int *h);
+/* Prepares now what the first frame with holes would otherwise allocate
+ * (dgp's masked solver; nothing for the baselines). */
+SrStatus sr_sfg_solver_prepare_holes (SrSfgSolver * s, SrError * err);
 /* 1 if every FFTW plan of the solver is a measured one. */
 int sr_sfg_solver_measured (const SrSfgSolver * s);
 /* One line on what the last solve did (dgp: path, holes, iterations). */

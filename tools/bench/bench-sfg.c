@@ -8,7 +8,8 @@
  * For each size: dgp on a full grid (DCT-I); then, for each hole fraction
  * (default 1% and 3%), highlight-like holes (discs of radius 1-4 px at new
  * random places every frame) on a field that drifts one pixel a frame:
- * the first frame with holes of a fresh solver, the frames after it
+ * the first frame with holes of a fresh solver whose masked part was
+ * prepared beforehand (as sfgblend's worker does), the frames after it
  * (MG-PCG, warm-started), their ratio to the full-grid frame, and the
  * largest difference to the exact CHOLMOD minimiser over the range, with
  * the NaN vertices compared; the first masked frame by CHOLMOD (the old
@@ -247,6 +248,15 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
 
   field (w, h, 0, gx, gy);
   holes (w, h, frac, gx);
+  /* as sfgblend's worker does for video sizes: the masked part prepared
+   * beside the stream, before the first hole */
+  {
+    SrError err;
+    if (sr_sfg_solver_prepare_holes (s, &err) != SR_OK) {
+      fprintf (stderr, "bench-sfg: %s\n", err.msg);
+      exit (1);
+    }
+  }
   t0 = sr_bench_now_ms ();
   c0 = cpu_ms ();
   solve (s, gx, gy, z);
