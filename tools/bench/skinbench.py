@@ -44,6 +44,9 @@ PAIRS = [
     ("bench-pre", r"^sobelgrad element", r"^cv::Sobel"),
     ("bench-pre", r"^cv::", None),
     ("bench-pre", r".", None),
+    # (a CHOLMOD per-frame row, printed by older bench-sfg builds, is still
+    # the full-grid frame's baseline when present)
+    ("bench-sfg", r"^dgp full grid \(", r"^CHOLMOD per-frame"),
     ("bench-sfg", r"^(masked|first frame).*\[cpu\]", r"^dgp full grid \[cpu\]"),
     ("bench-sfg", r"^masked|^first frame", r"^dgp full grid \("),
     ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full grid \("),
