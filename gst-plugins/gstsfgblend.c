@@ -306,9 +306,10 @@ static void
 sr_sfg_blend_finalize (GObject * object)
 {
   SrSfgBlend *self = SR_SFG_BLEND (object);
-  drop_solvers (self);
-  /* waits for the jobs, which free what they hold */
+  /* waits for the jobs first: one may still offer a solver */
   g_thread_pool_free (self->pool, FALSE, TRUE);
+  sr_sfg_solver_free (self->ready);
+  sr_sfg_solver_free (self->solver);
   g_mutex_clear (&self->lock);
   G_OBJECT_CLASS (sr_sfg_blend_parent_class)->finalize (object);
 }
