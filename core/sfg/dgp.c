@@ -23,7 +23,10 @@ struct SrDgpPlan {
   /* masked frames, made at the first hole */
   int parts_ready;
   SrDgpParts parts;
-  double *b, *x;        /* nv: right-hand side, solution (warm start) */
+  double *b, *x;        /* nv: right-hand side, solution (warm start);
+                           x has one zero entry on each side, which the
+                           multigrid's row sweeps read at the borders */
+  double *x_alloc;
   int have_x;
   SrDgpMg *mg;
   SrDgpCholmod *chol;
@@ -95,7 +98,7 @@ sr_dgp_plan_free (SrDgpPlan * p)
   if (p->parts_ready)
     sr_dgp_parts_clear (&p->parts);
   free (p->b);
-  free (p->x);
+  free (p->x_alloc);
   free (p);
 }
 
@@ -109,7 +112,8 @@ masked_setup (SrDgpPlan * p, SrError * err)
     return s;
   p->parts_ready = 1;
   p->b = malloc (sizeof (double) * p->nv);
-  p->x = calloc (p->nv, sizeof (double));
+  p->x_alloc = calloc ((size_t) p->nv + 2, sizeof (double));
+  p->x = p->x_alloc ? p->x_alloc + 1 : NULL;
   if (!p->b || !p->x)
     return sr_error_set (err, SR_ERR_NOMEM, "out of memory for the masked "
         "solve of a %dx%d field", p->w, p->h);

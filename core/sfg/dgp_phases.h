@@ -66,7 +66,8 @@ typedef struct SrDgpMg SrDgpMg;
 SrDgpMg *sr_dgp_mg_new (int w, int h, SrError * err);
 void sr_dgp_mg_free (SrDgpMg * m);
 /* Solves L_valid x = b for the labelled parts, x warm-started from its
- * content (NaN or isolated entries are reset). Relative residual target
+ * content (NaN or isolated entries are reset). x[-1] and x[nv] must exist
+ * and be 0 (the sweeps read one entry past each end of the grid). Relative residual target
  * tol; stops after max_iter. */
 SrStatus sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * parts,
     const double *b, double *x, double tol, int max_iter, SrDgpStats * st,
