@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "sfg/dgp.h"
+#include "sfg/sfg.h"
 #include "sfg/baselines.h"
 #include "testutil.h"
 
@@ -145,22 +146,31 @@ check_against_dense (int w, int h, const float *gx, const float *gy,
   int n = (w + 1) * (h + 1);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
   float *z = malloc (sizeof (float) * n);
-  char err[256];
+  SrError err;
 
   dense_reference (w, h, gx, gy, ref);
-  for (int forced = 0; forced <= 1; forced++) {
-    SrDgpPlan *p = sr_dgp_plan_new (w, h,
-        SR_DGP_FFTW_ESTIMATE | (forced ? SR_DGP_FORCE_CHOLMOD : 0), 1, err,
-        sizeof err);
+  /* forced: 0 the default (DCT, or MG-PCG with holes), 1 every frame by
+   * CHOLMOD, 2 holes by CHOLMOD */
+  for (int forced = 0; forced <= 2; forced++) {
+    static const unsigned fl[3] = { 0, SR_DGP_FORCE_CHOLMOD,
+      SR_DGP_MASKED_CHOLMOD
+    };
+    SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | fl[forced],
+        1, &err);
     double diff, tol;
-    ck_assert_msg (p != NULL, "%s", err);
-    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+    ck_assert_msg (p != NULL, "%s", err.msg);
+    ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
     for (int v = 0; v < n; v++)
       zd[v] = z[v];
     diff = sr_test_max_abs_diff_d (zd, ref, n);
+    for (int v = 0; v < n; v++)
+      ck_assert_msg (isnan (zd[v]) == isnan (ref[v]), "%s %dx%d forced=%d: "
+          "vertex %d is %g, the dense solve gives %g", what, w, h, forced, v,
+          zd[v], ref[v]);
     tol = 1e-5 * range_of (ref, n);
     printf ("dense %-28s %dx%d %s: max diff %.3g (tol %.3g)\n", what, w, h,
-        forced ? "cholmod" : "auto   ", diff, tol);
+        forced == 1 ? "cholmod" : forced == 2 ? "masked cholmod" : "auto   ",
+        diff, tol);
     ck_assert_msg (diff <= tol, "%s %dx%d forced=%d: max diff %g", what, w, h,
         forced, diff);
     sr_dgp_plan_free (p);
@@ -275,7 +285,7 @@ START_TEST (test_plane_exact)
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
   double mean = 0.0, tol;
-  char err[256];
+  SrError err;
 
   for (int f = 0; f < w * h; f++) {
     gx[f] = (float) a;
@@ -293,14 +303,14 @@ START_TEST (test_plane_exact)
     double diff;
     if (method < 2) {
       SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
-          (method ? SR_DGP_FORCE_CHOLMOD : 0), 1, err, sizeof err);
-      ck_assert_msg (p != NULL, "%s", err);
-      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+          (method ? SR_DGP_FORCE_CHOLMOD : 0), 1, &err);
+      ck_assert_msg (p != NULL, "%s", err.msg);
+      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
       sr_dgp_plan_free (p);
     } else {
       SrPoissonPlan *p = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1,
-          err, sizeof err);
-      ck_assert_msg (p != NULL, "%s", err);
+          &err);
+      ck_assert_msg (p != NULL, "%s", err.msg);
       sr_poisson_solve (p, gx, gy, 1.0, z);
       sr_poisson_plan_free (p);
     }
@@ -372,7 +382,7 @@ START_TEST (test_plane_with_holes)
   double sum[600], cnt[600];
   SrDgpPlan *p;
   SrDgpStats st;
-  char err[256];
+  SrError err;
 
   for (int f = 0; f < w * h; f++) {
     int i = f % w;
@@ -390,9 +400,10 @@ START_TEST (test_plane_with_holes)
       sum[vcomp[v]] += 0.5 * (v % nx) + 0.25 * (v / nx);
       cnt[vcomp[v]] += 1;
     }
-  p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 2.0, z), 0);
+  p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_MASKED_CHOLMOD, 1,
+      &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 2.0, z, NULL), 0);
   sr_dgp_plan_get_stats (p, &st);
   ck_assert_int_eq (st.masked, 1);
   ck_assert_int_eq (st.components, nc);
@@ -472,21 +483,20 @@ START_TEST (test_all_missing_is_nan)
 {
   int w = 9, h = 4, n = 50;
   float gx[36], gy[36], z[50];
-  char err[256];
-  SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err,
-      sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
+  SrError err;
+  SrDgpPlan *p = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
   for (int f = 0; f < 36; f++) {
     gx[f] = NAN;
     gy[f] = 0.0f;
   }
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   for (int v = 0; v < n; v++)
     ck_assert (isnan (z[v]));
   /* and the plan still works afterwards */
   for (int f = 0; f < 36; f++)
     gx[f] = 1.0f;
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z), 0);
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
   ck_assert_double_eq_tol (z[1] - z[0], 1.0, 1e-5);
   sr_dgp_plan_free (p);
 }
@@ -494,12 +504,12 @@ END_TEST
 
 START_TEST (test_bad_sizes)
 {
-  char err[256] = "";
-  ck_assert (sr_dgp_plan_new (0, 5, 0, 1, err, sizeof err) == NULL);
-  ck_assert_msg (strstr (err, "0x5") != NULL, "message: %s", err);
-  ck_assert (sr_dgp_plan_new (5, -2, 0, 1, err, sizeof err) == NULL);
-  ck_assert (sr_fc_plan_new (0, 0, 0, 1, err, sizeof err) == NULL);
-  ck_assert (sr_poisson_plan_new (40000, 2, 0, 1, err, sizeof err) == NULL);
+  SrError err;
+  ck_assert (sr_dgp_plan_new (0, 5, 0, 1, &err) == NULL);
+  ck_assert_msg (strstr (err.msg, "0x5") != NULL, "message: %s", err.msg);
+  ck_assert (sr_dgp_plan_new (5, -2, 0, 1, &err) == NULL);
+  ck_assert (sr_fc_plan_new (0, 0, 0, 1, &err) == NULL);
+  ck_assert (sr_poisson_plan_new (40000, 2, 0, 1, &err) == NULL);
 }
 END_TEST
 
@@ -524,17 +534,18 @@ run_sequence (int w, int h, int frames, int with_dense, int limits)
   float *gx = malloc (sizeof (float) * nf);
   float *za = malloc (sizeof (float) * n), *zb = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), *zd = malloc (sizeof (double) * n);
-  char err[256];
+  SrError err;
   SrTestRng r;
   SrDgpPlan *pa, *pb;
 
   sr_test_rng_seed (&r, 1234 + w);
   random_gradients (&r, nf, g0x, gy);
-  pa = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (pa != NULL, "%s", err);
-  pb = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_NO_UPDOWN, 1,
-      err, sizeof err);
-  ck_assert_msg (pb != NULL, "%s", err);
+  pa = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_MASKED_CHOLMOD,
+      1, &err);
+  ck_assert_msg (pa != NULL, "%s", err.msg);
+  pb = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE | SR_DGP_NO_UPDOWN |
+      SR_DGP_MASKED_CHOLMOD, 1, &err);
+  ck_assert_msg (pb != NULL, "%s", err.msg);
   /* limits: 0 the plan's (adaptive) defaults, 1 updown always, 2 tight */
   if (limits == 1)
     sr_dgp_plan_set_updown_limits (pa, 100000, 1000000);
@@ -554,12 +565,12 @@ run_sequence (int w, int h, int frames, int with_dense, int limits)
     }
     if (t % 5 == 4)
       gx[0] = gx[1] = gx[w] = gx[w + 1] = NAN;   /* isolates vertex (1,1) */
-    ck_assert_int_eq (sr_dgp_solve (pa, gx, gy, 1.0, za), 0);
+    ck_assert_int_eq (sr_dgp_solve (pa, gx, gy, 1.0, za, NULL), 0);
     sr_dgp_plan_get_stats (pa, &st);
     ck_assert_msg (st.residual < 1e-9, "frame %d residual %g", t, st.residual);
     updowns += st.updown_columns > 0 && !st.refactorised;
     refacts += st.refactorised;
-    ck_assert_int_eq (sr_dgp_solve (pb, gx, gy, 1.0, zb), 0);
+    ck_assert_int_eq (sr_dgp_solve (pb, gx, gy, 1.0, zb, NULL), 0);
     for (int v = 0; v < n; v++)
       ref[v] = zb[v];
     rng = range_of (ref, n);
@@ -701,12 +712,11 @@ START_TEST (test_analytic_rmse)
   float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), mean = 0.0, rng, gmax = 0.0;
-  char err[256];
+  SrError err;
   SrDgpPlan *pd = sr_dgp_plan_new (w, h, SR_DGP_FFTW_ESTIMATE |
-      SR_DGP_LAZY_CHOLMOD, 1, err, sizeof err);
-  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
-  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
-      sizeof err);
+      SR_DGP_LAZY_CHOLMOD, 1, &err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
   SrTestRng r;
 
   ck_assert (pd && pf && pp);
@@ -733,7 +743,7 @@ START_TEST (test_analytic_rmse)
     for (int m = 0; m < 3; m++) {
       double acc = 0.0;
       if (m == 0)
-        ck_assert_int_eq (sr_dgp_solve (pd, gx, gy, 1.0, z), 0);
+        ck_assert_int_eq (sr_dgp_solve (pd, gx, gy, 1.0, z, NULL), 0);
       else if (m == 1)
         sr_fc_solve (pf, gx, gy, 1.0, z);
       else
@@ -769,9 +779,9 @@ START_TEST (test_fc_periodic)
   float *z = malloc (sizeof (float) * n);
   double *ref = malloc (sizeof (double) * n), mean = 0.0, acc = 0.0;
   const double kx = 2 * M_PI * 2 / w, ky = 2 * M_PI * 1 / h;
-  char err[256];
-  SrFcPlan *p = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
-  ck_assert_msg (p != NULL, "%s", err);
+  SrError err;
+  SrFcPlan *p = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  ck_assert_msg (p != NULL, "%s", err.msg);
   for (int f = 0; f < nf; f++) {
     double x = f % w + 0.5, y = f / w + 0.5;
     gx[f] = (float) (kx * cos (kx * x) * sin (ky * y));
@@ -799,10 +809,9 @@ START_TEST (test_baselines_nan)
 {
   int w = 8, h = 6, nx = 9, n = 63;
   float gx[48], gy[48], z[63];
-  char err[256];
-  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err,
-      sizeof err);
-  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, err, sizeof err);
+  SrError err;
+  SrPoissonPlan *pp = sr_poisson_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
+  SrFcPlan *pf = sr_fc_plan_new (w, h, SR_SFG_FFTW_ESTIMATE, 1, &err);
   ck_assert (pp && pf);
   for (int f = 0; f < 48; f++) {
     gx[f] = 0.2f;
@@ -829,6 +838,156 @@ START_TEST (test_baselines_nan)
   sr_fc_plan_free (pf);
 }
 END_TEST
+/* ---- the masked solver (MG-PCG) against the dense solve ----------------- */
+
+/* 24x18 (four multigrid levels) with every kind of mask; check_against_dense
+ * runs the default path (MG-PCG with holes), CHOLMOD for every frame and
+ * CHOLMOD for holes, each against dgelsd on the energy rows. */
+START_TEST (test_masked_dense_cases)
+{
+  enum { W = 24, H = 18 };
+  float gx[W * H], gy[W * H], g0[W * H];
+  SrTestRng r;
+  sr_test_rng_seed (&r, 11);
+  random_gradients (&r, W * H, g0, gy);
+  /* a smooth part too, so the solution is not only noise */
+  for (int f = 0; f < W * H; f++)
+    g0[f] += (float) (0.5 * sin (0.3 * (f % W)));
+
+  memcpy (gx, g0, sizeof gx);
+  check_against_dense (W, H, gx, gy, "24x18 no holes");
+
+  memcpy (gx, g0, sizeof gx);
+  for (int f = 0; f < W * H; f++)
+    if (sr_test_rng_uniform (&r) < 0.05)
+      gx[f] = NAN;
+  check_against_dense (W, H, gx, gy, "24x18 scattered 5%");
+
+  memcpy (gx, g0, sizeof gx);
+  blob_mask (W, H, 7.5, 6.0, 3.2, gx);
+  blob_mask (W, H, 17.0, 12.5, 2.5, gx);
+  check_against_dense (W, H, gx, gy, "24x18 two blobs");
+
+  /* a full missing column and row: four parts; a missing 2x2 block leaves
+   * an isolated vertex */
+  memcpy (gx, g0, sizeof gx);
+  for (int j = 0; j < H; j++)
+    gx[j * W + 10] = NAN;
+  for (int i = 0; i < W; i++)
+    gx[8 * W + i] = NAN;
+  gx[3 * W + 3] = gx[3 * W + 4] = gx[4 * W + 3] = gx[4 * W + 4] = NAN;
+  {
+    int vcomp[(W + 1) * (H + 1)];
+    ck_assert_int_eq (facet_components (W, H, gx, gy, vcomp), 4);
+    ck_assert_int_eq (vcomp[4 * (W + 1) + 4], -1);
+  }
+  check_against_dense (W, H, gx, gy, "24x18 four parts + isolated");
+
+  /* holes on the border: the first row, the last column, a corner */
+  memcpy (gx, g0, sizeof gx);
+  for (int i = 0; i < W; i++)
+    gx[i] = NAN;
+  for (int j = 0; j < H; j++)
+    gy[j * W + W - 1] = NAN;
+  gx[(H - 1) * W] = NAN;
+  check_against_dense (W, H, gx, gy, "24x18 border holes");
+}
+END_TEST
+
+/* Convergence of MG-PCG on 160x120 with blobs that move every frame:
+ * iterations, residual and error against CHOLMOD per tolerance, for the
+ * first frame (started from the full-grid solve) and the frames after it
+ * (started from the previous frame). The default tolerance must stay within 1e-5 of the range
+ * (the contract asks 1e-4) with the same NaN vertices. */
+START_TEST (test_masked_convergence)
+{
+  enum { W = 160, H = 120 };
+  int nf = W * H, n = (W + 1) * (H + 1);
+  float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
+  float *za = malloc (sizeof (float) * n), *zc = malloc (sizeof (float) * n);
+  double *ref = malloc (sizeof (double) * n);
+  static const double tols[4] = { 1e-4, 1e-6, 1e-8, 0.0 };
+  SrError err;
+  SrDgpPlan *pc = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE |
+      SR_DGP_MASKED_CHOLMOD, 1, &err);
+  ck_assert_msg (pc != NULL, "%s", err.msg);
+
+  for (int t = 0; t < 4; t++) {
+    SrDgpPlan *p = sr_dgp_plan_new (W, H, SR_DGP_FFTW_ESTIMATE, 1, &err);
+    int its[4], bad = 0;
+    double worst = 0.0, res = 0.0;
+    ck_assert_msg (p != NULL, "%s", err.msg);
+    if (tols[t] > 0.0)
+      sr_dgp_plan_set_tolerance (p, tols[t]);
+    for (int k = 0; k < 4; k++) {
+      SrDgpStats st;
+      double d, rng;
+      for (int j = 0; j < H; j++)
+        for (int i = 0; i < W; i++) {
+          double x = i + 0.7 * k, y = j;
+          gx[j * W + i] = (float) (0.4 * cos (0.06 * x) + 0.1 * sin (0.5 * y));
+          gy[j * W + i] = (float) (0.3 * sin (0.05 * y) * cos (0.02 * x));
+        }
+      blob_mask (W, H, 30 + 9 * k, 40, 6, gx);
+      blob_mask (W, H, 110 - 5 * k, 80 + 3 * k, 9, gx);
+      blob_mask (W, H, 2, 60 + k, 4, gx);       /* on the border */
+      ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, za, &err), SR_OK);
+      sr_dgp_plan_get_stats (p, &st);
+      ck_assert_int_eq (st.masked, 2);
+      its[k] = st.iterations;
+      res = fmax (res, st.residual);
+      ck_assert_int_eq (sr_dgp_solve (pc, gx, gy, 1.0, zc, &err), SR_OK);
+      for (int v = 0; v < n; v++) {
+        bad += isnan (za[v]) != isnan (zc[v]);
+        ref[v] = zc[v];
+      }
+      rng = range_of (ref, n);
+      d = sr_test_max_abs_diff_f (za, zc, n) / rng;
+      worst = fmax (worst, d);
+    }
+    printf ("MG-PCG 160x120 moving blobs, tol %-7s: iterations %d (first), "
+        "%d %d %d (warm); residual <= %.2g; max error %.2g of the range\n",
+        tols[t] > 0 ? (t == 0 ? "1e-4" : t == 1 ? "1e-6" : "1e-8") :
+        "default", its[0], its[1], its[2], its[3], res, worst);
+    ck_assert_int_eq (bad, 0);
+    ck_assert_int_lt (its[0], 100);
+    if (tols[t] == 0.0) {
+      ck_assert_msg (worst <= 1e-5, "default tolerance: error %g", worst);
+      /* the previous frame is as good a start as the first frame's
+       * full-grid solve */
+      ck_assert_int_le (its[3], its[0] + 1);
+    }
+    if (tols[t] == 1e-8)
+      ck_assert_msg (worst <= 1e-7, "tol 1e-8: error %g", worst);
+    sr_dgp_plan_free (p);
+  }
+  sr_dgp_plan_free (pc);
+  free (gx);
+  free (gy);
+  free (za);
+  free (zc);
+  free (ref);
+}
+END_TEST
+/* The memory check names the size and what it would need: dgp keeps two
+ * doubles a vertex for the DCT (6001 x 4001 x 16 bytes = 0.36 GiB). */
+START_TEST (test_memory_check)
+{
+  SrError err;
+  double need = sr_sfg_solver_bytes (SR_SFG_METHOD_DGP, 6000, 4000, 0);
+  ck_assert (fabs (need - 6001.0 * 4001.0 * 16.0) < 1.0);
+  ck_assert (sr_sfg_solver_bytes (SR_SFG_METHOD_DGP, 6000, 4000, 1) > need);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_DGP, 6000, 4000,
+          1e9, &err), SR_OK);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_DGP, 6000, 4000,
+          0.25 * 1073741824.0, &err), SR_ERR_NOMEM);
+  ck_assert_msg (strstr (err.msg, "6000x4000") && strstr (err.msg, "0.4 GiB"),
+      "%s", err.msg);
+  ck_assert_int_eq (sr_sfg_check_memory (SR_SFG_METHOD_POISSON, 40000, 20,
+          0.0, &err), SR_ERR_NOMEM);
+  ck_assert_msg (strstr (err.msg, "40000x20") != NULL, "%s", err.msg);
+}
+END_TEST
 
 static Suite *
 dgp_suite (void)
@@ -850,6 +1009,9 @@ dgp_suite (void)
       sizeof dense_sizes / sizeof dense_sizes[0]);
   tcase_add_test (tc, test_dense_masked);
   tcase_add_test (tc, test_dense_components_and_isolated);
+  tcase_add_test (tc, test_masked_dense_cases);
+  tcase_add_test (tc, test_masked_convergence);
+  tcase_add_test (tc, test_memory_check);
   tcase_add_test (tc, test_all_missing_is_nan);
   tcase_add_test (tc, test_bad_sizes);
   suite_add_tcase (s, tc);
