@@ -158,6 +158,21 @@ START_TEST (test_image_outputs)
   gchar *out = run_ok (png, NULL, NULL);
   gchar *json = check_frame_dir (out, W, H);
   ck_assert (strstr (json, "\"method\": \"dgp\"") != NULL);
+  /* relief.png: the shaded view, the input's size, not one flat colour. */
+  {
+    gchar *rp = clitest_path (out, "relief", ".png");
+    uint8_t *px = NULL;
+    int rw = 0, rh = 0, differ = 0;
+    ck_assert_msg (sr_cv_imread (rp, 3, &px, &rw, &rh, NULL) == 0,
+        "no readable %s", rp);
+    ck_assert_int_eq (rw, W);
+    ck_assert_int_eq (rh, H);
+    for (int k = 3; k < rw * rh * 3; k++)
+      differ += px[k] != px[k % 3];
+    ck_assert_msg (differ > rw * rh / 10, "relief.png is nearly flat");
+    free (px);
+    g_free (rp);
+  }
   ck_assert (strstr (json, "\"roi\"") == NULL);
   ck_assert (strstr (json, "roi_mean") == NULL);
   clitest_no_temp_files (out);
@@ -533,6 +548,17 @@ START_TEST (test_video)
     ck_assert (clitest_file_size (p) > 100);
     g_free (p);
     g_free (d);
+  }
+  /* stats.png: the plot of the statistics against time. */
+  {
+    uint8_t *px = NULL;
+    int pw = 0, ph = 0;
+    p = g_build_filename (out, "stats.png", NULL);
+    ck_assert_msg (sr_cv_imread (p, 3, &px, &pw, &ph, NULL) == 0,
+        "no readable %s", p);
+    ck_assert (pw > 100 && ph > 100);
+    free (px);
+    g_free (p);
   }
   clitest_rmtree (dir);
   g_free (out);

@@ -1,5 +1,5 @@
 /* test_skinrough_run.c: how skinrough behaves in a user's hands:
- * - SIGINT and SIGTERM in the middle of a video: exit 130 / 143, a line
+ * - SIGINT and SIGTERM in the middle of a video: exit 130 for both, a line
  *   saying what was kept, statistics of every frame written (and only of
  *   those), complete files, no temporaries;
  * - --outputs and --every: exactly the files asked for, the frames
@@ -224,7 +224,7 @@ END_TEST
 
 START_TEST (test_sigterm)
 {
-  interrupt_run (SIGTERM, 143, "SIGTERM");
+  interrupt_run (SIGTERM, 130, "SIGTERM");
 }
 END_TEST
 
@@ -603,7 +603,7 @@ START_TEST (test_summary_and_manual)
       "--height-scale S", "--saturation T",
       "--bilateral R,SIGMA_SPACE,SIGMA_RANGE", "--pixel-size P",
       "--form-degree D", "28 P bytes", "42 P bytes", "TIFF", "BMP", "WebP",
-      "PNM", "130", "143"
+      "PNM", "130"
     };
     size_t i;
     for (i = 0; i < G_N_ELEMENTS (needles); i++)

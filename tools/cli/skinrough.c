@@ -149,8 +149,8 @@ static const char help_text[] =
     "    it is being written, dropped otherwise; no new frame starts; the\n"
     "    statistics of every frame written go to stats.csv and\n"
     "    stats.jsonl; no temporary file is left; a line on standard error\n"
-    "    says what was kept; the exit status is 130 (SIGINT) or 143\n"
-    "    (SIGTERM). A second signal stops at once.\n"
+    "    says what was kept; the exit status is 130 for either signal,\n"
+    "    as for an interrupted run. A second signal stops at once.\n"
     "\n"
     "ENVIRONMENT\n"
     "    Run from the build folder, skinrough loads the plugin built next\n"
@@ -166,7 +166,7 @@ static const char help_text[] =
     "    2   a wrong command line;\n"
     "    3   a folder where some images failed: the others are written,\n"
     "        the failed ones are listed at the end on standard error;\n"
-    "    130, 143  stopped by SIGINT, SIGTERM (see SIGNALS).\n"
+    "    130 stopped by SIGINT or SIGTERM (see SIGNALS).\n"
     "\n"
     "EXAMPLES\n"
     "    skinrough lesion.png -o out --roi 120,80,64,64\n"
@@ -1663,7 +1663,7 @@ main (int argc, char **argv)
     g_string_append (s, "; no temporary files left\n");
     fputs (s->str, stderr);
     g_string_free (s, TRUE);
-    status = 128 + sig;
+    status = 130;               /* interrupted, whichever signal */
   } else if (failed->len > 0 && folder) {
     fprintf (stderr, "skinrough: %u of %u images failed:\n", failed->len,
         inputs->len);
