@@ -15,4 +15,4 @@
 #   (default 30), SKINROUGH_TELE_SIZE=WxH (scale first), SR_BUILD_DIR.
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-exec /usr/bin/python3 "$here/tele.py" bedside "$@"
+exec "${SR_PYTHON:-/usr/bin/python3}" "$here/tele.py" bedside "$@"

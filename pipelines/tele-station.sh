@@ -19,4 +19,4 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 build=${SR_BUILD_DIR:-$here/../build}
 export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
-exec /usr/bin/python3 "$here/tele.py" station "$@"
+exec "${SR_PYTHON:-/usr/bin/python3}" "$here/tele.py" station "$@"

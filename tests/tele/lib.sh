@@ -10,7 +10,7 @@ export GST_PLUGIN_PATH="$build/gst-plugins"
 export SKINROUGH_TELE_REPORT=0
 # a smaller frame rate keeps the chain light on a shared machine
 export SKINROUGH_TELE_FPS=${SKINROUGH_TELE_FPS:-15}
-PY=/usr/bin/python3
+PY=${SR_PYTHON:-/usr/bin/python3}
 BEDSIDE="$src/pipelines/tele-bedside.sh"
 STATION="$src/pipelines/tele-station.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/sr-tele.XXXXXX")

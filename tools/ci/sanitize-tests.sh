@@ -33,6 +33,16 @@ for p in gst-launch-1.0 gst-inspect-1.0; do
     "$ASAN_LIB" "$UBSAN_LIB" "$real" > "$WRAP/$p"
   chmod +x "$WRAP/$p"
 done
+# The Python programs (pipelines/palpate.py, pipelines/tele.py) load the
+# instrumented plugin into an uninstrumented python3: the same preload, in a
+# wrapper the scripts take from SR_PYTHON.
+# (Not on PATH: other python3 helpers of the tests stay as they are.)
+mkdir -p "$BUILD/asan-py"
+PYWRAP=$(cd "$BUILD/asan-py" && pwd)/python3
+printf '#!/bin/sh\nLD_PRELOAD="%s %s${LD_PRELOAD:+ $LD_PRELOAD}" exec /usr/bin/python3 "$@"\n' \
+  "$ASAN_LIB" "$UBSAN_LIB" > "$PYWRAP"
+chmod +x "$PYWRAP"
+export SR_PYTHON="$PYWRAP"
 export PATH="$WRAP:$PATH"
 # Leaks of GLib/GStreamer internals (type system, registry, thread pools)
 # are not ours and fill the log; leaks are checked on the core tests below.
