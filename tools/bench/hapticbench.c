@@ -177,7 +177,7 @@ build_desc (gint w, gint h, gint fps, gboolean live, gboolean encoder,
       "is-live=true ! video/x-raw,format=RGB,width=%d,height=%d,"
       "framerate=%d/1 ! skinstretch ! queue ! bilateral ! queue ! sobelgrad "
       "! queue ! sfgblend ! queue ! roughness scale-mode=fixed ! tee name=t "
-      "%s t. ! queue leaky=downstream max-size-buffers=2 ! %s", w, h, fps,
+      "%s t. ! queue leaky=downstream max-size-buffers=0 max-size-bytes=0 max-size-time=2000000000 ! %s", w, h, fps,
       encoder ? "t. ! queue ! videoconvert ! x264enc speed-preset=veryfast "
       "tune=zerolatency ! fakesink" : "", hs);
 }
