@@ -5,6 +5,7 @@
  * made at the first frame with a hole, never before. */
 #include "sfg/dgp.h"
 #include "sfg/dgp_phases.h"
+#include "sfg/plan.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -34,18 +35,6 @@ struct SrDgpPlan {
   int limits_set, max_rank, max_accum;
 };
 
-static SrStatus
-check_size (int w, int h, SrError * err)
-{
-  if (w < 1 || h < 1 || w > 32767 || h > 32767)
-    return sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is not "
-        "supported (width and height must be 1..32767)", w, h);
-  if ((double) (w + 1) * (h + 1) > (double) INT32_MAX / 8)
-    return sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is too "
-        "large", w, h);
-  return SR_OK;
-}
-
 double
 sr_dgp_plan_bytes (int w, int h, int masked)
 {
@@ -60,16 +49,11 @@ SrDgpPlan *
 sr_dgp_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
 {
   SrDgpPlan *p;
-  SrSfgPlanMode mode = (flags & SR_DGP_FFTW_ESTIMATE) ? SR_SFG_PLAN_ESTIMATE :
-      (flags & SR_DGP_FFTW_WISDOM) ? SR_SFG_PLAN_WISDOM : SR_SFG_PLAN_MEASURE;
+  SrSfgPlanMode mode = sr_sfg_plan_mode (flags);
 
-  if (check_size (w, h, err) != SR_OK)
+  p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
+  if (!p)
     return NULL;
-  p = calloc (1, sizeof *p);
-  if (!p) {
-    sr_error_set (err, SR_ERR_NOMEM, "out of memory");
-    return NULL;
-  }
   p->w = w;
   p->h = h;
   p->nv = (w + 1) * (h + 1);

@@ -15,6 +15,7 @@
 /* <complex.h> before <fftw3.h>: fftw_complex is then double complex */
 #include <complex.h>
 #include "sfg/fftw_wisdom.h"
+#include "sfg/plan.h"
 #include <fftw3.h>
 #include <math.h>
 #include <stdlib.h>
@@ -55,18 +56,11 @@ sr_fc_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
 {
   SrFcPlan *p;
   size_t n, ncx;
-  SrSfgPlanMode mode = (flags & SR_SFG_FFTW_ESTIMATE) ? SR_SFG_PLAN_ESTIMATE
-      : (flags & SR_SFG_FFTW_WISDOM) ? SR_SFG_PLAN_WISDOM : SR_SFG_PLAN_MEASURE;
+  SrSfgPlanMode mode = sr_sfg_plan_mode (flags);
 
-  if (w < 1 || h < 1 || w > 32767 || h > 32767) {
-    sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is not supported", w, h);
+  p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
+  if (!p)
     return NULL;
-  }
-  p = calloc (1, sizeof *p);
-  if (!p) {
-    sr_error_set (err, SR_ERR_NOMEM, "out of memory");
-    return NULL;
-  }
   p->w = w;
   p->h = h;
   p->nc = w / 2 + 1;

@@ -5,11 +5,12 @@
 # dgp_masked_mg.c (MG-preconditioned CG over holes), dgp_masked_cholmod.c
 # (exact CHOLMOD reference), dgp.c (the plan over them). The baselines:
 # frankot_chellappa.c, poisson_dct.c, baselines.c. fftw_wisdom.c: FFTW
-# plans from the user's wisdom cache.
+# plans from the user's wisdom cache. plan.c: the size check, allocation
+# and plan mode every solver's plan shares.
 sr_sfg_lib = static_library('sr_sfg', files('sfg.c', 'dgp.c',
     'dgp_local_shaping.c', 'dgp_full_grid.c', 'dgp_parts.c',
     'dgp_masked_mg.c', 'dgp_masked_cholmod.c', 'fftw_wisdom.c',
-    'frankot_chellappa.c', 'poisson_dct.c', 'baselines.c'),
+    'frankot_chellappa.c', 'poisson_dct.c', 'baselines.c', 'plan.c'),
   include_directories : core_inc,
   dependencies : [sr_common_dep, cholmod_dep, fftw_dep, fftw_threads_dep],
   pic : true)

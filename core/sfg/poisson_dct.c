@@ -14,6 +14,7 @@
  */
 #include "sfg/baselines.h"
 #include "sfg/fftw_wisdom.h"
+#include "sfg/plan.h"
 
 #include <fftw3.h>
 #include <math.h>
@@ -50,18 +51,11 @@ sr_poisson_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
 {
   SrPoissonPlan *p;
   size_t n;
-  SrSfgPlanMode mode = (flags & SR_SFG_FFTW_ESTIMATE) ? SR_SFG_PLAN_ESTIMATE
-      : (flags & SR_SFG_FFTW_WISDOM) ? SR_SFG_PLAN_WISDOM : SR_SFG_PLAN_MEASURE;
+  SrSfgPlanMode mode = sr_sfg_plan_mode (flags);
 
-  if (w < 1 || h < 1 || w > 32767 || h > 32767) {
-    sr_error_set (err, SR_ERR_ARG, "a gradient field of %dx%d is not supported", w, h);
+  p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
+  if (!p)
     return NULL;
-  }
-  p = calloc (1, sizeof *p);
-  if (!p) {
-    sr_error_set (err, SR_ERR_NOMEM, "out of memory");
-    return NULL;
-  }
   p->w = w;
   p->h = h;
   n = (size_t) w * h;
