@@ -124,15 +124,6 @@ typedef struct {
 } Options;
 
 static void
-usage_error (const char *msg, const char *arg)
-{
-  fprintf (stderr, "skinsynth: %s%s%s%s\n", msg, arg ? " '" : "",
-      arg ? arg : "", arg ? "'" : "");
-  fprintf (stderr, "Try 'skinsynth --help'.\n");
-  exit (2);
-}
-
-static void
 parse_args (int argc, char **argv, Options * o)
 {
   enum { O_SEED = 256, O_SIZE, O_SCENE, O_LESIONS, O_FORM, O_CURV, O_FURROW,
@@ -187,111 +178,110 @@ parse_args (int argc, char **argv, Options * o)
         break;
       case 'n':
         if (sr_parse_int (optarg, 1, 100000, &o->count))
-          usage_error ("--count wants a whole number 1..100000, not", optarg);
+          sr_usage_error ("--count wants a whole number 1..100000, not", optarg);
         break;
       case O_SEED:
         if (sr_parse_int (optarg, 0, 2147483647L, &v))
-          usage_error ("--seed wants a whole number >= 0, not", optarg);
+          sr_usage_error ("--seed wants a whole number >= 0, not", optarg);
         o->seed = (uint64_t) v;
         break;
       case O_SIZE:
         if (sscanf (optarg, "%dx%d", &w, &h) != 2 || w < 1 || h < 1
             || w > 32767 || h > 32767 || !strchr (optarg, 'x'))
-          usage_error ("--size wants WxH (1..32767 each), not", optarg);
+          sr_usage_error ("--size wants WxH (1..32767 each), not", optarg);
         break;
       case O_SCENE:
         if ((c = lookup (optarg, scene_names, 6)) < 0)
-          usage_error ("--scene is normal, papule, plaque, psoriasis, "
+          sr_usage_error ("--scene is normal, papule, plaque, psoriasis, "
               "wrinkled or mixed, not", optarg);
         o->p.scene = c;
         break;
       case O_SITE:
         if ((c = lookup (optarg, site_names, 4)) < 0)
-          usage_error ("--site is forearm, cheek, back or isotropic, not",
+          sr_usage_error ("--site is forearm, cheek, back or isotropic, not",
               optarg);
         o->p.site = c;
         break;
       case O_LPIG:
         if (sr_parse_double (optarg, &o->p.lesion_pigment)
             || o->p.lesion_pigment < 0 || o->p.lesion_pigment > 1)
-          usage_error ("--lesion-pigment wants 0..1, not", optarg);
+          sr_usage_error ("--lesion-pigment wants 0..1, not", optarg);
         break;
       case O_HAIRS:
         if (sr_parse_double (optarg, &o->p.hair_density)
             || o->p.hair_density < 0 || o->p.hair_density > 100)
-          usage_error ("--hairs wants 0..100 per 10000 px^2, not", optarg);
+          sr_usage_error ("--hairs wants 0..100 per 10000 px^2, not", optarg);
         break;
       case O_RELIEF:
         if (sr_parse_double (optarg, &o->light.relief)
             || o->light.relief < 0 || o->light.relief > 1)
-          usage_error ("--relief wants 0..1, not", optarg);
+          sr_usage_error ("--relief wants 0..1, not", optarg);
         break;
       case O_LESIONS:
         if (sr_parse_int (optarg, 0, 64, &v))
-          usage_error ("--lesions wants 0..64, not", optarg);
+          sr_usage_error ("--lesions wants 0..64, not", optarg);
         o->p.n_lesions = (int) v;
         break;
       case O_FORM:
         if ((c = lookup (optarg, form_names, 3)) < 0)
-          usage_error ("--form is dome, cylinder or flat, not", optarg);
+          sr_usage_error ("--form is dome, cylinder or flat, not", optarg);
         o->p.form = c;
         break;
       case O_CURV:
         if (sr_parse_double (optarg, &o->p.curvature))
-          usage_error ("--curvature wants a number, not", optarg);
+          sr_usage_error ("--curvature wants a number, not", optarg);
         break;
       case O_FURROW:
         if (sr_parse_double (optarg, &o->p.furrow_depth))
-          usage_error ("--furrow-depth wants a number, not", optarg);
+          sr_usage_error ("--furrow-depth wants a number, not", optarg);
         break;
       case O_LROUGH:
         if (sr_parse_double (optarg, &o->p.lesion_roughness))
-          usage_error ("--lesion-roughness wants a number, not", optarg);
+          sr_usage_error ("--lesion-roughness wants a number, not", optarg);
         break;
       case O_FRAMES:
         if (sr_parse_int (optarg, 1, 100000, &o->frames))
-          usage_error ("--frames wants 1..100000, not", optarg);
+          sr_usage_error ("--frames wants 1..100000, not", optarg);
         break;
       case O_MOTION:
         if ((c = lookup (optarg, motion_names, 2)) < 0)
-          usage_error ("--motion is none or handheld, not", optarg);
+          sr_usage_error ("--motion is none or handheld, not", optarg);
         o->p.motion = c;
         break;
       case O_AZ:
         if (sr_parse_double (optarg, &o->az))
-          usage_error ("--light-azimuth wants degrees, not", optarg);
+          sr_usage_error ("--light-azimuth wants degrees, not", optarg);
         break;
       case O_EL:
         if (sr_parse_double (optarg, &o->el) || o->el < 0 || o->el > 90)
-          usage_error ("--light-elevation wants degrees 0..90, not", optarg);
+          sr_usage_error ("--light-elevation wants degrees 0..90, not", optarg);
         break;
       case O_SPEC:
         if (sr_parse_double (optarg, &o->light.specular)
             || o->light.specular < 0 || o->light.specular > 1)
-          usage_error ("--specular wants 0..1, not", optarg);
+          sr_usage_error ("--specular wants 0..1, not", optarg);
         break;
       case O_PIX:
         if (sr_parse_double (optarg, &o->pixel_size) || !(o->pixel_size > 0))
-          usage_error ("--pixel-size wants a number > 0, not", optarg);
+          sr_usage_error ("--pixel-size wants a number > 0, not", optarg);
         break;
       case O_FDEG:
         if (sr_parse_int (optarg, 0, SR_FORM_DEGREE_MAX, &o->form_degree))
-          usage_error ("--form-degree wants 0..4, not", optarg);
+          sr_usage_error ("--form-degree wants 0..4, not", optarg);
         break;
       case 'h':
-        fputs (help_text, stdout);
-        exit (0);
+        sr_cli_help (help_text);
       case ':':
-        usage_error ("missing value after", argv[optind - 1]);
+        sr_usage_error ("missing value after", argv[optind - 1]);
         break;
       default:
-        usage_error ("unknown option", argv[optind - 1]);
+        sr_usage_error ("unknown option", argv[optind - 1]);
     }
   }
   if (optind < argc)
-    usage_error ("unexpected argument", argv[optind]);
+    sr_usage_error ("unexpected argument", argv[optind]);
   if (!o->out)
-    usage_error ("no output folder: give -o DIR", NULL);
+    sr_usage_error ("no output folder: give -o DIR", NULL);
   o->p.width = w;
   o->p.height = h;
   sr_synth_light_set_direction (&o->light, o->az, o->el);
@@ -532,6 +522,8 @@ main (int argc, char **argv)
   char err[512];
   long i, fr;
   gchar *path;
+
+  sr_cli_init ("skinsynth");
 
   parse_args (argc, argv, &o);
   if (sr_make_dirs (o.out, err, sizeof err)) {
