@@ -124,24 +124,25 @@ auto_range (const float *R, size_t n, const SrSurfStats * st, double *lo,
     *hi = 1e-9;
 }
 
+/* The colour bar at rows bar_y .. bar_y + bar_h - 1 (bar_h <= a->bar_h). */
 static void
-draw_bar (SrAnnotator * a, uint8_t * rgb, size_t stride, double lo,
-    double hi, SrColormap cmap)
+draw_bar_at (SrAnnotator * a, uint8_t * rgb, size_t stride, double lo,
+    double hi, SrColormap cmap, int bar_y, int bar_h)
 {
   int i;
   char txt[32];
-  if (a->bar_x < 0 || a->bar_h < 16 || a->w < 64)
+  if (a->bar_x < 0 || bar_h < 16 || bar_h > a->bar_h || a->w < 64)
     return;
-  for (i = 0; i < a->bar_h; i++)
-    a->bar[i] = 1.0f - (float) i / (a->bar_h - 1);
-  sr_cv_colormap_f32 (a->bar, sizeof (float), 1, a->bar_h, 0.0f, 1.0f, cmap,
-      nan_grey, rgb + (size_t) a->bar_y * stride + (size_t) a->bar_x * 3,
-      stride, a->bar_w, a->bar_h);
-  sr_cv_rect_rgb (rgb, stride, a->w, a->h, a->bar_x - 1, a->bar_y - 1,
-      a->bar_w + 2, a->bar_h + 2, white, 1);
+  for (i = 0; i < bar_h; i++)
+    a->bar[i] = 1.0f - (float) i / (bar_h - 1);
+  sr_cv_colormap_f32 (a->bar, sizeof (float), 1, bar_h, 0.0f, 1.0f, cmap,
+      nan_grey, rgb + (size_t) bar_y * stride + (size_t) a->bar_x * 3,
+      stride, a->bar_w, bar_h);
+  sr_cv_rect_rgb (rgb, stride, a->w, a->h, a->bar_x - 1, bar_y - 1,
+      a->bar_w + 2, bar_h + 2, white, 1);
   for (i = 0; i <= 4; i++) {
     double f = i / 4.0;
-    int y = a->bar_y + (int) lround ((1.0 - f) * (a->bar_h - 1));
+    int y = bar_y + (int) lround ((1.0 - f) * (bar_h - 1));
     sr_cv_rect_rgb (rgb, stride, a->w, a->h, a->bar_x + a->bar_w, y, 5, 1,
         white, -1);
     snprintf (txt, sizeof txt, "%.3g", lo + f * (hi - lo));
@@ -151,33 +152,128 @@ draw_bar (SrAnnotator * a, uint8_t * rgb, size_t stride, double lo,
 }
 
 static void
+draw_bar (SrAnnotator * a, uint8_t * rgb, size_t stride, double lo,
+    double hi, SrColormap cmap)
+{
+  draw_bar_at (a, rgb, stride, lo, hi, cmap, a->bar_y, a->bar_h);
+}
+
+/* Overlap in pixels of two rectangles x, y, w, h. */
+static long
+overlap (const int a[4], const int b[4])
+{
+  int x0 = a[0] > b[0] ? a[0] : b[0];
+  int y0 = a[1] > b[1] ? a[1] : b[1];
+  int x1 = a[0] + a[2] < b[0] + b[2] ? a[0] + a[2] : b[0] + b[2];
+  int y1 = a[1] + a[3] < b[1] + b[3] ? a[1] + a[3] : b[1] + b[3];
+  return x1 > x0 && y1 > y0 ? (long) (x1 - x0) * (y1 - y0) : 0;
+}
+
+/* The statistics as text: four lines (three without a region of interest)
+ * on a darkened panel (x, y, w, h). */
+typedef struct {
+  char line[4][128];
+  int n;
+  int panel[4];
+} TextBlock;
+
+/* Lays the text out at the top left. When avoid (x, y, w, h: the region's
+ * box) is given and the panel would cover more of it at the top than at the
+ * bottom left, the panel goes to the bottom left, so the box and what is
+ * inside it stay visible. */
+static void
+text_layout (const SrAnnotator * a, const SrSurfStats * st, const int *avoid,
+    TextBlock * tb)
+{
+  int k, maxw = 0;
+  snprintf (tb->line[0], sizeof tb->line[0], "R mean %.4g  var %.4g",
+      st->mean, st->variance);
+  snprintf (tb->line[1], sizeof tb->line[1], "Sa %.3g  Sq %.3g  Sz %.3g",
+      st->sa, st->sq, st->sz);
+  snprintf (tb->line[2], sizeof tb->line[2], "Ssk %.3f  Sku %.3f", st->ssk,
+      st->sku);
+  tb->n = 3;
+  if (st->has_roi) {
+    snprintf (tb->line[3], sizeof tb->line[3],
+        "ROI %d,%d %dx%d mean %.4g  var %.4g", st->roi.x, st->roi.y,
+        st->roi.width, st->roi.height, st->roi_mean, st->roi_variance);
+    tb->n = 4;
+  }
+  for (k = 0; k < tb->n; k++) {
+    int tw = 0, th = 0;
+    if (sr_cv_text_size (tb->line[k], a->font, &tw, &th) == SR_OK
+        && tw > maxw)
+      maxw = tw;
+  }
+  tb->panel[0] = 4;
+  tb->panel[1] = 4;
+  tb->panel[2] = maxw + 8 < a->w - 4 ? maxw + 8 : a->w - 4;
+  tb->panel[3] = tb->n * a->line_h + 10 < a->h - 4 ?
+      tb->n * a->line_h + 10 : a->h - 4;
+  if (avoid) {
+    int bottom[4] = { tb->panel[0], a->h - tb->panel[3] - 4, tb->panel[2],
+      tb->panel[3]
+    };
+    if (bottom[1] > tb->panel[1] + tb->panel[3]
+        && overlap (bottom, avoid) < overlap (tb->panel, avoid))
+      tb->panel[1] = bottom[1];
+  }
+}
+
+static void
+draw_text_block (SrAnnotator * a, uint8_t * rgb, size_t stride,
+    const TextBlock * tb)
+{
+  const int *p = tb->panel;
+  int x, y, k;
+  /* Darken the panel to half, so the text reads on a bright map. */
+  for (y = p[1]; y < p[1] + p[3]; y++) {
+    uint8_t *row = rgb + (size_t) y * stride + (size_t) p[0] * 3;
+    for (x = 0; x < p[2] * 3; x++)
+      row[x] >>= 1;
+  }
+  for (k = 0; k < tb->n; k++)
+    sr_cv_text_rgb (rgb, stride, a->w, a->h, 8,
+        p[1] + 4 + (k + 1) * a->line_h, tb->line[k], a->font, white, NULL,
+        NULL);
+}
+
+static void
 draw_text (SrAnnotator * a, uint8_t * rgb, size_t stride,
     const SrSurfStats * st)
 {
-  char txt[128];
-  int y = 8 + a->line_h;
+  TextBlock tb;
   if (a->h < 24 || a->w < 64)
     return;
-  snprintf (txt, sizeof txt, "R mean %.4g  var %.4g", st->mean, st->variance);
-  sr_cv_text_rgb (rgb, stride, a->w, a->h, 8, y, txt, a->font, white, NULL,
-      NULL);
-  y += a->line_h;
-  snprintf (txt, sizeof txt, "Sa %.3g  Sq %.3g  Sz %.3g", st->sa, st->sq,
-      st->sz);
-  sr_cv_text_rgb (rgb, stride, a->w, a->h, 8, y, txt, a->font, white, NULL,
-      NULL);
-  y += a->line_h;
-  snprintf (txt, sizeof txt, "Ssk %.3f  Sku %.3f", st->ssk, st->sku);
-  sr_cv_text_rgb (rgb, stride, a->w, a->h, 8, y, txt, a->font, white, NULL,
-      NULL);
-  if (st->has_roi) {
-    y += a->line_h;
-    snprintf (txt, sizeof txt, "ROI %d,%d %dx%d mean %.4g  var %.4g",
-        st->roi.x, st->roi.y, st->roi.width, st->roi.height, st->roi_mean,
-        st->roi_variance);
-    sr_cv_text_rgb (rgb, stride, a->w, a->h, 8, y, txt, a->font, white,
-        NULL, NULL);
+  text_layout (a, st, NULL, &tb);
+  draw_text_block (a, rgb, stride, &tb);
+}
+
+/* Bar and text where the region's box is drawn: the text avoids the box;
+ * when it went to the bottom and would meet the bar, the bar ends above it. */
+static void
+decorate_around (SrAnnotator * a, uint8_t * rgb, size_t stride,
+    const SrSurfStats * st, const SrAnnotateParams * p, double lo, double hi,
+    const int box[4])
+{
+  TextBlock tb;
+  int text = p->draw_text && a->h >= 24 && a->w >= 64;
+  int bar_y = a->bar_y, bar_h = a->bar_h;
+  if (text) {
+    text_layout (a, st, box, &tb);
+    if (tb.panel[1] > 4 && tb.panel[0] + tb.panel[2] >= a->bar_x - 2) {
+      int bottom = tb.panel[1] - 12;
+      if (bar_y + bar_h > bottom) {
+        bar_y = 8 + a->line_h;
+        if (bar_y + bar_h > bottom)
+          bar_h = bottom - bar_y;
+      }
+    }
   }
+  if (p->draw_bar)
+    draw_bar_at (a, rgb, stride, lo, hi, p->cmap, bar_y, bar_h);
+  if (text)
+    draw_text_block (a, rgb, stride, &tb);
 }
 
 void
@@ -270,8 +366,13 @@ sr_annotate (SrAnnotator * a, uint8_t * rgb, size_t stride, const float *R,
     return rc;
   if (p->draw_roi && st && st->has_roi) {
     int t = a->h >= 480 ? 2 : 1;
+    int box[4] = { st->roi.x - t, st->roi.y - t, st->roi.width + 2 * t,
+      st->roi.height + 2 * t
+    };
     sr_cv_rect_rgb (rgb, stride, a->w, a->h, st->roi.x, st->roi.y,
         st->roi.width, st->roi.height, white, t);
+    decorate_around (a, rgb, stride, st, p, lo, hi, box);
+    return SR_OK;
   }
   sr_annotate_decorate (a, rgb, stride, st, p, lo, hi);
   return SR_OK;

@@ -258,6 +258,21 @@ sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
 }
 
 extern "C" SrStatus
+sr_cv_text_size (const char *text, double font_scale, int *text_w, int *text_h)
+{
+  if (!text || !text_w || !text_h)
+    return SR_ERR_ARG;
+  return guarded ([&] () -> SrStatus {
+    int thick = font_scale >= 1.0 ? 2 : 1;
+    int base = 0;
+    cv::Size sz = cv::getTextSize (text, cv::FONT_HERSHEY_SIMPLEX, font_scale, thick, &base);
+    *text_w = sz.width;
+    *text_h = sz.height + base;
+    return SR_OK;
+  });
+}
+
+extern "C" SrStatus
 sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height, int x,
     int y, int w, int h, const uint8_t col[3], int thickness)
 {

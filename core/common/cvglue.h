@@ -76,6 +76,12 @@ SrStatus sr_cv_text_rgb (uint8_t *rgb, size_t stride, int width, int height,
     int x, int y, const char *text, double font_scale, const uint8_t col[3],
     int *text_w, int *text_h);
 
+/* The size in pixels that sr_cv_text_rgb gives text at this scale: its
+ * width, and its height from the top of the tallest glyph to the lowest
+ * descender. */
+SrStatus sr_cv_text_size (const char *text, double font_scale, int *text_w,
+    int *text_h);
+
 /* Draws a rectangle outline on an 8-bit RGB image. */
 SrStatus sr_cv_rect_rgb (uint8_t *rgb, size_t stride, int width, int height,
     int x, int y, int w, int h, const uint8_t col[3], int thickness);

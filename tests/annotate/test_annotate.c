@@ -116,6 +116,97 @@ START_TEST (test_text_and_map)
 }
 END_TEST
 
+/* Counts the pixels of the rectangle x0..x1-1, y0..y1-1 that are not the
+ * background. */
+static int
+changed_in (const uint8_t * rgb, int W, int x0, int y0, int x1, int y1)
+{
+  int c = 0;
+  for (int y = y0; y < y1; y++)
+    for (int x = x0; x < x1; x++)
+      c += rgb[((size_t) y * W + x) * 3] != 128;
+  return c;
+}
+
+/* The statistics never cover the region's box: a box at the top left sends
+ * the text to the bottom left (the bar moves up to stay clear of it), a box
+ * elsewhere leaves the text at the top left. The map is invisible (alpha 0),
+ * so whatever differs from the background is text, box or bar. */
+START_TEST (test_text_avoids_roi)
+{
+  const int W = 640, H = 480, fw = W + 1, fh = H + 1;
+  float *R = calloc ((size_t) fw * fh, sizeof (float));
+  uint8_t *rgb = malloc ((size_t) W * H * 3);
+  SrAnnotator *a = sr_annotator_new (W, H, fw, fh);
+  SrAnnotateParams p;
+  SrSurfStats st;
+  memset (&st, 0, sizeof st);
+  st.mean = 0.000132;
+  st.variance = 3.7e-7;
+  st.has_roi = 1;
+  st.roi_mean = 0.00037;
+  st.roi_variance = 1.07e-6;
+  st.roi.x = 147;
+  st.roi.y = 51;
+  st.roi.width = st.roi.height = 142;
+  sr_annotate_params_init (&p);
+  p.alpha = 0.0;
+  sr_annotate_background (rgb, (size_t) W * 3, W, H);
+  ck_assert_int_eq (sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL,
+          NULL), 0);
+  /* inside the box (2 px line) nothing is drawn */
+  ck_assert_int_eq (changed_in (rgb, W, 147 + 2, 51 + 2, 147 + 140,
+          51 + 140), 0);
+  /* the text went to the bottom left: its four lines are there */
+  ck_assert_int_gt (changed_in (rgb, W, 0, H - 100, 300, H), 1000);
+  /* and the bar still shows, clear of the text: the box bounding the bar's
+   * end colours does not meet the box bounding the darkened panel (the
+   * background halved, 64) */
+  {
+    int bar[4] = { W, H, -1, -1 }, pan[4] = { W, H, -1, -1 };
+    for (int y = 0; y < H; y++) {
+      /* a panel row: mostly halved background (text edges elsewhere give
+       * a few such pixels too) */
+      int dark = 0;
+      for (int x = 0; x < W; x++)
+        dark += rgb[((size_t) y * W + x) * 3] == 64;
+      for (int x = 0; x < W; x++) {
+        const uint8_t *px = rgb + ((size_t) y * W + x) * 3;
+        int *b = NULL;
+        if (x > W / 2 && (near (px, viridis_lo, 4) || near (px, viridis_hi, 4)))
+          b = bar;
+        else if (dark > W / 4 && px[0] == 64 && px[1] == 64 && px[2] == 64)
+          b = pan;
+        if (b) {
+          b[0] = x < b[0] ? x : b[0];
+          b[1] = y < b[1] ? y : b[1];
+          b[2] = x > b[2] ? x : b[2];
+          b[3] = y > b[3] ? y : b[3];
+        }
+      }
+    }
+    ck_assert_msg (bar[3] - bar[1] > H / 3, "bar rows %d..%d", bar[1], bar[3]);
+    ck_assert_msg (pan[1] > H / 2, "panel starts at row %d", pan[1]);
+    ck_assert_msg (bar[2] < pan[0] || pan[2] < bar[0] || bar[3] < pan[1]
+        || pan[3] < bar[1], "bar %d,%d..%d,%d meets panel %d,%d..%d,%d",
+        bar[0], bar[1], bar[2], bar[3], pan[0], pan[1], pan[2], pan[3]);
+  }
+
+  /* a box at the bottom right: the text stays at the top left */
+  st.roi.x = 300;
+  st.roi.y = 300;
+  st.roi.width = st.roi.height = 100;
+  sr_annotate_background (rgb, (size_t) W * 3, W, H);
+  sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL, NULL);
+  ck_assert_int_gt (changed_in (rgb, W, 0, 0, 300, 100), 1000);
+  ck_assert_int_eq (changed_in (rgb, W, 0, H - 60, 280, H), 0);
+  ck_assert_int_eq (changed_in (rgb, W, 302, 302, 398, 398), 0);
+  sr_annotator_free (a);
+  free (R);
+  free (rgb);
+}
+END_TEST
+
 START_TEST (test_tiny_and_bad)
 {
   float R[4] = { 0, 1, 2, 3 };
@@ -143,6 +234,7 @@ annotate_suite (void)
   TCase *tc = tcase_create ("core");
   tcase_add_test (tc, test_bar_and_auto_range);
   tcase_add_test (tc, test_text_and_map);
+  tcase_add_test (tc, test_text_avoids_roi);
   tcase_add_test (tc, test_tiny_and_bad);
   suite_add_tcase (s, tc);
   return s;
