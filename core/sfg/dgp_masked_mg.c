@@ -17,13 +17,22 @@
  * level is "cell matrices + 9-point stencils", rebuilt per mask in O(N).
  * Holes therefore coarsen exactly (no coefficient averaging).
  *
- * Cycle. Lexicographic Gauss-Seidel, forward before the coarse correction
- * and backward after it, so the V-cycle is a symmetric preconditioner;
- * on the coarsest level (at most 3 vertices along an axis) a fixed number
- * of symmetric sweeps. Each part's constants are the null space; the
- * right-hand side is orthogonal to them on every part (each facet's
- * targets sum to zero), and the preconditioned residual is projected to
- * zero mean per part, so CG works on the range.
+ * Finest level, matrix-free: each valid facet adds x_k - (mean of its
+ * corners) to each corner, so L_valid x = n x - (sum of the corner means
+ * of the valid facets at each vertex), n the number of them; two passes
+ * over contiguous rows (the facet means, then the vertices), which the
+ * compiler vectorises.
+ *
+ * Cycle. Damped Jacobi (OMEGA) before and after the coarse correction on
+ * every level but the coarsest, the same step both times, so the V-cycle
+ * is a symmetric preconditioner; on the coarsest level (at most 3 vertices
+ * along an axis) a fixed number of symmetric four-colour Gauss-Seidel
+ * sweeps. Jacobi replaced Gauss-Seidel on the other levels because its
+ * loops vectorise: at 640x480 with 2% holes it takes about one more CG
+ * iteration (8 against 7) and each costs about half (docs/sfgblend.md).
+ * Each part's constants are the null space; the right-hand side is
+ * orthogonal to them on every part (each facet's targets sum to zero), so
+ * CG works on the range.
  *
  * Vectors carry one padding entry on each side, and a zero row stands in
  * for the rows outside the grid, so the sweeps need no bounds tests. */
@@ -36,20 +45,49 @@
 #define MAX_LEVELS 24
 #define COARSE_SWEEPS 12
 #define PRE_SWEEPS 1
+#define FINE_SWEEPS 1
+/* Jacobi damping: on the full grid D^-1 L has its high frequencies in
+ * [2/3, 4/3], so 0.9 damps them by 0.4 or better; next to holes its
+ * spectrum reaches 2 at most (rows sum to zero), and 0.9 * 2 < 2 keeps the
+ * smoother convergent, hence the V-cycle positive definite. */
+#define OMEGA 0.9
+
+/* The loops over the grid are compiled twice, for AVX2 and for
+ * the baseline, and the one the processor runs is chosen when the library
+ * is loaded. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define HOT __attribute__ ((target_clones ("avx2", "default")))
+#else
+#define HOT
+#endif
+
+/* The V-cycle works in single precision: it only has to approximate the
+ * inverse (CG, in double, keeps the operator and the residual exact), and
+ * half the bytes make it about half as dear, its loops being bound by
+ * memory. */
+typedef float real;
 
 typedef struct {
   int nx, ny, nv;
-  float *st;            /* 9 nv stencil, offsets (dx+1) + 3 (dy+1) (l >= 1) */
+  float *st;            /* 9 planes of nv: stencil entry (dx+1) + 3 (dy+1)
+                           of each vertex (l >= 1) */
   double *cell;         /* 10 per cell (l >= 1): upper triangle of 4x4 */
-  double *inv;          /* nv: 1 / diagonal, 0 on empty rows (l >= 1) */
-  double *x, *b, *r;    /* padded vectors (x, b for l >= 1) */
-  double *zrow;         /* nx + 2 zeros, padded */
+  real *inv;            /* nv: 1 / diagonal, 0 on empty rows (l >= 1) */
+  real *x, *b, *r;      /* padded vectors */
+  real *zrow;           /* nx + 2 zeros, padded */
 } Level;
 
 struct SrDgpMg {
   int w, h, nlev;
   Level lev[MAX_LEVELS];
   uint8_t *mp;          /* (w+2)(h+2) facet mask with a zero border */
+  float *cm;            /* nf: 1 valid facet, 0 missing */
+  double *M;            /* (w+2)(h+2): valid facets' corner means, zero border */
+  real *Mr;             /* the same for the V-cycle */
+  double *nd;           /* nv: valid facets around the vertex */
+  real *ndr;            /* the same for the V-cycle */
+  real *jd;             /* nv: OMEGA / diagonal, 0 on empty rows */
+  real *row;            /* a coarse row (restriction, prolongation) */
   double *r, *z, *p, *q;        /* PCG vectors (padded) */
   double G[2][2][10];   /* E^T P E of a full fine cell, per position */
   const SrDgpParts *parts;
@@ -76,6 +114,20 @@ vec_new (size_t n)
 
 static void
 vec_free (double *v)
+{
+  if (v)
+    free (v - 1);
+}
+
+static real *
+rvec_new (size_t n)
+{
+  real *v = calloc (n + 2, sizeof (real));
+  return v ? v + 1 : NULL;
+}
+
+static void
+rvec_free (real *v)
 {
   if (v)
     free (v - 1);
@@ -123,9 +175,10 @@ double
 sr_dgp_mg_bytes (int w, int h)
 {
   double nv = (double) (w + 1) * (h + 1);
-  /* mask, 4 PCG vectors, level-0 residual; coarse levels (1/3 of nv):
-   * stencil, cells, three vectors */
-  return nv * (1 + 5 * 8) + nv / 3.0 * (36 + 80 / 1.0 + 24);
+  /* mask, facet mask and means, n, Jacobi weights, 4 PCG vectors, level-0
+   * residual; coarse levels (1/3 of nv): stencil, cells, 1 / diagonal,
+   * three vectors */
+  return nv * (1 + 4 * 8 + 5 * 8) + nv / 3.0 * (36 + 80 + 8 + 24);
 }
 
 void
@@ -138,12 +191,19 @@ sr_dgp_mg_free (SrDgpMg * m)
     free (L->st);
     free (L->cell);
     free (L->inv);
-    vec_free (L->x);
-    vec_free (L->b);
-    vec_free (L->r);
-    vec_free (L->zrow);
+    rvec_free (L->x);
+    rvec_free (L->b);
+    rvec_free (L->r);
+    rvec_free (L->zrow);
   }
   free (m->mp);
+  free (m->cm);
+  free (m->M);
+  free (m->Mr);
+  free (m->nd);
+  free (m->ndr);
+  free (m->row);
+  free (m->jd);
   vec_free (m->r);
   vec_free (m->z);
   vec_free (m->p);
@@ -168,27 +228,34 @@ sr_dgp_mg_new (int w, int h, SrError * err)
   m->w = w;
   m->h = h;
   m->mp = calloc ((size_t) (w + 2) * (h + 2), 1);
+  m->cm = malloc (sizeof (float) * w * h);
+  m->M = calloc ((size_t) (w + 2) * (h + 2), sizeof (double));
+  m->Mr = calloc ((size_t) (w + 2) * (h + 2), sizeof (real));
+  m->nd = malloc (sizeof (double) * nv);
+  m->ndr = malloc (sizeof (real) * nv);
+  m->jd = malloc (sizeof (real) * nv);
+  m->row = calloc ((size_t) w + 4, sizeof (real));
   m->r = vec_new (nv);
   m->z = vec_new (nv);
   m->p = vec_new (nv);
   m->q = vec_new (nv);
-  ok = m->mp && m->r && m->z && m->p && m->q;
+  ok = m->mp && m->cm && m->M && m->Mr && m->nd && m->ndr && m->jd && m->row && m->r && m->z && m->p && m->q;
   for (int l = 0; ok && l < MAX_LEVELS; l++) {
     Level *L = &m->lev[l];
     L->nx = nx;
     L->ny = ny;
     L->nv = nx * ny;
-    L->zrow = vec_new (nx);
-    L->r = vec_new (L->nv);
+    L->zrow = rvec_new (nx);
+    L->r = rvec_new (L->nv);
+    L->x = rvec_new (L->nv);
+    L->b = rvec_new (L->nv);
     if (l > 0) {
       L->st = malloc (sizeof (float) * 9 * L->nv);
       L->cell = malloc (sizeof (double) * 10 * (nx - 1) * (ny - 1));
-      L->inv = malloc (sizeof (double) * L->nv);
-      L->x = vec_new (L->nv);
-      L->b = vec_new (L->nv);
-      ok = L->st && L->cell && L->inv && L->x && L->b;
+      L->inv = malloc (sizeof (real) * L->nv);
+      ok = L->st && L->cell && L->inv;
     }
-    ok = ok && L->zrow && L->r;
+    ok = ok && L->zrow && L->r && L->x && L->b;
     m->nlev = l + 1;
     if (nx <= 3 || ny <= 3)
       break;
@@ -215,19 +282,25 @@ sr_dgp_mg_touch (SrDgpMg * m)
 {
   size_t nv = (size_t) (m->w + 1) * (m->h + 1);
   memset (m->mp, 0, (size_t) (m->w + 2) * (m->h + 2));
+  memset (m->cm, 0, sizeof (float) * m->w * m->h);
+  memset (m->M, 0, sizeof (double) * (m->w + 2) * (m->h + 2));
+  memset (m->Mr, 0, sizeof (real) * (m->w + 2) * (m->h + 2));
+  memset (m->nd, 0, sizeof (double) * nv);
+  memset (m->ndr, 0, sizeof (real) * nv);
+  memset (m->jd, 0, sizeof (real) * nv);
   memset (m->r, 0, sizeof (double) * nv);
   memset (m->z, 0, sizeof (double) * nv);
   memset (m->p, 0, sizeof (double) * nv);
   memset (m->q, 0, sizeof (double) * nv);
   for (int l = 0; l < m->nlev; l++) {
     Level *L = &m->lev[l];
-    memset (L->r, 0, sizeof (double) * L->nv);
+    memset (L->r, 0, sizeof (real) * L->nv);
+    memset (L->x, 0, sizeof (real) * L->nv);
+    memset (L->b, 0, sizeof (real) * L->nv);
     if (l > 0) {
       memset (L->st, 0, sizeof (float) * 9 * L->nv);
       memset (L->cell, 0, sizeof (double) * 10 * (L->nx - 1) * (L->ny - 1));
-      memset (L->inv, 0, sizeof (double) * L->nv);
-      memset (L->x, 0, sizeof (double) * L->nv);
-      memset (L->b, 0, sizeof (double) * L->nv);
+      memset (L->inv, 0, sizeof (real) * L->nv);
     }
   }
 }
@@ -244,15 +317,15 @@ stencils_from_cells (Level * L)
       const double *A = L->cell + 10 * ((size_t) j * cx + i);
       size_t v0 = (size_t) j * nx + i;
       for (int a = 0; a < 4; a++) {
-        float *s = L->st + 9 * (v0 + cdx[a] + (size_t) cdy[a] * nx);
+        size_t va = v0 + cdx[a] + (size_t) cdy[a] * nx;
         for (int b = 0; b < 4; b++)
-          s[(cdx[b] - cdx[a] + 1) + 3 * (cdy[b] - cdy[a] + 1)] +=
-              (float) A[sym (a, b)];
+          L->st[(size_t) ((cdx[b] - cdx[a] + 1) + 3 * (cdy[b] - cdy[a] + 1))
+              * L->nv + va] += (float) A[sym (a, b)];
       }
     }
   for (int v = 0; v < L->nv; v++) {
-    float c = L->st[9 * v + 4];
-    L->inv[v] = c > 0.0f ? 1.0 / c : 0.0;
+    float c = L->st[4 * (size_t) L->nv + v];
+    L->inv[v] = c > 0.0f ? 1.0f / c : 0.0f;
   }
 }
 
@@ -264,6 +337,19 @@ build_levels (SrDgpMg * m)
 
   for (int j = 0; j < h; j++)
     memcpy (m->mp + (size_t) (j + 1) * (w + 2) + 1, mask + (size_t) j * w, w);
+  for (size_t f = 0; f < (size_t) w * h; f++)
+    m->cm[f] = mask[f];
+  for (int j = 0; j <= h; j++) {
+    const uint8_t *mu = m->mp + (size_t) j * (w + 2),
+        *md = m->mp + (size_t) (j + 1) * (w + 2);
+    size_t v0 = (size_t) j * (w + 1);
+    for (int i = 0; i <= w; i++) {
+      int n = mu[i] + mu[i + 1] + md[i] + md[i + 1];
+      m->nd[v0 + i] = n;
+      m->ndr[v0 + i] = (real) n;
+      m->jd[v0 + i] = n ? (real) (OMEGA / (0.75 * n)) : 0.0f;
+    }
+  }
   for (int l = 1; l < m->nlev; l++) {
     Level *C = &m->lev[l], *F = &m->lev[l - 1];
     int ccx = C->nx - 1, ccy = C->ny - 1, fcx = F->nx - 1, fcy = F->ny - 1;
@@ -291,183 +377,248 @@ build_levels (SrDgpMg * m)
 
 /* ---- smoothing, residual, transfer -------------------------------------- */
 
-/* Gauss-Seidel in four colours (the parities of i and j): no two vertices
- * of one colour are neighbours in the 9-point stencil, so each colour is
- * a vectorisable Jacobi step; colours 0..3 forward, 3..0 backward. */
+/* M = the mean of the corners of each valid facet of x (0 on missing
+ * ones), in double for CG's operator and in single for the V-cycle. */
+HOT static void
+cell_means (SrDgpMg * m, const double *x)
+{
+  int w = m->w, h = m->h, nx = w + 1;
+  for (int j = 0; j < h; j++) {
+    const double *x0 = x + (size_t) j * nx, *x1 = x0 + nx;
+    const float *c = m->cm + (size_t) j * w;
+    double *M = m->M + (size_t) (j + 1) * (w + 2) + 1;
+    for (int i = 0; i < w; i++)
+      M[i] = 0.25 * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1]));
+  }
+}
 
-/* 1 / (0.75 c) for c valid facets around a vertex, 0 for none */
-static const double inv_diag[5] = { 0.0, 4.0 / 3, 2.0 / 3, 4.0 / 9, 1.0 / 3 };
+HOT static void
+cell_means_r (SrDgpMg * m, const real * x)
+{
+  int w = m->w, h = m->h, nx = w + 1;
+  for (int j = 0; j < h; j++) {
+    const real *x0 = x + (size_t) j * nx, *x1 = x0 + nx;
+    const float *c = m->cm + (size_t) j * w;
+    real *M = m->Mr + (size_t) (j + 1) * (w + 2) + 1;
+    for (int i = 0; i < w; i++)
+      M[i] = 0.25f * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1]));
+  }
+}
 
-/* One colour sweep on the finest level, matrix-free from the mask. */
-static void
-gs_fine_colour (SrDgpMg * m, const double *b, double *x, int pi, int pj)
+/* (L_valid x)_v = n_v x_v - (sum of the means of the valid facets at v):
+ * each valid facet adds x_k - mean to each of its corners (P = I - 11^T/4). */
+#define LX(n, v, Mu, Md, i, x) \
+  ((n)[v] * (x)[v] - (((Mu)[i] + (Mu)[(i) + 1]) + ((Md)[i] + (Md)[(i) + 1])))
+
+/* r = b - L_valid x on the finest level (double: CG's first residual). */
+HOT static void
+residual_fine (SrDgpMg * m, const double *b, const double *x, double *r)
 {
   int w = m->w, nx = w + 1, ny = m->h + 1;
-  const double *zr = m->lev[0].zrow;
-  for (int j = pj; j < ny; j += 2) {
-    double *cur = x + (size_t) j * nx;
-    const double *up = j > 0 ? cur - nx : zr, *dn = j < ny - 1 ? cur + nx : zr;
-    const double *bb = b + (size_t) j * nx;
-    const uint8_t *mu = m->mp + (size_t) j * (w + 2),
-        *md = m->mp + (size_t) (j + 1) * (w + 2);
-    for (int i = pi; i < nx; i += 2) {
-      int m0 = mu[i], m1 = mu[i + 1], m2 = md[i], m3 = md[i + 1];
-      double s = (m0 + m1) * up[i] + (m2 + m3) * dn[i] +
-          (m0 + m2) * cur[i - 1] + (m1 + m3) * cur[i + 1] + m0 * up[i - 1] +
-          m1 * up[i + 1] + m2 * dn[i - 1] + m3 * dn[i + 1];
-      cur[i] = (bb[i] + 0.25 * s) * inv_diag[m0 + m1 + m2 + m3];
+  cell_means (m, x);
+  for (int j = 0; j < ny; j++) {
+    const double *Mu = m->M + (size_t) j * (w + 2), *Md = Mu + (w + 2);
+    size_t v0 = (size_t) j * nx;
+    for (int i = 0; i < nx; i++) {
+      size_t v = v0 + i;
+      r[v] = b[v] - LX (m->nd, v, Mu, Md, i, x);
     }
   }
 }
 
-/* r = b - L_valid x on the finest level, matrix-free from the mask. */
-static void
-residual_fine (SrDgpMg * m, const double *b, const double *x, double *r)
+/* The same in the V-cycle's precision. */
+HOT static void
+residual_fine_r (SrDgpMg * m, const real * b, const real * x, real * r)
 {
   int w = m->w, nx = w + 1, ny = m->h + 1;
-  const double *zr = m->lev[0].zrow;
+  cell_means_r (m, x);
   for (int j = 0; j < ny; j++) {
-    const double *cur = x + (size_t) j * nx;
-    const double *up = j > 0 ? cur - nx : zr, *dn = j < ny - 1 ? cur + nx : zr;
-    const double *bb = b + (size_t) j * nx;
-    double *rr = r + (size_t) j * nx;
-    const uint8_t *mu = m->mp + (size_t) j * (w + 2),
-        *md = m->mp + (size_t) (j + 1) * (w + 2);
+    const real *Mu = m->Mr + (size_t) j * (w + 2), *Md = Mu + (w + 2);
+    size_t v0 = (size_t) j * nx;
     for (int i = 0; i < nx; i++) {
-      int m0 = mu[i], m1 = mu[i + 1], m2 = md[i], m3 = md[i + 1];
-      double s = (m0 + m1) * up[i] + (m2 + m3) * dn[i] +
-          (m0 + m2) * cur[i - 1] + (m1 + m3) * cur[i + 1] + m0 * up[i - 1] +
-          m1 * up[i + 1] + m2 * dn[i - 1] + m3 * dn[i + 1];
-      rr[i] = bb[i] + 0.25 * s - 0.75 * (m0 + m1 + m2 + m3) * cur[i];
+      size_t v = v0 + i;
+      r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x);
     }
   }
 }
 
 /* y = L_valid x on the finest level; returns x.y. */
-static double
+HOT static double
 apply_fine (SrDgpMg * m, const double *x, double *y)
 {
   int w = m->w, nx = w + 1, ny = m->h + 1;
-  const double *zr = m->lev[0].zrow;
   double xy = 0.0;
+  cell_means (m, x);
   for (int j = 0; j < ny; j++) {
-    const double *cur = x + (size_t) j * nx;
-    const double *up = j > 0 ? cur - nx : zr, *dn = j < ny - 1 ? cur + nx : zr;
-    double *yy = y + (size_t) j * nx;
-    const uint8_t *mu = m->mp + (size_t) j * (w + 2),
-        *md = m->mp + (size_t) (j + 1) * (w + 2);
+    const double *Mu = m->M + (size_t) j * (w + 2), *Md = Mu + (w + 2);
+    size_t v0 = (size_t) j * nx;
+    double s = 0.0;
     for (int i = 0; i < nx; i++) {
-      int m0 = mu[i], m1 = mu[i + 1], m2 = md[i], m3 = md[i + 1];
-      double s = (m0 + m1) * up[i] + (m2 + m3) * dn[i] +
-          (m0 + m2) * cur[i - 1] + (m1 + m3) * cur[i + 1] + m0 * up[i - 1] +
-          m1 * up[i + 1] + m2 * dn[i - 1] + m3 * dn[i + 1];
-      yy[i] = 0.75 * (m0 + m1 + m2 + m3) * cur[i] - 0.25 * s;
-      xy += cur[i] * yy[i];
+      size_t v = v0 + i;
+      y[v] = LX (m->nd, v, Mu, Md, i, x);
+      s += x[v] * y[v];
     }
+    xy += s;
   }
   return xy;
 }
 
-static void
-gs_fine (SrDgpMg * m, const double *b, double *x, int backward)
+/* One damped Jacobi step x += OMEGA D^-1 (b - L_valid x). */
+HOT static void
+jacobi_fine (SrDgpMg * m, const real * b, real * x)
 {
-  for (int k = 0; k < 4; k++) {
-    int c = backward ? 3 - k : k;
-    gs_fine_colour (m, b, x, c & 1, c >> 1);
+  int w = m->w, nx = w + 1, ny = m->h + 1;
+  cell_means_r (m, x);
+  for (int j = 0; j < ny; j++) {
+    const real *Mu = m->Mr + (size_t) j * (w + 2), *Md = Mu + (w + 2);
+    size_t v0 = (size_t) j * nx;
+    for (int i = 0; i < nx; i++) {
+      size_t v = v0 + i;
+      x[v] += m->jd[v] * (b[v] - LX (m->ndr, v, Mu, Md, i, x));
+    }
   }
 }
 
-static inline double
-stencil_off (const float *s, const double *up, const double *cur,
-    const double *dn, int i)
-{
-  return s[0] * up[i - 1] + s[1] * up[i] + s[2] * up[i + 1] +
-      s[3] * cur[i - 1] + s[5] * cur[i + 1] + s[6] * dn[i - 1] +
-      s[7] * dn[i] + s[8] * dn[i + 1];
-}
+/* The stencil's off-diagonal part at vertex v = row + i. */
+#define STENCIL_OFF(S, nv, v, up, cur, dn, i) \
+  ((S)[v] * (up)[(i) - 1] + (S)[(nv) + (v)] * (up)[i] + \
+   (S)[2 * (nv) + (v)] * (up)[(i) + 1] + (S)[3 * (nv) + (v)] * (cur)[(i) - 1] + \
+   (S)[5 * (nv) + (v)] * (cur)[(i) + 1] + (S)[6 * (nv) + (v)] * (dn)[(i) - 1] + \
+   (S)[7 * (nv) + (v)] * (dn)[i] + (S)[8 * (nv) + (v)] * (dn)[(i) + 1])
 
-static void
+/* Gauss-Seidel in four colours (the parities of i and j: no two vertices
+ * of one colour are neighbours in the 9-point stencil), 0..3 forward,
+ * 3..0 backward: the coarsest level's solve. */
+HOT static void
 gs_coarse (Level * L, int backward)
 {
   int nx = L->nx, ny = L->ny;
+  size_t nv = L->nv;
+  const float *S = L->st;
   for (int k = 0; k < 4; k++) {
     int c = backward ? 3 - k : k, pi = c & 1, pj = c >> 1;
     for (int j = pj; j < ny; j += 2) {
-      double *cur = L->x + (size_t) j * nx;
-      const double *up = j > 0 ? cur - nx : L->zrow,
+      real *cur = L->x + (size_t) j * nx;
+      const real *up = j > 0 ? cur - nx : L->zrow,
           *dn = j < ny - 1 ? cur + nx : L->zrow, *bb = L->b + (size_t) j * nx,
           *iv = L->inv + (size_t) j * nx;
-      const float *srow = L->st + 9 * (size_t) j * nx;
+      size_t v0 = (size_t) j * nx;
       for (int i = pi; i < nx; i += 2)
-        cur[i] = (bb[i] - stencil_off (srow + 9 * i, up, cur, dn, i)) * iv[i];
+        cur[i] = (bb[i] - STENCIL_OFF (S, nv, v0 + i, up, cur, dn, i)) * iv[i];
     }
   }
 }
 
-static void
+/* r = b - A x on a coarse level. */
+HOT static void
 residual_coarse (Level * L)
 {
   int nx = L->nx, ny = L->ny;
+  size_t nv = L->nv;
+  const float *S = L->st;
   for (int j = 0; j < ny; j++) {
-    const double *cur = L->x + (size_t) j * nx;
-    const double *up = j > 0 ? cur - nx : L->zrow,
+    const real *cur = L->x + (size_t) j * nx;
+    const real *up = j > 0 ? cur - nx : L->zrow,
         *dn = j < ny - 1 ? cur + nx : L->zrow, *bb = L->b + (size_t) j * nx;
-    const float *srow = L->st + 9 * (size_t) j * nx;
-    double *rr = L->r + (size_t) j * nx;
+    real *rr = L->r + (size_t) j * nx;
+    size_t v0 = (size_t) j * nx;
     for (int i = 0; i < nx; i++) {
-      const float *s = srow + 9 * i;
-      rr[i] = bb[i] - stencil_off (s, up, cur, dn, i) - s[4] * cur[i];
+      size_t v = v0 + i;
+      rr[i] = bb[i] - STENCIL_OFF (S, nv, v, up, cur, dn, i)
+          - S[4 * nv + v] * cur[i];
     }
   }
 }
 
-/* bc = P^T rf */
-static void
-restrict_to (const Level * F, const double *rf, Level * C)
+/* Damped Jacobi on a coarse level: from zero x = OMEGA D^-1 b, else
+ * x += OMEGA D^-1 (b - A x) (through L->r). */
+HOT static void
+jacobi_coarse (Level * L, int from_zero)
 {
-  int fnx = F->nx, fny = F->ny, cnx = C->nx;
-  double *bc = C->b;
-  memset (bc, 0, sizeof (double) * C->nv);
-  for (int j = 0; j < fny; j++) {
-    int J0 = j >> 1, J1 = (j + 1) >> 1;
-    double wj = (j & 1) ? 0.5 : 1.0;
-    const double *row = rf + (size_t) j * fnx;
-    for (int i = 0; i < fnx; i++) {
-      int I0 = i >> 1, I1 = (i + 1) >> 1;
-      double wi = (i & 1) ? 0.5 : 1.0, v = row[i] * wi * wj;
-      if (v == 0.0)
-        continue;
-      bc[(size_t) J0 * cnx + I0] += v;
-      if (i & 1)
-        bc[(size_t) J0 * cnx + I1] += v;
-      if (j & 1) {
-        bc[(size_t) J1 * cnx + I0] += v;
-        if (i & 1)
-          bc[(size_t) J1 * cnx + I1] += v;
-      }
-    }
+  size_t nv = L->nv;
+  if (from_zero) {
+    for (size_t v = 0; v < nv; v++)
+      L->x[v] = (real) OMEGA *L->inv[v] * L->b[v];
+    return;
   }
+  residual_coarse (L);
+  for (size_t v = 0; v < nv; v++)
+    L->x[v] += (real) OMEGA *L->inv[v] * L->r[v];
 }
 
-/* xf += P xc */
-static void
-prolong_add (const Level * C, Level * F, double *xf)
+/* h = the row f (n entries) restricted along x: h[I] = f[2I] +
+ * (f[2I-1] + f[2I+1]) / 2, entries outside the row taken as 0. */
+static inline void
+restrict_row (const real * f, int n, real * h, int cn)
+{
+  int I = 1, last = (n - 2) / 2;
+  h[0] = f[0] + (n > 1 ? 0.5f * f[1] : 0.0f);
+  for (; I <= last; I++)
+    h[I] = f[2 * I] + 0.5f * (f[2 * I - 1] + f[2 * I + 1]);
+  for (; I < cn; I++)
+    h[I] = (2 * I < n ? f[2 * I] : 0.0f) +
+        0.5f * ((2 * I - 1 < n ? f[2 * I - 1] : 0.0f) +
+        (2 * I + 1 < n ? f[2 * I + 1] : 0.0f));
+}
+
+/* bc = P^T rf: along x into a row buffer, then along y (fine row j adds
+ * to coarse row j/2, or with half weight to both coarse rows beside it). */
+HOT static void
+restrict_to (SrDgpMg * m, const Level * F, const real * rf, Level * C)
 {
   int fnx = F->nx, fny = F->ny, cnx = C->nx;
-  const double *xc = C->x;
+  real *bc = C->b, *h = m->row;
+  memset (bc, 0, sizeof (real) * C->nv);
   for (int j = 0; j < fny; j++) {
-    const double *c0 = xc + (size_t) (j >> 1) * cnx,
-        *c1 = xc + (size_t) ((j + 1) >> 1) * cnx;
-    double *row = xf + (size_t) j * fnx;
+    real *c0 = bc + (size_t) (j >> 1) * cnx;
+    restrict_row (rf + (size_t) j * fnx, fnx, h, cnx);
     if (j & 1) {
-      for (int i = 0; i < fnx; i++)
-        row[i] += (i & 1) ?
-            0.25 * (c0[i >> 1] + c0[(i + 1) >> 1] + c1[i >> 1] +
-            c1[(i + 1) >> 1]) : 0.5 * (c0[i >> 1] + c1[i >> 1]);
+      real *c1 = c0 + cnx;
+      for (int I = 0; I < cnx; I++) {
+        c0[I] += 0.5f * h[I];
+        c1[I] += 0.5f * h[I];
+      }
     } else {
-      for (int i = 0; i < fnx; i++)
-        row[i] += (i & 1) ? 0.5 * (c0[i >> 1] + c0[(i + 1) >> 1]) :
-            c0[i >> 1];
+      for (int I = 0; I < cnx; I++)
+        c0[I] += h[I];
+    }
+  }
+}
+
+/* row += the coarse row c interpolated along x (fine 2I = c[I], fine
+ * 2I+1 = their mean). */
+static inline void
+prolong_row (const real * c, real * row, int n)
+{
+  int I = 0, full = (n - 1) / 2;
+  for (; I < full; I++) {
+    row[2 * I] += c[I];
+    row[2 * I + 1] += 0.5f * (c[I] + c[I + 1]);
+  }
+  for (; 2 * I < n; I++) {
+    row[2 * I] += c[I];
+    if (2 * I + 1 < n)
+      row[2 * I + 1] += 0.5f * (c[I] + c[I + 1]);
+  }
+}
+
+/* xf += P xc; odd fine rows take the mean of the coarse rows beside them. */
+HOT static void
+prolong_add (SrDgpMg * m, const Level * C, Level * F, real * xf)
+{
+  int fnx = F->nx, fny = F->ny, cnx = C->nx;
+  const real *xc = C->x;
+  real *a = m->row;
+  for (int j = 0; j < fny; j++) {
+    const real *c0 = xc + (size_t) (j >> 1) * cnx;
+    real *row = xf + (size_t) j * fnx;
+    if (j & 1) {
+      const real *c1 = c0 + cnx;
+      for (int I = 0; I < cnx; I++)
+        a[I] = 0.5f * (c0[I] + c1[I]);
+      prolong_row (a, row, fnx);
+    } else {
+      prolong_row (c0, row, fnx);
     }
   }
 }
@@ -476,55 +627,88 @@ static void
 vcycle_coarse (SrDgpMg * m, int l)
 {
   Level *L = &m->lev[l];
-  memset (L->x, 0, sizeof (double) * L->nv);
   if (l == m->nlev - 1) {
+    memset (L->x, 0, sizeof (real) * L->nv);
     for (int s = 0; s < COARSE_SWEEPS; s++) {
       gs_coarse (L, 0);
       gs_coarse (L, 1);
     }
     return;
   }
-  for (int s = 0; s < PRE_SWEEPS; s++)
-    gs_coarse (L, 0);
+  jacobi_coarse (L, 1);
+  for (int s = 1; s < PRE_SWEEPS; s++)
+    jacobi_coarse (L, 0);
   residual_coarse (L);
-  restrict_to (L, L->r, &m->lev[l + 1]);
+  restrict_to (m, L, L->r, &m->lev[l + 1]);
   vcycle_coarse (m, l + 1);
-  prolong_add (&m->lev[l + 1], L, L->x);
+  prolong_add (m, &m->lev[l + 1], L, L->x);
   for (int s = 0; s < PRE_SWEEPS; s++)
-    gs_coarse (L, 1);
+    jacobi_coarse (L, 0);
 }
 
-/* x = B b on the finest level (one V-cycle from zero). */
-static void
+/* x = B b on the finest level (one V-cycle from zero; damped Jacobi on
+ * the finest level, the same before and after, so B is symmetric);
+ * returns b.x. */
+HOT static double
 precondition (SrDgpMg * m, const double *b, double *x)
 {
+  double bx = 0.0;
   Level *L = &m->lev[0];
   size_t nv = L->nv;
-  memset (x, 0, sizeof (double) * nv);
-  if (m->nlev == 1) {
-    for (int s = 0; s < COARSE_SWEEPS; s++) {
-      gs_fine (m, b, x, 0);
-      gs_fine (m, b, x, 1);
-    }
-    return;
+  real *bf = L->b, *xf = L->x;
+  for (size_t v = 0; v < nv; v++) {
+    bf[v] = (real) b[v];
+    xf[v] = m->jd[v] * bf[v];
   }
-  for (int s = 0; s < PRE_SWEEPS; s++)
-    gs_fine (m, b, x, 0);
-  residual_fine (m, b, x, L->r);
-  restrict_to (L, L->r, &m->lev[1]);
-  vcycle_coarse (m, 1);
-  prolong_add (&m->lev[1], L, x);
-  for (int s = 0; s < PRE_SWEEPS; s++)
-    gs_fine (m, b, x, 1);
+  for (int s = 1; s < FINE_SWEEPS; s++)
+    jacobi_fine (m, bf, xf);
+  if (m->nlev == 1) {
+    for (int s = 0; s < COARSE_SWEEPS; s++)
+      jacobi_fine (m, bf, xf);
+  } else {
+    residual_fine_r (m, bf, xf, L->r);
+    restrict_to (m, L, L->r, &m->lev[1]);
+    vcycle_coarse (m, 1);
+    prolong_add (m, &m->lev[1], L, xf);
+    for (int s = 0; s < FINE_SWEEPS; s++)
+      jacobi_fine (m, bf, xf);
+  }
+  for (size_t v = 0; v < nv; v++) {
+    x[v] = xf[v];
+    bx += b[v] * x[v];
+  }
+  return bx;
 }
 
-static double
+HOT static double
 dot (const double *a, const double *b, size_t n)
 {
   double s = 0.0;
   for (size_t i = 0; i < n; i++)
     s += a[i] * b[i];
   return s;
+}
+
+/* x += alpha p, r -= alpha q; returns r.r */
+HOT static double
+cg_step (double *x, double *r, const double *p, const double *q, double alpha,
+    size_t n)
+{
+  double rr = 0.0;
+  for (size_t v = 0; v < n; v++) {
+    x[v] += alpha * p[v];
+    r[v] -= alpha * q[v];
+    rr += r[v] * r[v];
+  }
+  return rr;
+}
+
+/* p = z + beta p */
+HOT static void
+cg_direction (double *p, const double *z, double beta, size_t n)
+{
+  for (size_t v = 0; v < n; v++)
+    p[v] = z[v] + beta * p[v];
 }
 
 SrStatus
@@ -557,31 +741,22 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
     st->residual = rn / bn;
     return SR_OK;               /* the warm start already solves it */
   }
-  precondition (m, r, z);
+  rz = precondition (m, r, z);
   memcpy (p, z, sizeof (double) * nv);
-  rz = dot (r, z, nv);
   while (rn > tol * bn && it < max_iter) {
     double pq, alpha, rz1;
     pq = apply_fine (m, p, q);
     if (!(pq > 0.0))
       break;
     alpha = rz / pq;
-    rn = 0.0;
-    for (size_t v = 0; v < nv; v++) {
-      x[v] += alpha * p[v];
-      r[v] -= alpha * q[v];
-      rn += r[v] * r[v];
-    }
-    rn = sqrt (rn);
+    rn = sqrt (cg_step (x, r, p, q, alpha, nv));
     it++;
     if (rn <= tol * bn)
       break;
-    precondition (m, r, z);
-    rz1 = dot (r, z, nv);
+    rz1 = precondition (m, r, z);
     if (!(rz1 > 0.0))
       break;
-    for (size_t v = 0; v < nv; v++)
-      p[v] = z[v] + (rz1 / rz) * p[v];
+    cg_direction (p, z, rz1 / rz, nv);
     rz = rz1;
   }
   st->iterations = it;

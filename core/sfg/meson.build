@@ -7,11 +7,17 @@
 # frankot_chellappa.c, poisson_dct.c, baselines.c. fftw_wisdom.c: FFTW
 # plans from the user's wisdom cache. plan.c: the size check, allocation
 # and plan mode every solver's plan shares.
+# The multigrid's grid loops are compiled at -O3 (vectorised; AVX2 or the
+# baseline chosen at load time, see the file) and folded whole into sr_sfg.
+sr_sfg_mg_objs = static_library('sr_sfg_mg', files('dgp_masked_mg.c'),
+  include_directories : core_inc, dependencies : [sr_common_dep],
+  c_args : ['-ffp-contract=fast'], pic : true,
+  override_options : ['optimization=3'])
 sr_sfg_lib = static_library('sr_sfg', files('sfg.c', 'dgp.c',
     'dgp_local_shaping.c', 'dgp_full_grid.c', 'dgp_parts.c',
-    'dgp_masked_mg.c', 'dgp_masked_cholmod.c', 'fftw_wisdom.c',
+    'dgp_masked_cholmod.c', 'fftw_wisdom.c',
     'frankot_chellappa.c', 'poisson_dct.c', 'baselines.c', 'plan.c'),
-  include_directories : core_inc,
+  include_directories : core_inc, link_whole : [sr_sfg_mg_objs],
   dependencies : [sr_common_dep, cholmod_dep, fftw_dep, fftw_threads_dep],
   pic : true)
 sr_sfg_dep = declare_dependency(link_with : sr_sfg_lib,
