@@ -84,16 +84,27 @@ sr_dgp_parts_label (SrDgpParts * p)
     uf[v] = v;
     comp[v] = -1;               /* -1: no valid facet yet */
   }
-  for (int j = 0; j < h; j++)
+  /* A valid facet joins its four corners. In raster order its bottom-right
+   * corner has not been seen yet (only this facet and later ones touch
+   * it), so it hangs under the top-left one directly. The top-left and
+   * bottom-left corners are joined already when the facet on the left is
+   * valid, the two top ones when the facet above is; so inside a region
+   * of valid facets no find runs at all. */
+  for (int j = 0; j < h; j++) {
+    const uint8_t *mrow = p->mask + (size_t) j * w;
+    const uint8_t *mup = j > 0 ? mrow - w : NULL;
     for (int i = 0; i < w; i++) {
       int tl = j * nx + i;
-      if (!p->mask[(size_t) j * w + i])
+      if (!mrow[i])
         continue;
-      uf_union (uf, tl, tl + 1);
-      uf_union (uf, tl, tl + nx);
-      uf_union (uf, tl, tl + nx + 1);
+      uf[tl + nx + 1] = tl;
+      if (i == 0 || !mrow[i - 1])
+        uf_union (uf, tl, tl + nx);
+      if (!mup || !mup[i])
+        uf_union (uf, tl, tl + 1);
       comp[tl] = comp[tl + 1] = comp[tl + nx] = comp[tl + nx + 1] = 0;
     }
+  }
   p->ncomp = 0;
   p->nisolated = 0;
   /* Roots are the smallest vertex of their part, so a raster scan meets
