@@ -72,6 +72,9 @@ typedef struct {
   float *st;            /* 9 planes of nv: stencil entry (dx+1) + 3 (dy+1)
                            of each vertex (l >= 1) */
   double *cell;         /* 10 per cell (l >= 1): upper triangle of 4x4 */
+  uint8_t *full;        /* per cell (l >= 1): 1 when every fine facet
+                           under it is valid, so its matrix is kfull */
+  double kfull[10];     /* the cell matrix of a level without holes */
   real *inv;            /* nv: 1 / diagonal, 0 on empty rows (l >= 1) */
   real *x, *b, *r;      /* padded vectors */
   real *zrow;           /* nx + 2 zeros, padded */
@@ -190,6 +193,7 @@ sr_dgp_mg_free (SrDgpMg * m)
     Level *L = &m->lev[l];
     free (L->st);
     free (L->cell);
+    free (L->full);
     free (L->inv);
     rvec_free (L->x);
     rvec_free (L->b);
@@ -252,8 +256,9 @@ sr_dgp_mg_new (int w, int h, SrError * err)
     if (l > 0) {
       L->st = malloc (sizeof (float) * 9 * L->nv);
       L->cell = malloc (sizeof (double) * 10 * (nx - 1) * (ny - 1));
+      L->full = malloc ((size_t) (nx - 1) * (ny - 1));
       L->inv = malloc (sizeof (real) * L->nv);
-      ok = L->st && L->cell && L->inv;
+      ok = L->st && L->cell && L->full && L->inv;
     }
     ok = ok && L->zrow && L->r && L->x && L->b;
     m->nlev = l + 1;
@@ -274,6 +279,19 @@ sr_dgp_mg_new (int w, int h, SrError * err)
       memset (m->G[a][b], 0, sizeof m->G[a][b]);
       galerkin_add (P, a, b, m->G[a][b]);
     }
+  /* the cell matrices of a grid without holes, level by level */
+  for (int l = 1; l < m->nlev; l++) {
+    double *K = m->lev[l].kfull;
+    memset (K, 0, sizeof m->lev[l].kfull);
+    for (int a = 0; a < 2; a++)
+      for (int b = 0; b < 2; b++) {
+        if (l == 1)
+          for (int k = 0; k < 10; k++)
+            K[k] += m->G[a][b][k];
+        else
+          galerkin_add (m->lev[l - 1].kfull, a, b, K);
+      }
+  }
   return m;
 }
 
@@ -300,6 +318,7 @@ sr_dgp_mg_touch (SrDgpMg * m)
     if (l > 0) {
       memset (L->st, 0, sizeof (float) * 9 * L->nv);
       memset (L->cell, 0, sizeof (double) * 10 * (L->nx - 1) * (L->ny - 1));
+      memset (L->full, 0, (size_t) (L->nx - 1) * (L->ny - 1));
       memset (L->inv, 0, sizeof (real) * L->nv);
     }
   }
@@ -353,13 +372,30 @@ build_levels (SrDgpMg * m)
   for (int l = 1; l < m->nlev; l++) {
     Level *C = &m->lev[l], *F = &m->lev[l - 1];
     int ccx = C->nx - 1, ccy = C->ny - 1, fcx = F->nx - 1, fcy = F->ny - 1;
-    memset (C->cell, 0, sizeof (double) * 10 * ccx * ccy);
     for (int J = 0; J < ccy; J++)
       for (int I = 0; I < ccx; I++) {
-        double *K = C->cell + 10 * ((size_t) J * ccx + I);
+        size_t c = (size_t) J * ccx + I;
+        double *K = C->cell + 10 * c;
+        int fi0 = 2 * I, fj0 = 2 * J, all = fi0 + 1 < fcx && fj0 + 1 < fcy;
+        /* all four fine cells there and without a hole under them */
+        if (all) {
+          if (l == 1) {
+            const uint8_t *m0 = mask + (size_t) fj0 * w + fi0;
+            all = m0[0] && m0[1] && m0[w] && m0[w + 1];
+          } else {
+            const uint8_t *f0 = F->full + (size_t) fj0 * fcx + fi0;
+            all = f0[0] && f0[1] && f0[fcx] && f0[fcx + 1];
+          }
+        }
+        C->full[c] = (uint8_t) all;
+        if (all) {
+          memcpy (K, C->kfull, sizeof C->kfull);
+          continue;
+        }
+        memset (K, 0, sizeof (double) * 10);
         for (int b = 0; b < 2; b++)
           for (int a = 0; a < 2; a++) {
-            int fi = 2 * I + a, fj = 2 * J + b;
+            int fi = fi0 + a, fj = fj0 + b;
             if (fi >= fcx || fj >= fcy)
               continue;
             if (l == 1) {
