@@ -164,7 +164,11 @@ masked_solve (SrDgpPlan * p, const float *gx, const float *gy, double scale,
   sr_dgp_parts_label (&p->parts);
   p->stats.components = p->parts.ncomp;
   p->stats.isolated = p->parts.nisolated;
-  sr_dgp_rhs (p->w, p->h, gx, gy, p->b);
+  /* sr_dgp_solve scattered b into the DCT buffer already */
+  if (p->dct)
+    memcpy (p->b, sr_dgp_dct_buffer (p->dct), sizeof (double) * p->nv);
+  else
+    sr_dgp_rhs (p->w, p->h, gx, gy, p->b);
 
   if (p->stats.masked == 1) {
     s = use_cholmod (p, err);

@@ -69,8 +69,12 @@ typedef float real;
 
 typedef struct {
   int nx, ny, nv;
-  float *st;            /* 9 planes of nv: stencil entry (dx+1) + 3 (dy+1)
-                           of each vertex (l >= 1) */
+  float *st;            /* 5 planes of nv (l >= 1): the stencil's centre,
+                           right, down-left, down and down-right entries
+                           of each vertex; the other four are those of
+                           the neighbours (A is symmetric). Row 0's reads
+                           of the upper neighbours' entries land in the
+                           plane before (finite), and meet a zero row. */
   double *cell;         /* 10 per cell (l >= 1): upper triangle of 4x4 */
   uint8_t *full;        /* per cell (l >= 1): 1 when every fine facet
                            under it is valid, so its matrix is kfull */
@@ -179,9 +183,9 @@ sr_dgp_mg_bytes (int w, int h)
 {
   double nv = (double) (w + 1) * (h + 1);
   /* mask, facet mask and means, n, Jacobi weights, 4 PCG vectors, level-0
-   * residual; coarse levels (1/3 of nv): stencil, cells, 1 / diagonal,
-   * three vectors */
-  return nv * (1 + 4 * 8 + 5 * 8) + nv / 3.0 * (36 + 80 + 8 + 24);
+   * residual; coarse levels (1/3 of nv): stencil, cells, full flags,
+   * 1 / diagonal, three vectors */
+  return nv * (1 + 4 * 8 + 5 * 8) + nv / 3.0 * (20 + 80 + 1 + 4 + 12);
 }
 
 void
@@ -254,7 +258,7 @@ sr_dgp_mg_new (int w, int h, SrError * err)
     L->x = rvec_new (L->nv);
     L->b = rvec_new (L->nv);
     if (l > 0) {
-      L->st = malloc (sizeof (float) * 9 * L->nv);
+      L->st = calloc (5 * (size_t) L->nv, sizeof (float));
       L->cell = malloc (sizeof (double) * 10 * (nx - 1) * (ny - 1));
       L->full = malloc ((size_t) (nx - 1) * (ny - 1));
       L->inv = malloc (sizeof (real) * L->nv);
@@ -316,7 +320,7 @@ sr_dgp_mg_touch (SrDgpMg * m)
     memset (L->x, 0, sizeof (real) * L->nv);
     memset (L->b, 0, sizeof (real) * L->nv);
     if (l > 0) {
-      memset (L->st, 0, sizeof (float) * 9 * L->nv);
+      memset (L->st, 0, sizeof (float) * 5 * L->nv);
       memset (L->cell, 0, sizeof (double) * 10 * (L->nx - 1) * (L->ny - 1));
       memset (L->full, 0, (size_t) (L->nx - 1) * (L->ny - 1));
       memset (L->inv, 0, sizeof (real) * L->nv);
@@ -326,11 +330,27 @@ sr_dgp_mg_touch (SrDgpMg * m)
 
 /* ---- operators per mask ------------------------------------------------- */
 
+/* The plane of offset (dx, dy) in the stored half of the stencil, -1 for
+ * the other half. */
+static int
+plane_of (int dx, int dy)
+{
+  if (dy == 0)
+    return dx == 0 ? 0 : dx == 1 ? 1 : -1;
+  if (dy == 1)
+    return dx + 3;
+  return -1;
+}
+
 static void
 stencils_from_cells (Level * L)
 {
-  int nx = L->nx, cx = L->nx - 1, cy = L->ny - 1;
-  memset (L->st, 0, sizeof (float) * 9 * L->nv);
+  int nx = L->nx, cx = L->nx - 1, cy = L->ny - 1, pl[4][4];
+  size_t nv = L->nv;
+  for (int a = 0; a < 4; a++)
+    for (int b = 0; b < 4; b++)
+      pl[a][b] = plane_of (cdx[b] - cdx[a], cdy[b] - cdy[a]);
+  memset (L->st, 0, sizeof (float) * 5 * nv);
   for (int j = 0; j < cy; j++)
     for (int i = 0; i < cx; i++) {
       const double *A = L->cell + 10 * ((size_t) j * cx + i);
@@ -338,12 +358,12 @@ stencils_from_cells (Level * L)
       for (int a = 0; a < 4; a++) {
         size_t va = v0 + cdx[a] + (size_t) cdy[a] * nx;
         for (int b = 0; b < 4; b++)
-          L->st[(size_t) ((cdx[b] - cdx[a] + 1) + 3 * (cdy[b] - cdy[a] + 1))
-              * L->nv + va] += (float) A[sym (a, b)];
+          if (pl[a][b] >= 0)
+            L->st[(size_t) pl[a][b] * nv + va] += (float) A[sym (a, b)];
       }
     }
-  for (int v = 0; v < L->nv; v++) {
-    float c = L->st[4 * (size_t) L->nv + v];
+  for (size_t v = 0; v < nv; v++) {
+    float c = L->st[v];
     L->inv[v] = c > 0.0f ? 1.0f / c : 0.0f;
   }
 }
@@ -515,12 +535,16 @@ jacobi_fine (SrDgpMg * m, const real * b, real * x)
   }
 }
 
-/* The stencil's off-diagonal part at vertex v = row + i. */
-#define STENCIL_OFF(S, nv, v, up, cur, dn, i) \
-  ((S)[v] * (up)[(i) - 1] + (S)[(nv) + (v)] * (up)[i] + \
-   (S)[2 * (nv) + (v)] * (up)[(i) + 1] + (S)[3 * (nv) + (v)] * (cur)[(i) - 1] + \
-   (S)[5 * (nv) + (v)] * (cur)[(i) + 1] + (S)[6 * (nv) + (v)] * (dn)[(i) - 1] + \
-   (S)[7 * (nv) + (v)] * (dn)[i] + (S)[8 * (nv) + (v)] * (dn)[(i) + 1])
+/* The stencil's off-diagonal part at vertex v = row + i: the right, down
+ * and diagonal entries of v, and those of its left, upper and upper
+ * diagonal neighbours towards v. */
+#define STENCIL_OFF(S, nv, nx, v, up, cur, dn, i) \
+  ((S)[4 * (nv) + (v) - (nx) - 1] * (up)[(i) - 1] + \
+   (S)[3 * (nv) + (v) - (nx)] * (up)[i] + \
+   (S)[2 * (nv) + (v) - (nx) + 1] * (up)[(i) + 1] + \
+   (S)[(nv) + (v) - 1] * (cur)[(i) - 1] + (S)[(nv) + (v)] * (cur)[(i) + 1] + \
+   (S)[2 * (nv) + (v)] * (dn)[(i) - 1] + (S)[3 * (nv) + (v)] * (dn)[i] + \
+   (S)[4 * (nv) + (v)] * (dn)[(i) + 1])
 
 /* Gauss-Seidel in four colours (the parities of i and j: no two vertices
  * of one colour are neighbours in the 9-point stencil), 0..3 forward,
@@ -540,7 +564,8 @@ gs_coarse (Level * L, int backward)
           *iv = L->inv + (size_t) j * nx;
       size_t v0 = (size_t) j * nx;
       for (int i = pi; i < nx; i += 2)
-        cur[i] = (bb[i] - STENCIL_OFF (S, nv, v0 + i, up, cur, dn, i)) * iv[i];
+        cur[i] = (bb[i] - STENCIL_OFF (S, nv, (size_t) nx, v0 + i, up, cur,
+                dn, i)) * iv[i];
     }
   }
 }
@@ -560,8 +585,8 @@ residual_coarse (Level * L)
     size_t v0 = (size_t) j * nx;
     for (int i = 0; i < nx; i++) {
       size_t v = v0 + i;
-      rr[i] = bb[i] - STENCIL_OFF (S, nv, v, up, cur, dn, i)
-          - S[4 * nv + v] * cur[i];
+      rr[i] = bb[i] - STENCIL_OFF (S, nv, (size_t) nx, v, up, cur, dn, i)
+          - S[v] * cur[i];
     }
   }
 }
