@@ -535,16 +535,37 @@ jacobi_fine (SrDgpMg * m, const real * b, real * x)
   }
 }
 
-/* The stencil's off-diagonal part at vertex v = row + i: the right, down
- * and diagonal entries of v, and those of its left, upper and upper
- * diagonal neighbours towards v. */
-#define STENCIL_OFF(S, nv, nx, v, up, cur, dn, i) \
-  ((S)[4 * (nv) + (v) - (nx) - 1] * (up)[(i) - 1] + \
-   (S)[3 * (nv) + (v) - (nx)] * (up)[i] + \
-   (S)[2 * (nv) + (v) - (nx) + 1] * (up)[(i) + 1] + \
-   (S)[(nv) + (v) - 1] * (cur)[(i) - 1] + (S)[(nv) + (v)] * (cur)[(i) + 1] + \
-   (S)[2 * (nv) + (v)] * (dn)[(i) - 1] + (S)[3 * (nv) + (v)] * (dn)[i] + \
-   (S)[4 * (nv) + (v)] * (dn)[(i) + 1])
+/* The stored planes seen from row j: the row's own entries, and the
+ * upper and left neighbours' entries towards it, each indexed by i. */
+typedef struct {
+  const float *c, *r, *dl, *d, *dr;     /* centre, right, lower three */
+  const float *l, *u, *ul, *ur;         /* left, up, up-left, up-right */
+} RowStencil;
+
+static inline void
+row_stencil (const Level * L, int j, RowStencil * rs)
+{
+  size_t nv = L->nv, v0 = (size_t) j * L->nx, nx = L->nx;
+  const float *S = L->st;
+  rs->c = S + v0;
+  rs->r = S + nv + v0;
+  rs->dl = S + 2 * nv + v0;
+  rs->d = S + 3 * nv + v0;
+  rs->dr = S + 4 * nv + v0;
+  /* A[v][v-1] = right of v-1; up = down of v-nx; up-left = down-right of
+   * v-nx-1; up-right = down-left of v-nx+1 (row 0 reads the plane before,
+   * against a zero row) */
+  rs->l = rs->r - 1;
+  rs->u = rs->d - nx;
+  rs->ul = rs->dr - nx - 1;
+  rs->ur = rs->dl - nx + 1;
+}
+
+#define STENCIL_OFF(rs, up, cur, dn, i) \
+  ((rs).ul[i] * (up)[(i) - 1] + (rs).u[i] * (up)[i] + \
+   (rs).ur[i] * (up)[(i) + 1] + (rs).l[i] * (cur)[(i) - 1] + \
+   (rs).r[i] * (cur)[(i) + 1] + (rs).dl[i] * (dn)[(i) - 1] + \
+   (rs).d[i] * (dn)[i] + (rs).dr[i] * (dn)[(i) + 1])
 
 /* Gauss-Seidel in four colours (the parities of i and j: no two vertices
  * of one colour are neighbours in the 9-point stencil), 0..3 forward,
@@ -553,8 +574,6 @@ HOT static void
 gs_coarse (Level * L, int backward)
 {
   int nx = L->nx, ny = L->ny;
-  size_t nv = L->nv;
-  const float *S = L->st;
   for (int k = 0; k < 4; k++) {
     int c = backward ? 3 - k : k, pi = c & 1, pj = c >> 1;
     for (int j = pj; j < ny; j += 2) {
@@ -562,10 +581,10 @@ gs_coarse (Level * L, int backward)
       const real *up = j > 0 ? cur - nx : L->zrow,
           *dn = j < ny - 1 ? cur + nx : L->zrow, *bb = L->b + (size_t) j * nx,
           *iv = L->inv + (size_t) j * nx;
-      size_t v0 = (size_t) j * nx;
+      RowStencil rs;
+      row_stencil (L, j, &rs);
       for (int i = pi; i < nx; i += 2)
-        cur[i] = (bb[i] - STENCIL_OFF (S, nv, (size_t) nx, v0 + i, up, cur,
-                dn, i)) * iv[i];
+        cur[i] = (bb[i] - STENCIL_OFF (rs, up, cur, dn, i)) * iv[i];
     }
   }
 }
@@ -575,19 +594,15 @@ HOT static void
 residual_coarse (Level * L)
 {
   int nx = L->nx, ny = L->ny;
-  size_t nv = L->nv;
-  const float *S = L->st;
   for (int j = 0; j < ny; j++) {
     const real *cur = L->x + (size_t) j * nx;
     const real *up = j > 0 ? cur - nx : L->zrow,
         *dn = j < ny - 1 ? cur + nx : L->zrow, *bb = L->b + (size_t) j * nx;
     real *rr = L->r + (size_t) j * nx;
-    size_t v0 = (size_t) j * nx;
-    for (int i = 0; i < nx; i++) {
-      size_t v = v0 + i;
-      rr[i] = bb[i] - STENCIL_OFF (S, nv, (size_t) nx, v, up, cur, dn, i)
-          - S[v] * cur[i];
-    }
+    RowStencil rs;
+    row_stencil (L, j, &rs);
+    for (int i = 0; i < nx; i++)
+      rr[i] = bb[i] - STENCIL_OFF (rs, up, cur, dn, i) - rs.c[i] * cur[i];
   }
 }
 
