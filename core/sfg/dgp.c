@@ -176,17 +176,12 @@ masked_solve (SrDgpPlan * p, const float *gx, const float *gy, double scale,
     if (!p->mg && !(p->mg = sr_dgp_mg_new (p->w, p->h, err)))
       return err ? err->status : SR_ERR_NOMEM;
     if (!p->have_x) {
-      /* first masked frame: start from the full-grid solve of the valid
-       * facets' b (the holes' targets taken as 0), which is close away
-       * from the holes */
-      if (p->dct) {
-        double *buf = sr_dgp_dct_buffer (p->dct);
-        memcpy (buf, p->b, sizeof (double) * p->nv);
-        sr_dgp_dct_solve (p->dct);
-        memcpy (p->x, buf, sizeof (double) * p->nv);
-      } else {
-        memset (p->x, 0, sizeof (double) * p->nv);
-      }
+      /* first masked frame: start from zero. The full-grid solve of the
+       * same b starts closer (a relative residual of 0.2 against 1) but
+       * saves one CG iteration of the eight or nine, and costs more than
+       * one (bench-sfg, 640x480, 2% holes: 8.1 iterations and a DCT
+       * against 9.1 iterations, 8% more in all). */
+      memset (p->x, 0, sizeof (double) * p->nv);
     }
     s = sr_dgp_mg_solve (p->mg, &p->parts, p->b, p->x, p->tol, MAX_ITER,
         &p->stats, err);

@@ -896,7 +896,7 @@ END_TEST
 
 /* Convergence of MG-PCG on 160x120 with blobs that move every frame:
  * iterations, residual and error against CHOLMOD per tolerance, for the
- * first frame (started from the full-grid solve) and the frames after it
+ * first frame (started from zero) and the frames after it
  * (started from the previous frame). The default tolerance must stay within 1e-5 of the range
  * (the contract asks 1e-4) with the same NaN vertices. */
 START_TEST (test_masked_convergence)
@@ -953,8 +953,8 @@ START_TEST (test_masked_convergence)
     ck_assert_int_lt (its[0], 100);
     if (tols[t] == 0.0) {
       ck_assert_msg (worst <= 1e-5, "default tolerance: error %g", worst);
-      /* the previous frame is as good a start as the first frame's
-       * full-grid solve */
+      /* the previous frame is as good a start as zero is for the first
+       * frame */
       ck_assert_int_le (its[3], its[0] + 1);
     }
     if (tols[t] == 1e-8)
