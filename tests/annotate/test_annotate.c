@@ -4,6 +4,7 @@
  * the fixed range is the one given, text appears where the figures go, and
  * tiny frames draw without failing. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -227,26 +228,5 @@ START_TEST (test_tiny_and_bad)
 }
 END_TEST
 
-static Suite *
-annotate_suite (void)
-{
-  Suite *s = suite_create ("rough_annotate");
-  TCase *tc = tcase_create ("core");
-  tcase_add_test (tc, test_bar_and_auto_range);
-  tcase_add_test (tc, test_text_and_map);
-  tcase_add_test (tc, test_text_avoids_roi);
-  tcase_add_test (tc, test_tiny_and_bad);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  int failed;
-  SRunner *sr = srunner_create (annotate_suite ());
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? 1 : 0;
-}
+SR_CHECK_MAIN ("rough_annotate", "core", 0, test_bar_and_auto_range,
+    test_text_and_map, test_text_avoids_roi, test_tiny_and_bad)

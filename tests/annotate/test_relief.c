@@ -13,6 +13,7 @@
  *   - NaN vertices are holes: their projection shows the background.
  * SR_TEST_PNG_DIR=dir writes the pictures for a look. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -563,28 +564,5 @@ START_TEST (test_bad_arguments)
 }
 END_TEST
 
-static Suite *
-relief_suite (void)
-{
-  Suite *s = suite_create ("relief");
-  TCase *tc = tcase_create ("core");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_plane_uniform);
-  tcase_add_test (tc, test_dome_silhouette);
-  tcase_add_test (tc, test_occlusion_order);
-  tcase_add_test (tc, test_every_pixel_and_holes);
-  tcase_add_test (tc, test_bad_arguments);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (relief_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("relief", "core", 120, test_plane_uniform, test_dome_silhouette,
+    test_occlusion_order, test_every_pixel_and_holes, test_bad_arguments)

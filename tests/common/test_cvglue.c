@@ -2,6 +2,7 @@
  * viridis end points (matplotlib's #440154 and #fde725), NaN and Inf
  * painted in the NaN colour, and clamping outside [lo, hi]. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include "common/cvglue.h"
@@ -55,20 +56,5 @@ START_TEST (test_bad_arguments)
 }
 END_TEST
 
-int
-main (void)
-{
-  Suite *s = suite_create ("cvglue");
-  TCase *tc = tcase_create ("cvglue");
-  SRunner *sr;
-  int failed;
-  tcase_add_test (tc, test_colormap_endpoints_and_nan);
-  tcase_add_test (tc, test_colormap_nan_survives_resize);
-  tcase_add_test (tc, test_bad_arguments);
-  suite_add_tcase (s, tc);
-  sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? 1 : 0;
-}
+SR_CHECK_MAIN ("cvglue", "cvglue", 0, test_colormap_endpoints_and_nan,
+    test_colormap_nan_survives_resize, test_bad_arguments)

@@ -5,6 +5,7 @@
  * paper (n = 1, 2, 3, 4, far outside), NaN/Inf/denormal bit patterns built
  * from their IEEE 754 encodings, message strings spelled in full. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -246,27 +247,16 @@ static Suite *
 status_grid_suite (void)
 {
   Suite *s = suite_create ("status_grid");
-  TCase *tc = tcase_create ("grid");
-  tcase_add_test (tc, test_reflect101_tables);
-  tcase_add_test (tc, test_reflect101_one_step);
-  tcase_add_test (tc, test_nonfinite_scan);
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("status");
-  tcase_add_test (tc, test_status_set_and_names);
-  tcase_add_test (tc, test_status_truncation_and_prefix);
-  tcase_add_test (tc, test_io_codes_map_onto_status);
-  tcase_add_test (tc, test_reader_prefixes_path);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "grid", 0, test_reflect101_tables,
+      test_reflect101_one_step, test_nonfinite_scan, NULL);
+  sr_check_tcase (s, "status", 0, test_status_set_and_names,
+      test_status_truncation_and_prefix, test_io_codes_map_onto_status,
+      test_reader_prefixes_path, NULL);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (status_grid_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? 0 : 1;
+  return sr_check_run (status_grid_suite ());
 }

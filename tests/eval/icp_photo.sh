@@ -28,11 +28,7 @@ fi
 # check FILE: "name|python expression" lines on stdin, j = FILE's JSON,
 # g = $T/given.json (the same pair without ICP) when it exists.
 check() {
-  python3 -c '
-import json, math, os, sys
-j = json.load(open(sys.argv[1]))
-g = json.load(open(sys.argv[2])) if os.path.exists(sys.argv[2]) else None
-m = json.load(open(sys.argv[3])) if os.path.exists(sys.argv[3]) else None
+  python3 "$HERE/jsoncheck.py" --defs '
 def pooled(r):
     na, nb = r["a"]["vertices"], r["b"]["vertices"]
     return math.sqrt((r["a_to_b"]["rms"]**2 * na + r["b_to_a"]["rms"]**2 * nb) / (na + nb))
@@ -40,21 +36,7 @@ def terr(name):
     e = m["motions"][name]
     return max([abs(j["transform"][i][k] / j["scale"] - e["R"][i][k]) for i in range(3) for k in range(3)] +
                [abs(j["transform"][i][3] - e["t"][i]) / 100 for i in range(3)])
-bad = 0
-for line in sys.stdin:
-    if not line.strip():
-        continue
-    name, expr = line.rstrip("\n").split("|", 1)
-    ok = False
-    try:
-        ok = bool(eval(expr))
-    except Exception as e:
-        print("error in", name, e)
-    print(("ok: " if ok else "FAIL: ") + name)
-    bad |= not ok
-if bad:
-    print(json.dumps(j, indent=1))
-sys.exit(1 if bad else 0)' "$1" "$T/given.json" "$T/m/motions.json" || fail=1
+' "$1" g="$T/given.json" m="$T/m/motions.json" || fail=1
 }
 
 # Meshes of the photo: dgp and poisson reconstructions, top-left 97 x 97

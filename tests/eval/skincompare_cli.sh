@@ -7,27 +7,11 @@ SC=${1:?path to skincompare}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
+HERE=$(cd "$(dirname "$0")" && pwd)
 # checks: reads "name|python expression on j (the parsed JSON)" lines and
 # evaluates them all in one python run.
 checks() {
-  python3 -c '
-import json, math, sys
-j = json.load(open(sys.argv[1]))
-bad = 0
-for line in sys.stdin:
-    if not line.strip():
-        continue
-    name, expr = line.rstrip("\n").split("|", 1)
-    ok = False
-    try:
-        ok = bool(eval(expr))
-    except Exception as e:
-        print("error in", name, e)
-    print(("ok: " if ok else "FAIL: ") + name)
-    bad |= not ok
-if bad:
-    print(json.dumps(j, indent=1))
-sys.exit(1 if bad else 0)' "$T/out.json" || fail=1
+  python3 "$HERE/jsoncheck.py" "$T/out.json" || fail=1
 }
 
 # A: unit square at z = 0, two triangles, quality 1 2 3 4 (mean 2.5,

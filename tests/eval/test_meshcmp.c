@@ -1,6 +1,7 @@
 /* test_meshcmp.c: point-triangle distances, the BVH, Hausdorff statistics
  * against distances computed by hand, and ICP undoing known motions. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -544,35 +545,9 @@ START_TEST (test_icp_scale_bound)
 }
 END_TEST
 
-static Suite *
-meshcmp_suite (void)
-{
-  Suite *s = suite_create ("meshcmp");
-  TCase *tc = tcase_create ("meshcmp");
-  tcase_add_test (tc, test_point_triangle);
-  tcase_add_test (tc, test_point_degenerate_triangle);
-  tcase_add_test (tc, test_one_sided_by_hand);
-  tcase_add_test (tc, test_parallel_squares);
-  tcase_add_test (tc, test_bvh_against_brute_force);
-  tcase_add_test (tc, test_rodrigues_cholesky);
-  tcase_add_test (tc, test_icp_rigid);
-  tcase_add_test (tc, test_icp_scale);
-  tcase_add_test (tc, test_icp_identity);
-  tcase_add_test (tc, test_rotation_from_correlation);
-  tcase_add_test (tc, test_icp_never_worse);
-  tcase_add_test (tc, test_icp_flat_in_plane);
-  tcase_add_test (tc, test_icp_scale_bound);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (meshcmp_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? 0 : 1;
-}
+SR_CHECK_MAIN ("meshcmp", "meshcmp", 0, test_point_triangle,
+    test_point_degenerate_triangle, test_one_sided_by_hand,
+    test_parallel_squares, test_bvh_against_brute_force,
+    test_rodrigues_cholesky, test_icp_rigid, test_icp_scale, test_icp_identity,
+    test_rotation_from_correlation, test_icp_never_worse,
+    test_icp_flat_in_plane, test_icp_scale_bound)

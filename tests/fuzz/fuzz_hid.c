@@ -14,6 +14,7 @@
 
 #include "haptics/devices/device.h"
 #include "haptics/devices/hid_protocol.h"
+#include "../haptics/fakehid.h"
 
 int LLVMFuzzerTestOneInput (const uint8_t * data, size_t size);
 
@@ -69,20 +70,11 @@ ft_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
   return (int) n;
 }
 
-static void
-ft_close (SrHidTransport * t)
-{
-}
-
 static SrHidTransport *
 ft_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
 {
-  FuzzTransport *f = user;
-  f->t.write_report = ft_write;
-  f->t.read_report = ft_read;
-  f->t.close = ft_close;
-  snprintf (f->t.name, sizeof f->t.name, "fuzz");
-  return &f->t;
+  return fakehid_init (&((FuzzTransport *) user)->t, ft_write, ft_read, NULL,
+      "fuzz");
 }
 
 static void

@@ -3,6 +3,7 @@
 #include "config.h"
 
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -135,26 +136,5 @@ START_TEST (test_missing_chip)
 }
 END_TEST
 
-static Suite *
-gpio_suite (void)
-{
-  Suite *s = suite_create ("gpio");
-  TCase *tc = tcase_create ("logic");
-  tcase_add_test (tc, test_hold);
-  tcase_add_test (tc, test_toggle);
-  tcase_add_test (tc, test_vibro);
-  tcase_add_test (tc, test_missing_chip);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (gpio_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+SR_CHECK_MAIN ("gpio", "logic", 0, test_hold, test_toggle, test_vibro,
+    test_missing_chip)

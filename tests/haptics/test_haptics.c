@@ -3,6 +3,7 @@
  * and 1 mm per height unit unless a test says otherwise, so grid slopes
  * equal device slopes; stiffness 400 N/m. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -507,30 +508,15 @@ static Suite *
 haptics_suite (void)
 {
   Suite *s = suite_create ("haptics");
-  TCase *tc = tcase_create ("model");
-  tcase_add_test (tc, test_flat_depth);
-  tcase_add_test (tc, test_tilted_plane);
-  tcase_add_test (tc, test_step);
-  tcase_add_test (tc, test_roughness_friction);
-  tcase_add_test (tc, test_sim_path);
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("safety");
-  tcase_add_test (tc, test_clamp);
-  tcase_add_test (tc, test_slew);
-  tcase_add_test (tc, test_ramp);
-  tcase_add_test (tc, test_nan);
-  tcase_add_test (tc, test_nan_roughness);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "model", 0, test_flat_depth, test_tilted_plane, test_step,
+      test_roughness_friction, test_sim_path, NULL);
+  sr_check_tcase (s, "safety", 0, test_clamp, test_slew, test_ramp, test_nan,
+      test_nan_roughness, NULL);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (haptics_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sr_check_run (haptics_suite ());
 }

@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -13,6 +14,7 @@
 #include "haptics/devices/device.h"
 #include "haptics/servo_tick.h"
 #include "haptics/devices/hid_protocol.h"
+#include "fakehid.h"
 
 #define MAX_REPORTS 64
 
@@ -40,10 +42,8 @@ fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
     f->written_len[f->n_written] = len;
   }
   f->n_written++;
-  if (f->unplugged) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
+  if (f->unplugged)
+    return fakehid_unplugged (t);
   return (int) len;
 }
 
@@ -51,13 +51,12 @@ static int
 fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
 {
   Fake *f = (Fake *) t;
-  if (f->unplugged) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
+  size_t n;
+  if (f->unplugged)
+    return fakehid_unplugged (t);
   if (f->next_read >= f->n_queued)
     return 0;
-  size_t n = f->queued_len[f->next_read];
+  n = f->queued_len[f->next_read];
   memcpy (buf, f->queued[f->next_read], n < len ? n : len);
   f->next_read++;
   return (int) n;
@@ -80,11 +79,8 @@ fake_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
     snprintf (err, errlen, "no HID device is attached");
     return NULL;
   }
-  f->t.write_report = fake_write;
-  f->t.read_report = fake_read;
-  f->t.close = fake_close;
-  snprintf (f->t.name, sizeof f->t.name, "1209:0001 serial T1 (/dev/fake)");
-  return &f->t;
+  return fakehid_init (&f->t, fake_write, fake_read, fake_close,
+      "1209:0001 serial T1 (/dev/fake)");
 }
 
 static void
@@ -368,26 +364,15 @@ static Suite *
 hid_suite (void)
 {
   Suite *s = suite_create ("hid");
-  TCase *tc = tcase_create ("protocol");
-  tcase_add_test (tc, test_output_bytes);
-  tcase_add_test (tc, test_input_decode);
-  tcase_add_test (tc, test_mN);
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("device");
-  tcase_add_test (tc, test_unplug);
-  tcase_add_test (tc, test_absent);
-  tcase_add_test (tc, test_hidapi_no_device);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "protocol", 0, test_output_bytes, test_input_decode,
+      test_mN, NULL);
+  sr_check_tcase (s, "device", 0, test_unplug, test_absent,
+      test_hidapi_no_device, NULL);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (hid_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sr_check_run (hid_suite ());
 }

@@ -11,6 +11,7 @@
  * stiffness 400 N/m: 0.4 N, clamped to max-force 0.3 N). Expected values
  * come from that set-up, not from the code under test. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
@@ -21,6 +22,7 @@
 
 #include "haptics/servo.h"
 #include "haptics/devices/hid_protocol.h"
+#include "fakehid.h"
 
 #define N 16
 #define MAX_F 0.3
@@ -42,10 +44,8 @@ fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
   Fake *f = (Fake *) t;
   SrHidOutput o;
   int w = atomic_fetch_add (&f->writes, 1) + 1;
-  if (atomic_load (&f->unplug_at) && w >= atomic_load (&f->unplug_at)) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
+  if (atomic_load (&f->unplug_at) && w >= atomic_load (&f->unplug_at))
+    return fakehid_unplugged (t);
   if (w == atomic_load (&f->block_at)) {
     atomic_store (&f->blocking, 1);
     usleep ((useconds_t) atomic_load (&f->block_ms) * 1000);
@@ -62,33 +62,18 @@ static int
 fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
 {
   Fake *f = (Fake *) t;
-  SrHidInput in = { 0 };
   static uint32_t seq;
   if (atomic_load (&f->unplug_at) &&
-      atomic_load (&f->writes) >= atomic_load (&f->unplug_at)) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
-  in.status = SR_HID_STATUS_FORCE_ON;
-  in.seq = seq++;
-  in.pos_um[2] = -1000;         /* 1 mm below height 0 */
-  return (int) sr_hid_encode_input (&in, buf);
-}
-
-static void
-fake_close (SrHidTransport * t)
-{
+      atomic_load (&f->writes) >= atomic_load (&f->unplug_at))
+    return fakehid_unplugged (t);
+  return fakehid_pressed_report (buf, seq++);
 }
 
 static SrHidTransport *
 fake_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
 {
-  Fake *f = user;
-  f->t.write_report = fake_write;
-  f->t.read_report = fake_read;
-  f->t.close = fake_close;
-  snprintf (f->t.name, sizeof f->t.name, "fake");
-  return &f->t;
+  return fakehid_init (&((Fake *) user)->t, fake_write, fake_read, NULL,
+      "fake");
 }
 
 /* ---- what the runtime reports ------------------------------------------- */
@@ -289,6 +274,21 @@ ticks_in (const Row * rows, int n, double a, double b, double *max_gap)
 #define EARLY(w) ((w) - r.t1)
 #define LATE(w) ((w) - r.t0)
 
+/* Starts r (io timeout io_ms) on the fake, feeds it 0.3 s, then makes the
+ * next-but-one write block for 2 s; returns the time that write started
+ * blocking. */
+static double
+start_blocked (Rig * r, int io_ms)
+{
+  rig_start (r, true, io_ms, 0);
+  feed_for (r, 0.3);
+  atomic_store (&r->fake.block_ms, 2000);
+  atomic_store (&r->fake.block_at, atomic_load (&r->fake.writes) + 2);
+  while (!atomic_load (&r->fake.blocking))
+    usleep (1000);
+  return now_s ();
+}
+
 /* ---- tests -------------------------------------------------------------- */
 
 /* A write blocks for 2 s: the servo keeps ticking (about 2000 ticks in
@@ -303,13 +303,7 @@ START_TEST (test_blocking_write_recovers)
   int n, k;
   double t_block, gap, contact_after = 0.0;
 
-  rig_start (&r, true, 5000, 0);
-  feed_for (&r, 0.3);
-  atomic_store (&r.fake.block_ms, 2000);
-  atomic_store (&r.fake.block_at, atomic_load (&r.fake.writes) + 2);
-  while (!atomic_load (&r.fake.blocking))
-    usleep (1000);
-  t_block = now_s ();
+  t_block = start_blocked (&r, 5000);
   feed_for (&r, 2.4);
   rows = rig_stop (&r, &n);
 
@@ -352,13 +346,7 @@ START_TEST (test_blocking_write_times_out)
   int n;
   double t_block;
 
-  rig_start (&r, true, 500, 0);
-  feed_for (&r, 0.3);
-  atomic_store (&r.fake.block_ms, 2000);
-  atomic_store (&r.fake.block_at, atomic_load (&r.fake.writes) + 2);
-  while (!atomic_load (&r.fake.blocking))
-    usleep (1000);
-  t_block = now_s ();
+  t_block = start_blocked (&r, 500);
   while (!sr_servo_failed (r.s) && now_s () < t_block + 1.5)
     usleep (1000);
   ck_assert (sr_servo_failed (r.s));
@@ -498,29 +486,6 @@ START_TEST (test_latency)
 }
 END_TEST
 
-static Suite *
-servo_suite (void)
-{
-  Suite *s = suite_create ("servo");
-  TCase *tc = tcase_create ("faults");
-  tcase_set_timeout (tc, 60);
-  tcase_add_test (tc, test_blocking_write_recovers);
-  tcase_add_test (tc, test_blocking_write_times_out);
-  tcase_add_test (tc, test_unplug);
-  tcase_add_test (tc, test_watchdog);
-  tcase_add_test (tc, test_eos_and_flush);
-  tcase_add_test (tc, test_latency);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (servo_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+SR_CHECK_MAIN ("servo", "faults", 60, test_blocking_write_recovers,
+    test_blocking_write_times_out, test_unplug, test_watchdog,
+    test_eos_and_flush, test_latency)

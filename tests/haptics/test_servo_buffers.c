@@ -1,6 +1,7 @@
 /* test_servo_buffers.c: the surface triple buffer and the log ring, alone
  * and with a writer and a reader thread running against each other. */
 #include <check.h>
+#include "checkutil.h"
 #include <pthread.h>
 #include <sched.h>
 #include <stdatomic.h>
@@ -155,27 +156,5 @@ START_TEST (test_ring_threads)
 }
 END_TEST
 
-static Suite *
-buffers_suite (void)
-{
-  Suite *s = suite_create ("servo_buffers");
-  TCase *tc = tcase_create ("buffers");
-  tcase_set_timeout (tc, 60);
-  tcase_add_test (tc, test_exchange_order);
-  tcase_add_test (tc, test_exchange_threads);
-  tcase_add_test (tc, test_ring);
-  tcase_add_test (tc, test_ring_threads);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (buffers_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+SR_CHECK_MAIN ("servo_buffers", "buffers", 60, test_exchange_order,
+    test_exchange_threads, test_ring, test_ring_threads)

@@ -2,6 +2,7 @@
  * binary little and big endian, extra properties), OBJ reading, and
  * malformed files of both. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -458,32 +459,7 @@ START_TEST (test_obj_malformed)
 }
 END_TEST
 
-static Suite *
-meshio_suite (void)
-{
-  Suite *s = suite_create ("meshio");
-  TCase *tc = tcase_create ("meshio");
-  tcase_add_test (tc, test_grid_full);
-  tcase_add_test (tc, test_grid_nan);
-  tcase_add_test (tc, test_grid_recognised);
-  tcase_add_test (tc, test_ply_write_bytes);
-  tcase_add_test (tc, test_ply_ascii);
-  tcase_add_test (tc, test_ply_binary);
-  tcase_add_test (tc, test_ply_malformed);
-  tcase_add_test (tc, test_ply_file_errors);
-  tcase_add_test (tc, test_obj_forms);
-  tcase_add_test (tc, test_obj_malformed);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (meshio_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? 0 : 1;
-}
+SR_CHECK_MAIN ("meshio", "meshio", 0, test_grid_full, test_grid_nan,
+    test_grid_recognised, test_ply_write_bytes, test_ply_ascii,
+    test_ply_binary, test_ply_malformed, test_ply_file_errors, test_obj_forms,
+    test_obj_malformed)

@@ -1,5 +1,6 @@
 /* test_npy.c: .npy writing (exact bytes), reading, and malformed files. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <string.h>
 
@@ -263,29 +264,6 @@ START_TEST (test_npy_files)
 }
 END_TEST
 
-static Suite *
-npy_suite (void)
-{
-  Suite *s = suite_create ("npy");
-  TCase *tc = tcase_create ("npy");
-  tcase_add_test (tc, test_npy_write_bytes);
-  tcase_add_test (tc, test_npy_header_1d_3d);
-  tcase_add_test (tc, test_npy_round_trip);
-  tcase_add_test (tc, test_npy_read_variants);
-  tcase_add_test (tc, test_npy_bad_headers);
-  tcase_add_test (tc, test_npy_truncations);
-  tcase_add_test (tc, test_npy_files);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (npy_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? 0 : 1;
-}
+SR_CHECK_MAIN ("npy", "npy", 0, test_npy_write_bytes, test_npy_header_1d_3d,
+    test_npy_round_trip, test_npy_read_variants, test_npy_bad_headers,
+    test_npy_truncations, test_npy_files)

@@ -4,14 +4,8 @@
 # gst-inspect-1.0 finds the three elements with documented properties.
 set -eu
 photo=${SR_PRE_PHOTO:-/usr/share/doc/opencv-doc/examples/data/baboon.jpg}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check () {   # name, command...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); echo "ok: $name"
-  else fail=$((fail + 1)); echo "FAILED: $name"; fi
-}
+# $tmp, check
+. "$(dirname "$0")/../lib.sh"
 
 [ -r "$photo" ] || { echo "missing test photograph $photo (install opencv-doc)"; exit 1; }
 gst-launch-1.0 -q filesrc location="$photo" ! jpegdec ! videoconvert ! \

@@ -9,6 +9,7 @@
 
 #include "elemtest.h"
 #include "preref.h"
+#include "gstcheckutil.h"
 
 GST_START_TEST (test_bilateral_sizes_and_live_properties)
 {
@@ -182,10 +183,10 @@ bilateral_suite (void)
 {
   TCase *tc;
   Suite *s = elem_suite ("bilateral", 120, &tc);
-  tcase_add_test (tc, test_bilateral_sizes_and_live_properties);
-  tcase_add_test (tc, test_bilateral_nan_and_errors);
-  tcase_add_test (tc, test_bilateral_properties_from_other_thread);
-  tcase_add_test (tc, test_bilateral_inspect_blurbs);
+  SR_GST_ADD_TESTS (tc, test_bilateral_sizes_and_live_properties,
+      test_bilateral_nan_and_errors,
+      test_bilateral_properties_from_other_thread,
+      test_bilateral_inspect_blurbs);
   return s;
 }
 

@@ -7,6 +7,7 @@
 #include "testutil.h"
 
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -354,34 +355,22 @@ static Suite *
 suite (void)
 {
   Suite *s = suite_create ("bilateral_simd");
-  TCase *tc = tcase_create ("core");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_tiny_sizes);
-  tcase_add_test (tc, test_radii_sigmas);
-  tcase_add_test (tc, test_kinds_385x289);
-  tcase_add_test (tc, test_640x480_and_opencv);
-  tcase_add_test (tc, test_constant_exact);
-  tcase_add_test (tc, test_in_place_and_cache);
-  tcase_add_test (tc, test_threads_identical);
-  tcase_add_test (tc, test_errors);
-  tcase_add_test (tc, test_large_values);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "core", 120, test_tiny_sizes, test_radii_sigmas,
+      test_kinds_385x289, test_640x480_and_opencv, test_constant_exact,
+      test_in_place_and_cache, test_threads_identical, test_errors,
+      test_large_values, NULL);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (suite ());
-  int nf;
+  Suite *s = suite ();
   printf ("paths on this CPU:");
   for (int i = 0; i < 3; i++)
     if (sr_bilateral_simd_set_isa (isas[i]) == 0)
       printf (" %s", isas[i]);
   sr_bilateral_simd_set_isa (NULL);
   printf (" (automatic: %s)\n", sr_bilateral_simd_isa ());
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return sr_check_run (s);
 }

@@ -1,6 +1,7 @@
 /* test_pre_core.c: core pre-processing (stretch, bilateral, sobel) against
  * the direct evaluations of preref.h. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -460,34 +461,19 @@ static Suite *
 pre_suite (void)
 {
   Suite *s = suite_create ("pre_core");
-  TCase *tc = tcase_create ("stretch");
-  tcase_add_test (tc, test_stretch_layouts);
-  tcase_add_test (tc, test_stretch_constant_and_tiny_contrast);
-  tcase_add_test (tc, test_stretch_f32_and_errors);
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("bilateral");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_bilateral_random);
-  tcase_add_test (tc, test_bilateral_photo);
-  tcase_add_test (tc, test_bilateral_small_sigma_range);
-  tcase_add_test (tc, test_bilateral_nonfinite);
-  tcase_add_test (tc, test_bilateral_identity_constant_errors);
-  suite_add_tcase (s, tc);
-  tc = tcase_create ("sobel");
-  tcase_add_test (tc, test_sobel_ramp_quadratic);
-  tcase_add_test (tc, test_sobel_stencil_all_sizes);
-  tcase_add_test (tc, test_sobel_missing);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "stretch", 0, test_stretch_layouts,
+      test_stretch_constant_and_tiny_contrast, test_stretch_f32_and_errors,
+      NULL);
+  sr_check_tcase (s, "bilateral", 120, test_bilateral_random,
+      test_bilateral_photo, test_bilateral_small_sigma_range,
+      test_bilateral_nonfinite, test_bilateral_identity_constant_errors, NULL);
+  sr_check_tcase (s, "sobel", 0, test_sobel_ramp_quadratic,
+      test_sobel_stencil_all_sizes, test_sobel_missing, NULL);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (pre_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sr_check_run (pre_suite ());
 }

@@ -8,6 +8,7 @@
 
 #include "elemtest.h"
 #include "preref.h"
+#include "gstcheckutil.h"
 
 GST_START_TEST (test_stretch_formats_sizes)
 {
@@ -169,10 +170,9 @@ skinstretch_suite (void)
 {
   TCase *tc;
   Suite *s = elem_suite ("skinstretch", 120, &tc);
-  tcase_add_test (tc, test_stretch_formats_sizes);
-  tcase_add_test (tc, test_stretch_video_meta_strides_and_roi);
-  tcase_add_test (tc, test_stretch_bad_input);
-  tcase_add_test (tc, test_renegotiation);
+  SR_GST_ADD_TESTS (tc, test_stretch_formats_sizes,
+      test_stretch_video_meta_strides_and_roi, test_stretch_bad_input,
+      test_renegotiation);
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include "elemtest.h"
 #include "preref.h"
+#include "gstcheckutil.h"
 
 GST_START_TEST (test_sobel_ramp_quadratic_stencil)
 {
@@ -132,9 +133,8 @@ sobelgrad_suite (void)
 {
   TCase *tc;
   Suite *s = elem_suite ("sobelgrad", 0, &tc);
-  tcase_add_test (tc, test_sobel_ramp_quadratic_stencil);
-  tcase_add_test (tc, test_sobel_sizes_and_saturation);
-  tcase_add_test (tc, test_sobelgrad_inspect_blurbs);
+  SR_GST_ADD_TESTS (tc, test_sobel_ramp_quadratic_stencil,
+      test_sobel_sizes_and_saturation, test_sobelgrad_inspect_blurbs);
   return s;
 }
 

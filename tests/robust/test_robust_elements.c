@@ -16,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 #include <glib/gstdio.h>
+#include "gstcheckutil.h"
 
 /* Check's fail_unless marks every passing point over a pipe; per-sample
  * loops use this, which costs nothing until it fails. */
@@ -731,12 +732,9 @@ robust_suite (void)
   tcase_add_loop_test (tc, test_renegotiate, 0, n);
   tcase_add_loop_test (tc, test_wrong_caps, 0, n);
   tcase_add_loop_test (tc, test_short_buffer, 0, n);
-  tcase_add_test (tc, test_wrong_caps_pipeline);
-  tcase_add_test (tc, test_stretch_strides);
-  tcase_add_test (tc, test_stretch_formats_renegotiate);
-  tcase_add_test (tc, test_stretch_wrong_caps);
-  tcase_add_test (tc, test_hapticsink_nan);
-  tcase_add_test (tc, test_refused_then_back);
+  SR_GST_ADD_TESTS (tc, test_wrong_caps_pipeline, test_stretch_strides,
+      test_stretch_formats_renegotiate, test_stretch_wrong_caps,
+      test_hapticsink_nan, test_refused_then_back);
   return s;
 }
 

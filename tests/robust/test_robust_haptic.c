@@ -11,6 +11,7 @@
  * probe is pressed 1 mm into a flat surface, so the force is in contact and
  * large (stiffness 400 N/m: 0.4 N) until the fault. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -19,6 +20,7 @@
 
 #include "haptics/servo_tick.h"
 #include "haptics/devices/hid_protocol.h"
+#include "../haptics/fakehid.h"
 
 #define N 16
 
@@ -47,10 +49,8 @@ fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
 {
   Fake *f = (Fake *) t;
   SrHidOutput o;
-  if (f->unplugged) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
+  if (f->unplugged)
+    return fakehid_unplugged (t);
   ck_assert_int_eq (sr_hid_decode_output (buf, len, &o), 0);
   for (int a = 0; a < 3; a++)
     f->last_force_N[a] = o.force_mN[a] * 1e-3;
@@ -68,34 +68,19 @@ static int
 fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
 {
   Fake *f = (Fake *) t;
-  SrHidInput in = { 0 };
-  if (f->unplugged) {
-    snprintf (t->error, sizeof t->error, "fake: No such device");
-    return -1;
-  }
+  if (f->unplugged)
+    return fakehid_unplugged (t);
   if (!f->pending && f->writes > 0)
     return 0;
   f->pending = 0;
-  in.status = SR_HID_STATUS_FORCE_ON;
-  in.seq = f->seq++;
-  in.pos_um[2] = -1000;         /* 1 mm below height 0 */
-  return (int) sr_hid_encode_input (&in, buf);
-}
-
-static void
-fake_close (SrHidTransport * t)
-{
+  return fakehid_pressed_report (buf, f->seq++);
 }
 
 static SrHidTransport *
 fake_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
 {
-  Fake *f = user;
-  f->t.write_report = fake_write;
-  f->t.read_report = fake_read;
-  f->t.close = fake_close;
-  snprintf (f->t.name, sizeof f->t.name, "fake");
-  return &f->t;
+  return fakehid_init (&((Fake *) user)->t, fake_write, fake_read, NULL,
+      "fake");
 }
 
 typedef struct {
@@ -208,13 +193,22 @@ START_TEST (test_overrun)
 }
 END_TEST
 
+/* A rig with max-force 3.3 N in contact (press); then *fault = 1 and
+ * `ticks` ticks: their status. */
+static int
+fault_in_contact (Rig * r, int *fault, int ticks)
+{
+  rig_init (r, 3.3);
+  press (r);
+  *fault = 1;
+  return run (r, &r->s, ticks);
+}
+
 START_TEST (test_stall)
 {
   Rig r;
-  rig_init (&r, 3.3);
-  press (&r);
-  r.fake.stall = 1;
-  ck_assert_int_eq (run (&r, &r.s, 1000), SR_ERR_TIMEOUT);
+  ck_assert_int_eq (fault_in_contact (&r, &r.fake.stall, 1000),
+      SR_ERR_TIMEOUT);
   expect_zero_end (&r);
   rig_free (&r);
 }
@@ -223,10 +217,7 @@ END_TEST
 START_TEST (test_unplug_in_contact)
 {
   Rig r;
-  rig_init (&r, 3.3);
-  press (&r);
-  r.fake.unplugged = 1;
-  ck_assert_int_eq (run (&r, &r.s, 10), SR_ERR_IO);
+  ck_assert_int_eq (fault_in_contact (&r, &r.fake.unplugged, 10), SR_ERR_IO);
   ck_assert_ptr_nonnull (strstr (r.dev->err.msg, "unplugged"));
   ck_assert (r.sv.out.magnitude == 0.0);
   rig_free (&r);
@@ -262,27 +253,5 @@ START_TEST (test_nan_frame)
 }
 END_TEST
 
-static Suite *
-robust_haptic_suite (void)
-{
-  Suite *s = suite_create ("robust_haptic");
-  TCase *tc = tcase_create ("faults");
-  tcase_set_timeout (tc, 60);
-  tcase_add_test (tc, test_overrun);
-  tcase_add_test (tc, test_stall);
-  tcase_add_test (tc, test_unplug_in_contact);
-  tcase_add_test (tc, test_nan_frame);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (robust_haptic_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? 0 : 1;
-}
+SR_CHECK_MAIN ("robust_haptic", "faults", 60, test_overrun, test_stall,
+    test_unplug_in_contact, test_nan_frame)

@@ -9,6 +9,7 @@
 #include <gst/video/video.h>
 #include <glib/gstdio.h>
 #include <string.h>
+#include "gstcheckutil.h"
 
 #define CHAIN "skinstretch ! queue ! bilateral ! queue ! sobelgrad ! queue ! " \
   "sfgblend ! queue ! roughness ! application/x-skinfield, kind=surface ! " \
@@ -442,20 +443,6 @@ START_TEST (test_property_range)
 }
 END_TEST
 
-static Suite *
-robust_pipeline_suite (void)
-{
-  Suite *s = suite_create ("robust_pipeline");
-  TCase *tc = tcase_create ("general");
-  tcase_set_timeout (tc, 600);
-  suite_add_tcase (s, tc);
-  tcase_add_test (tc, test_state_cycles);
-  tcase_add_test (tc, test_seeks_eos);
-  tcase_add_test (tc, test_property_hammer);
-  tcase_add_test (tc, test_png_sizes);
-  tcase_add_test (tc, test_appsrc_sizes);
-  tcase_add_test (tc, test_property_range);
-  return s;
-}
-
-GST_CHECK_MAIN (robust_pipeline);
+SR_GST_CHECK_MAIN (robust_pipeline, "robust_pipeline", "general", 600,
+    test_state_cycles, test_seeks_eos, test_property_hammer, test_png_sizes,
+    test_appsrc_sizes, test_property_range);

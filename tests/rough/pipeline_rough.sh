@@ -8,14 +8,8 @@ set -eu
 root=${SR_SOURCE_ROOT:-$(cd "$(dirname "$0")/../.." && pwd)}
 export SR_BUILD_DIR=${SR_BUILD_ROOT:-$root/build}
 export GST_PLUGIN_PATH="$SR_BUILD_DIR/gst-plugins"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0 fail=0
-check () {   # name, command...
-  local name=$1; shift
-  if "$@"; then pass=$((pass + 1)); echo "ok: $name"
-  else fail=$((fail + 1)); echo "FAILED: $name"; fi
-}
+# $tmp, check
+. "$(dirname "$0")/../lib.sh"
 
 for e in skinstretch bilateral sobelgrad sfgblend roughness x264enc mp4mux \
     qtdemux h264parse avdec_h264 pngenc pngdec; do

@@ -2,6 +2,7 @@
  * roughness (eqs. 18-19) against hand-derived meshes, planes, a sphere and
  * an independent per-triangle evaluation written here. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -539,31 +540,7 @@ START_TEST (test_degenerate_sizes)
 }
 END_TEST
 
-static Suite *
-curvature_suite (void)
-{
-  Suite *s = suite_create ("rough_curvature");
-  TCase *tc = tcase_create ("core");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_raised_vertex);
-  tcase_add_test (tc, test_planes_zero);
-  tcase_add_test (tc, test_tilted_plane_holes);
-  tcase_add_test (tc, test_sphere_cap);
-  tcase_add_test (tc, test_random_vs_direct);
-  tcase_add_test (tc, test_random_nan_vs_direct);
-  tcase_add_test (tc, test_scale_invariance);
-  tcase_add_test (tc, test_degenerate_sizes);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  int failed;
-  SRunner *sr = srunner_create (curvature_suite ());
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? 1 : 0;
-}
+SR_CHECK_MAIN ("rough_curvature", "core", 120, test_raised_vertex,
+    test_planes_zero, test_tilted_plane_holes, test_sphere_cap,
+    test_random_vs_direct, test_random_nan_vs_direct, test_scale_invariance,
+    test_degenerate_sizes)

@@ -3,6 +3,7 @@
  * here: plain sums, and the least-squares form by modified Gram-Schmidt on
  * monomials in long double. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -326,29 +327,6 @@ START_TEST (test_surface_frame)
 }
 END_TEST
 
-static Suite *
-stats_suite (void)
-{
-  Suite *s = suite_create ("rough_stats");
-  TCase *tc = tcase_create ("core");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_r_stats_random);
-  tcase_add_test (tc, test_roi_far_edge);
-  tcase_add_test (tc, test_iso_poly_plus_sine);
-  tcase_add_test (tc, test_iso_pure_form);
-  tcase_add_test (tc, test_iso_small_grids);
-  tcase_add_test (tc, test_surface_frame);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  int failed;
-  SRunner *sr = srunner_create (stats_suite ());
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? 1 : 0;
-}
+SR_CHECK_MAIN ("rough_stats", "core", 120, test_r_stats_random,
+    test_roi_far_edge, test_iso_poly_plus_sine, test_iso_pure_form,
+    test_iso_small_grids, test_surface_frame)

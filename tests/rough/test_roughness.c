@@ -12,6 +12,7 @@
 
 #include "skinmeta.h"
 #include "testutil.h"
+#include "gstcheckutil.h"
 
 /* The plugin registers the meta APIs; the copy of skinmeta.c linked into
  * this program must not register them a second time, so look them up. */
@@ -90,32 +91,25 @@ pop_roughness (GstBus * bus)
   return s;
 }
 
-static double
-get_d (const GstStructure * s, const char *f)
+/* The value of field f of s, which must be there and of type t. */
+static const GValue *
+field_typed (const GstStructure * s, const char *f, GType t)
 {
-  double v = NAN;
-  ck_assert_msg (gst_structure_has_field_typed (s, f, G_TYPE_DOUBLE), "%s", f);
-  gst_structure_get_double (s, f, &v);
-  return v;
+  ck_assert_msg (gst_structure_has_field_typed (s, f, t), "%s", f);
+  return gst_structure_get_value (s, f);
 }
 
-static guint64
-get_u64 (const GstStructure * s, const char *f)
-{
-  guint64 v = 0;
-  ck_assert_msg (gst_structure_has_field_typed (s, f, G_TYPE_UINT64), "%s", f);
-  gst_structure_get_uint64 (s, f, &v);
-  return v;
-}
-
-static gint
-get_i (const GstStructure * s, const char *f)
-{
-  gint v = 0;
-  ck_assert_msg (gst_structure_has_field_typed (s, f, G_TYPE_INT), "%s", f);
-  gst_structure_get_int (s, f, &v);
-  return v;
-}
+/* get_d, get_u64, get_i: the value of field f of s, which must be there
+ * and of that type. */
+#define FIELD_GETTER(name, ctype, gtype, getter)                  \
+  static ctype                                                    \
+  name (const GstStructure * s, const char *f)                    \
+  {                                                               \
+    return getter (field_typed (s, f, gtype));                    \
+  }
+FIELD_GETTER (get_d, double, G_TYPE_DOUBLE, g_value_get_double)
+FIELD_GETTER (get_u64, guint64, G_TYPE_UINT64, g_value_get_uint64)
+FIELD_GETTER (get_i, gint, G_TYPE_INT, g_value_get_int)
 
 /* ------------------------------------------------------------ surface */
 
@@ -699,26 +693,9 @@ START_TEST (test_short_buffer)
 }
 END_TEST
 
-static Suite *
-element_suite (void)
-{
-  Suite *s = suite_create ("rough_element");
-  TCase *tc = tcase_create ("element");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_surface_raised_vertex);
-  tcase_add_test (tc, test_message_fields);
-  tcase_add_test (tc, test_message_roi);
-  tcase_add_test (tc, test_video_formats_and_meta);
-  tcase_add_test (tc, test_video_preferred);
-  tcase_add_test (tc, test_video_colours_and_roi);
-  tcase_add_test (tc, test_video_source_frame);
-  tcase_add_test (tc, test_video_neutral_background);
-  tcase_add_test (tc, test_one_vertex_field);
-  tcase_add_test (tc, test_tiny_frames);
-  tcase_add_test (tc, test_views);
-  tcase_add_test (tc, test_short_buffer);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (element);
+SR_GST_CHECK_MAIN (element, "rough_element", "element", 120,
+    test_surface_raised_vertex, test_message_fields, test_message_roi,
+    test_video_formats_and_meta, test_video_preferred,
+    test_video_colours_and_roi, test_video_source_frame,
+    test_video_neutral_background, test_one_vertex_field, test_tiny_frames,
+    test_views, test_short_buffer);

@@ -6,6 +6,7 @@
  * minimum-norm solution is zero mean on each connected part), from planes
  * and analytic surfaces, and from hand-computed local shaping targets. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -993,53 +994,32 @@ static Suite *
 dgp_suite (void)
 {
   Suite *s = suite_create ("dgp");
-  TCase *tc = tcase_create ("math");
-  tcase_add_test (tc, test_local_shaping_hand);
-  tcase_add_test (tc, test_normal_matrix_kronecker);
-  tcase_add_test (tc, test_path_generalised_eigenvectors);
-  tcase_add_test (tc, test_rhs_is_scatter_of_targets);
-  suite_add_tcase (s, tc);
+  TCase *tc;
+  sr_check_tcase (s, "math", 0, test_local_shaping_hand,
+      test_normal_matrix_kronecker, test_path_generalised_eigenvectors,
+      test_rhs_is_scatter_of_targets, NULL);
 
-  tc = tcase_create ("exact");
-  tcase_set_timeout (tc, 120);
+  tc = sr_check_tcase (s, "exact", 120, test_plane_with_holes,
+      test_dense_masked, test_dense_components_and_isolated,
+      test_masked_dense_cases, test_masked_convergence, test_memory_check,
+      test_all_missing_is_nan, test_bad_sizes, NULL);
   tcase_add_loop_test (tc, test_plane_exact, 0,
       sizeof plane_sizes / sizeof plane_sizes[0]);
-  tcase_add_test (tc, test_plane_with_holes);
   tcase_add_loop_test (tc, test_dense_unmasked, 0,
       sizeof dense_sizes / sizeof dense_sizes[0]);
-  tcase_add_test (tc, test_dense_masked);
-  tcase_add_test (tc, test_dense_components_and_isolated);
-  tcase_add_test (tc, test_masked_dense_cases);
-  tcase_add_test (tc, test_masked_convergence);
-  tcase_add_test (tc, test_memory_check);
-  tcase_add_test (tc, test_all_missing_is_nan);
-  tcase_add_test (tc, test_bad_sizes);
-  suite_add_tcase (s, tc);
 
-  tc = tcase_create ("updown");
-  tcase_set_timeout (tc, 300);
-  tcase_add_test (tc, test_updown_small_dense);
-  tcase_add_test (tc, test_updown_vs_fresh);
-  tcase_add_test (tc, test_updown_accumulation_limit);
-  suite_add_tcase (s, tc);
+  sr_check_tcase (s, "updown", 300, test_updown_small_dense,
+      test_updown_vs_fresh, test_updown_accumulation_limit, NULL);
 
-  tc = tcase_create ("analytic");
-  tcase_set_timeout (tc, 120);
+  tc = sr_check_tcase (s, "analytic", 120, test_fc_periodic,
+      test_baselines_nan, NULL);
   tcase_add_loop_test (tc, test_analytic_rmse, 0,
       sizeof surfaces / sizeof surfaces[0]);
-  tcase_add_test (tc, test_fc_periodic);
-  tcase_add_test (tc, test_baselines_nan);
-  suite_add_tcase (s, tc);
   return s;
 }
 
 int
 main (void)
 {
-  SRunner *sr = srunner_create (dgp_suite ());
-  int failed;
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+  return sr_check_run (dgp_suite ());
 }

@@ -5,6 +5,7 @@
  * they count and forward to glibc's implementation. Check's assertions
  * allocate too, so none runs inside a counted stretch. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,6 +55,21 @@ fill (void)
   }
 }
 
+/* One solve of gx, gy, then five more of the same that allocate nothing. */
+static void
+assert_steady (SrDgpPlan * p)
+{
+  long before, used;
+  int rc = 0;
+  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
+  before = n_alloc;
+  for (int k = 0; k < 5; k++)
+    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
+  used = n_alloc - before;
+  ck_assert_int_eq (rc, 0);
+  ck_assert_int_eq (used, 0);
+}
+
 START_TEST (test_dgp_steady_state)
 {
   SrError err;
@@ -65,24 +81,12 @@ START_TEST (test_dgp_steady_state)
   fill ();
 
   /* full grid: DCT */
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
-  before = n_alloc;
-  for (int k = 0; k < 5; k++)
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
-  used = n_alloc - before;
-  ck_assert_int_eq (rc, 0);
-  ck_assert_int_eq (used, 0);
+  assert_steady (p);
 
   /* same mask, supernodal factor */
   for (int f = 0; f < W * H; f += 37)
     gx[f] = NAN;
-  ck_assert_int_eq (sr_dgp_solve (p, gx, gy, 1.0, z, NULL), 0);
-  before = n_alloc;
-  for (int k = 0; k < 5; k++)
-    rc |= sr_dgp_solve (p, gx, gy, 1.0, z, NULL);
-  used = n_alloc - before;
-  ck_assert_int_eq (rc, 0);
-  ck_assert_int_eq (used, 0);
+  assert_steady (p);
 
   /* after an updown (simplicial factor), then more updown frames */
   sr_dgp_plan_set_updown_limits (p, 100000, 1000000);
@@ -181,21 +185,5 @@ START_TEST (test_counter_counts)
 }
 END_TEST
 
-int
-main (void)
-{
-  Suite *s = suite_create ("dgp_alloc");
-  TCase *tc = tcase_create ("steady");
-  SRunner *sr;
-  int failed;
-  tcase_add_test (tc, test_counter_counts);
-  tcase_add_test (tc, test_dgp_steady_state);
-  tcase_add_test (tc, test_baselines_steady_state);
-  tcase_add_test (tc, test_mg_moving_holes);
-  suite_add_tcase (s, tc);
-  sr = srunner_create (s);
-  srunner_run_all (sr, CK_NORMAL);
-  failed = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return failed ? EXIT_FAILURE : EXIT_SUCCESS;
-}
+SR_CHECK_MAIN ("dgp_alloc", "steady", 0, test_counter_counts,
+    test_dgp_steady_state, test_baselines_steady_state, test_mg_moving_holes)

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "testutil.h"
+#include "gstcheckutil.h"
 
 static int
 valid (float gx, float gy)
@@ -607,18 +608,14 @@ sfgblend_suite (void)
   Suite *s = suite_create ("sfgblend");
   TCase *tc = tcase_create ("element");
   tcase_set_timeout (tc, 600);
-  tcase_add_test (tc, test_renegotiation);
-  tcase_add_test (tc, test_sizes_planes);
-  tcase_add_test (tc, test_properties_while_playing);
-  tcase_add_test (tc, test_all_missing);
-  tcase_add_test (tc, test_plan_failure_is_an_error);
-  tcase_add_test (tc, test_renegotiation_holes);
-  tcase_add_test (tc, test_method_switch_takes_effect);
+  SR_GST_ADD_TESTS (tc, test_renegotiation, test_sizes_planes,
+      test_properties_while_playing, test_all_missing,
+      test_plan_failure_is_an_error, test_renegotiation_holes,
+      test_method_switch_takes_effect);
   suite_add_tcase (s, tc);
   tc = tcase_create ("exact");
   tcase_set_timeout (tc, 600);
-  tcase_add_test (tc, test_exact_128x96);
-  tcase_add_test (tc, test_exact_640x480);
+  SR_GST_ADD_TESTS (tc, test_exact_128x96, test_exact_640x480);
   suite_add_tcase (s, tc);
   return s;
 }

@@ -4,6 +4,7 @@
  * furrows at a junction, junction density 2 / s^2), the stretch by body
  * site measured from the segments, determinism per seed. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -230,28 +231,6 @@ START_TEST (test_deterministic_per_seed)
 }
 END_TEST
 
-static Suite *
-furrows_suite (void)
-{
-  Suite *s = suite_create ("furrows");
-  TCase *tc = tcase_create ("core");
-  tcase_set_timeout (tc, 60);
-  tcase_add_test (tc, test_profile_isolated);
-  tcase_add_test (tc, test_gradient_and_bound);
-  tcase_add_test (tc, test_voronoi_structure);
-  tcase_add_test (tc, test_stretch_by_site);
-  tcase_add_test (tc, test_deterministic_per_seed);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (furrows_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("furrows", "core", 60, test_profile_isolated,
+    test_gradient_and_bound, test_voronoi_structure, test_stretch_by_site,
+    test_deterministic_per_seed)

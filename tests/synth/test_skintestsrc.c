@@ -11,6 +11,7 @@
 
 #include "io/npy.h"
 #include "synth/synth.h"
+#include "gstcheckutil.h"
 
 static GstHarness *
 make_src (const gchar * caps, const gchar * props)
@@ -538,24 +539,8 @@ START_TEST (test_is_live)
 }
 END_TEST
 
-static Suite *
-skintestsrc_suite (void)
-{
-  Suite *s = suite_create ("skintestsrc");
-  TCase *tc = tcase_create ("general");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_caps_and_layout);
-  tcase_add_test (tc, test_fixate_defaults);
-  tcase_add_test (tc, test_deterministic);
-  tcase_add_test (tc, test_roi_metas);
-  tcase_add_test (tc, test_still_and_num_buffers);
-  tcase_add_test (tc, test_ground_truth_dir);
-  tcase_add_test (tc, test_ground_truth_dir_unwritable);
-  tcase_add_test (tc, test_ground_truth_moves_with_frame);
-  tcase_add_test (tc, test_roi_reaches_roughness);
-  tcase_add_test (tc, test_is_live);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (skintestsrc);
+SR_GST_CHECK_MAIN (skintestsrc, "skintestsrc", "general", 120,
+    test_caps_and_layout, test_fixate_defaults, test_deterministic,
+    test_roi_metas, test_still_and_num_buffers, test_ground_truth_dir,
+    test_ground_truth_dir_unwritable, test_ground_truth_moves_with_frame,
+    test_roi_reaches_roughness, test_is_live);

@@ -2,6 +2,7 @@
  * the light model on planes of known slope (intensity computed here),
  * determinism, zero-mean ground truth, lesion rectangles, bad parameters. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -459,32 +460,7 @@ START_TEST (test_noise_values)
 }
 END_TEST
 
-static Suite *
-synth_suite (void)
-{
-  Suite *s = suite_create ("synth");
-  TCase *tc = tcase_create ("core");
-  tcase_add_test (tc, test_gradient_matches_fd);
-  tcase_add_test (tc, test_frame_gradient_with_motion);
-  tcase_add_test (tc, test_render_plane);
-  tcase_add_test (tc, test_shade_view_axis);
-  tcase_add_test (tc, test_deterministic);
-  tcase_add_test (tc, test_lesion_rects);
-  tcase_add_test (tc, test_same_skin_still_and_moving);
-  tcase_add_test (tc, test_bad_params);
-  tcase_add_test (tc, test_raster_matches_reference);
-  tcase_add_test (tc, test_noise_values);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (synth_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("synth", "core", 0, test_gradient_matches_fd,
+    test_frame_gradient_with_motion, test_render_plane, test_shade_view_axis,
+    test_deterministic, test_lesion_rects, test_same_skin_still_and_moving,
+    test_bad_params, test_raster_matches_reference, test_noise_values)

@@ -12,6 +12,7 @@
 
 #include "clitest.h"
 #include "common/cvglue.h"
+#include "gstcheckutil.h"
 
 #define W 40
 #define H 30
@@ -716,24 +717,7 @@ teardown_set (void)
   g_clear_pointer (&synth_dir, g_free);
 }
 
-static Suite *
-skinrough_suite (void)
-{
-  Suite *s = suite_create ("skinrough");
-  TCase *tc = tcase_create ("cli");
-  tcase_set_timeout (tc, 300);
-  tcase_add_unchecked_fixture (tc, make_synth_set, teardown_set);
-  tcase_add_test (tc, test_image_outputs);
-  tcase_add_test (tc, test_first_stages);
-  tcase_add_test (tc, test_dumps_match_elements);
-  tcase_add_test (tc, test_roi);
-  tcase_add_test (tc, test_methods);
-  tcase_add_test (tc, test_folder);
-  tcase_add_test (tc, test_video);
-  tcase_add_test (tc, test_bad_input);
-  tcase_add_test (tc, test_help);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (skinrough);
+SR_GST_CHECK_MAIN_FIXTURE (skinrough, "skinrough", "cli", 300,
+    make_synth_set, teardown_set, FALSE,
+    test_image_outputs, test_first_stages, test_dumps_match_elements, test_roi,
+    test_methods, test_folder, test_video, test_bad_input, test_help);

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "clitest.h"
+#include "gstcheckutil.h"
 
 #define W 37                    /* odd: rows of 8-bit images need padding */
 #define H 23
@@ -679,23 +680,7 @@ START_TEST (test_float_tiff_refused)
 }
 END_TEST
 
-static Suite *
-formats_suite (void)
-{
-  Suite *s = suite_create ("skinrough-formats");
-  TCase *tc = tcase_create ("formats");
-  tcase_set_timeout (tc, 300);
-  tcase_add_checked_fixture (tc, setup, teardown);
-  tcase_add_test (tc, test_png);
-  tcase_add_test (tc, test_png16_levels);
-  tcase_add_test (tc, test_tiff);
-  tcase_add_test (tc, test_bmp);
-  tcase_add_test (tc, test_pnm);
-  tcase_add_test (tc, test_webp);
-  tcase_add_test (tc, test_jpeg);
-  tcase_add_test (tc, test_float_tiff_refused);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (formats);
+SR_GST_CHECK_MAIN_FIXTURE (formats, "skinrough-formats", "formats", 300,
+    setup, teardown, TRUE,
+    test_png, test_png16_levels, test_tiff, test_bmp, test_pnm, test_webp,
+    test_jpeg, test_float_tiff_refused);

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 
 #include "clitest.h"
+#include "gstcheckutil.h"
 
 #define W 40
 #define H 30
@@ -648,25 +649,8 @@ START_TEST (test_manual_sizes)
 }
 END_TEST
 
-static Suite *
-run_suite (void)
-{
-  Suite *s = suite_create ("skinrough-run");
-  TCase *tc = tcase_create ("run");
-  tcase_set_timeout (tc, 300);
-  tcase_add_unchecked_fixture (tc, make_inputs, drop_inputs);
-  tcase_add_test (tc, test_sigint);
-  tcase_add_test (tc, test_sigterm);
-  tcase_add_test (tc, test_outputs_every);
-  tcase_add_test (tc, test_height_and_pixel_scale);
-  tcase_add_test (tc, test_saturation);
-  tcase_add_test (tc, test_bilateral_options);
-  tcase_add_test (tc, test_bad_calibration_values);
-  tcase_add_test (tc, test_folder_numbers);
-  tcase_add_test (tc, test_summary_and_manual);
-  tcase_add_test (tc, test_manual_sizes);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (run);
+SR_GST_CHECK_MAIN_FIXTURE (run, "skinrough-run", "run", 300,
+    make_inputs, drop_inputs, FALSE,
+    test_sigint, test_sigterm, test_outputs_every, test_height_and_pixel_scale,
+    test_saturation, test_bilateral_options, test_bad_calibration_values,
+    test_folder_numbers, test_summary_and_manual, test_manual_sizes);

@@ -3,6 +3,7 @@
  * rougher than the skin around them in the ground truth, bad command
  * lines. */
 #include <check.h>
+#include "checkutil.h"
 #include <glib.h>
 #include <glib/gstdio.h>
 #include <math.h>
@@ -224,28 +225,6 @@ START_TEST (test_bad_command_lines)
 }
 END_TEST
 
-static Suite *
-skinsynth_suite (void)
-{
-  Suite *s = suite_create ("skinsynth");
-  TCase *tc = tcase_create ("cli");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_writes_files);
-  tcase_add_test (tc, test_deterministic_and_motion);
-  tcase_add_test (tc, test_lesions_rougher);
-  tcase_add_test (tc, test_scenes_and_options);
-  tcase_add_test (tc, test_bad_command_lines);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (skinsynth_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("skinsynth", "cli", 120, test_writes_files,
+    test_deterministic_and_motion, test_lesions_rougher,
+    test_scenes_and_options, test_bad_command_lines)
