@@ -60,6 +60,41 @@ sr_gst_suite (const char *suite, const char *tcase, double timeout,
   }                                                                   \
   GST_CHECK_MAIN (name)
 
+/* Sets pipe PLAYING and waits up to `timeout` for its EOS, then sets it
+ * NULL; fails the test on a timeout or an error message (with its text). */
+static inline void
+sr_gst_run_to_eos (GstElement * pipe, GstClockTime timeout)
+{
+  GstBus *bus = gst_element_get_bus (pipe);
+  GstMessage *msg;
+  fail_unless (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
+      GST_STATE_CHANGE_FAILURE);
+  msg = gst_bus_timed_pop_filtered (bus, timeout,
+      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
+  fail_unless (msg != NULL, "pipeline timed out");
+  if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR) {
+    GError *err = NULL;
+    gchar *dbg = NULL;
+    gst_message_parse_error (msg, &err, &dbg);
+    fail ("pipeline error: %s (%s)", err->message, dbg ? dbg : "");
+  }
+  gst_message_unref (msg);
+  gst_object_unref (bus);
+  gst_element_set_state (pipe, GST_STATE_NULL);
+}
+
+/* sr_gst_run_to_eos of the pipeline gst-launch-1.0 `desc` describes. */
+static inline void
+sr_gst_launch_to_eos (const char *desc, GstClockTime timeout)
+{
+  GError *err = NULL;
+  GstElement *pipe = gst_parse_launch (desc, &err);
+  fail_unless (pipe != NULL, "%s: %s", desc, err ? err->message : "?");
+  g_clear_error (&err);
+  sr_gst_run_to_eos (pipe, timeout);
+  gst_object_unref (pipe);
+}
+
 #define SR_GST_CHECK_MAIN(name, suite, tcase, timeout, ...)            \
   SR_GST_CHECK_MAIN_FIXTURE (name, suite, tcase, timeout, NULL, NULL,  \
       FALSE, __VA_ARGS__)

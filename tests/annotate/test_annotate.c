@@ -23,36 +23,59 @@ near (const uint8_t * p, const int *c, int tol)
       abs (p[2] - c[2]) <= tol;
 }
 
+/* A W x H frame (rgb, malloc), its (W + 1) x (H + 1) vertex roughness R
+ * (zero) and an annotator for them. */
+typedef struct {
+  float *R;
+  uint8_t *rgb;
+  SrAnnotator *a;
+} Frame;
+
+static void
+frame_new (Frame * f, int W, int H)
+{
+  f->R = calloc ((size_t) (W + 1) * (H + 1), sizeof (float));
+  f->rgb = malloc ((size_t) W * H * 3);
+  f->a = sr_annotator_new (W, H, W + 1, H + 1);
+}
+
+static void
+frame_free (Frame * f)
+{
+  sr_annotator_free (f->a);
+  free (f->R);
+  free (f->rgb);
+}
+
 START_TEST (test_bar_and_auto_range)
 {
   const int W = 640, H = 480, fw = W + 1, fh = H + 1;
-  float *R = malloc (sizeof (float) * fw * fh);
-  uint8_t *rgb = malloc ((size_t) W * H * 3);
-  SrAnnotator *a = sr_annotator_new (W, H, fw, fh);
+  Frame f;
   SrAnnotateParams p;
   SrTestRng rng;
   double lo, hi, s = 0, ss = 0, m;
   int top_y = -1, bot_y = -1;
+  frame_new (&f, W, H);
   sr_test_rng_seed (&rng, 2);
   for (int i = 0; i < fw * fh; i++) {
-    R[i] = (float) (0.01 * sr_test_rng_uniform (&rng));
-    s += R[i];
+    f.R[i] = (float) (0.01 * sr_test_rng_uniform (&rng));
+    s += f.R[i];
   }
   m = s / (fw * fh);
   for (int i = 0; i < fw * fh; i++)
-    ss += (R[i] - m) * (R[i] - m);
+    ss += (f.R[i] - m) * (f.R[i] - m);
   sr_annotate_params_init (&p);
   p.alpha = 0.0;                /* the map is invisible, the bar is not */
   p.draw_text = 0;
-  sr_annotate_background (rgb, (size_t) W * 3, W, H);
-  ck_assert_int_eq (sr_annotate (a, rgb, (size_t) W * 3, R, NULL, &p, &lo, &hi), 0);
+  sr_annotate_background (f.rgb, (size_t) W * 3, W, H);
+  ck_assert_int_eq (sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, NULL, &p, &lo, &hi), 0);
   ck_assert (lo == 0.0);
   ck_assert_msg (fabs (hi - (m + 3 * sqrt (ss / (fw * fh)))) < 1e-6 * hi,
       "auto range %g", hi);
   /* find the bar: the right third of the frame, its extreme colours */
   for (int y = 0; y < H; y++)
     for (int x = 2 * W / 3; x < W; x++) {
-      const uint8_t *px = rgb + ((size_t) y * W + x) * 3;
+      const uint8_t *px = f.rgb + ((size_t) y * W + x) * 3;
       if (top_y < 0 && near (px, viridis_hi, 4))
         top_y = y;
       if (near (px, viridis_lo, 4))
@@ -60,40 +83,37 @@ START_TEST (test_bar_and_auto_range)
     }
   ck_assert_msg (top_y >= 0 && bot_y > top_y + H / 3, "bar %d .. %d", top_y, bot_y);
   /* away from the bar and its labels the frame is the background */
-  ck_assert (rgb[((size_t) 300 * W + 200) * 3] == 128);
+  ck_assert (f.rgb[((size_t) 300 * W + 200) * 3] == 128);
 
   /* fixed range comes back as given */
   p.auto_scale = 0;
   p.scale_min = 0.001;
   p.scale_max = 0.2;
-  sr_annotate (a, rgb, (size_t) W * 3, R, NULL, &p, &lo, &hi);
+  sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, NULL, &p, &lo, &hi);
   ck_assert (lo == 0.001 && hi == 0.2);
-  sr_annotator_free (a);
-  free (R);
-  free (rgb);
+  frame_free (&f);
 }
 END_TEST
 
 START_TEST (test_text_and_map)
 {
   const int W = 320, H = 240, fw = W + 1, fh = H + 1;
-  float *R = calloc ((size_t) fw * fh, sizeof (float));
-  uint8_t *rgb = malloc ((size_t) W * H * 3);
-  SrAnnotator *a = sr_annotator_new (W, H, fw, fh);
+  Frame f;
   SrAnnotateParams p;
   SrSurfStats st;
   int changed = 0;
+  frame_new (&f, W, H);
   memset (&st, 0, sizeof st);
   st.mean = 0.0123;
   st.variance = 4e-5;
   sr_annotate_params_init (&p);
   p.alpha = 0.0;
   p.draw_bar = 0;
-  sr_annotate_background (rgb, (size_t) W * 3, W, H);
-  sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL, NULL);
+  sr_annotate_background (f.rgb, (size_t) W * 3, W, H);
+  sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, &st, &p, NULL, NULL);
   for (int y = 0; y < 40; y++)
     for (int x = 0; x < 150; x++)
-      changed += rgb[((size_t) y * W + x) * 3] != 128;
+      changed += f.rgb[((size_t) y * W + x) * 3] != 128;
   ck_assert_int_gt (changed, 100);
   /* alpha 1: the map of R = 0 at the bottom of a fixed range is viridis' low
    * end, everywhere below the text */
@@ -102,18 +122,16 @@ START_TEST (test_text_and_map)
   p.scale_min = 0.0;
   p.scale_max = 1.0;
   p.draw_text = 0;
-  sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL, NULL);
-  ck_assert (near (rgb + ((size_t) 200 * W + 100) * 3, viridis_lo, 4));
+  sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, &st, &p, NULL, NULL);
+  ck_assert (near (f.rgb + ((size_t) 200 * W + 100) * 3, viridis_lo, 4));
   /* NaN in R is drawn grey */
   for (int i = 0; i < fw * fh; i++)
-    R[i] = NAN;
-  sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL, NULL);
-  ck_assert_msg (rgb[((size_t) 200 * W + 100) * 3] == 128, "NaN drawn as %d %d %d",
-      rgb[((size_t) 200 * W + 100) * 3], rgb[((size_t) 200 * W + 100) * 3 + 1],
-      rgb[((size_t) 200 * W + 100) * 3 + 2]);
-  sr_annotator_free (a);
-  free (R);
-  free (rgb);
+    f.R[i] = NAN;
+  sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, &st, &p, NULL, NULL);
+  ck_assert_msg (f.rgb[((size_t) 200 * W + 100) * 3] == 128, "NaN drawn as %d %d %d",
+      f.rgb[((size_t) 200 * W + 100) * 3], f.rgb[((size_t) 200 * W + 100) * 3 + 1],
+      f.rgb[((size_t) 200 * W + 100) * 3 + 2]);
+  frame_free (&f);
 }
 END_TEST
 
@@ -135,12 +153,11 @@ changed_in (const uint8_t * rgb, int W, int x0, int y0, int x1, int y1)
  * so whatever differs from the background is text, box or bar. */
 START_TEST (test_text_avoids_roi)
 {
-  const int W = 640, H = 480, fw = W + 1, fh = H + 1;
-  float *R = calloc ((size_t) fw * fh, sizeof (float));
-  uint8_t *rgb = malloc ((size_t) W * H * 3);
-  SrAnnotator *a = sr_annotator_new (W, H, fw, fh);
+  const int W = 640, H = 480;
+  Frame f;
   SrAnnotateParams p;
   SrSurfStats st;
+  frame_new (&f, W, H);
   memset (&st, 0, sizeof st);
   st.mean = 0.000132;
   st.variance = 3.7e-7;
@@ -152,14 +169,14 @@ START_TEST (test_text_avoids_roi)
   st.roi.width = st.roi.height = 142;
   sr_annotate_params_init (&p);
   p.alpha = 0.0;
-  sr_annotate_background (rgb, (size_t) W * 3, W, H);
-  ck_assert_int_eq (sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL,
-          NULL), 0);
+  sr_annotate_background (f.rgb, (size_t) W * 3, W, H);
+  ck_assert_int_eq (sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, &st, &p,
+          NULL, NULL), 0);
   /* inside the box (2 px line) nothing is drawn */
-  ck_assert_int_eq (changed_in (rgb, W, 147 + 2, 51 + 2, 147 + 140,
+  ck_assert_int_eq (changed_in (f.rgb, W, 147 + 2, 51 + 2, 147 + 140,
           51 + 140), 0);
   /* the text went to the bottom left: its four lines are there */
-  ck_assert_int_gt (changed_in (rgb, W, 0, H - 100, 300, H), 1000);
+  ck_assert_int_gt (changed_in (f.rgb, W, 0, H - 100, 300, H), 1000);
   /* and the bar still shows, clear of the text: the box bounding the bar's
    * end colours does not meet the box bounding the darkened panel (the
    * background halved, 64) */
@@ -170,9 +187,9 @@ START_TEST (test_text_avoids_roi)
        * a few such pixels too) */
       int dark = 0;
       for (int x = 0; x < W; x++)
-        dark += rgb[((size_t) y * W + x) * 3] == 64;
+        dark += f.rgb[((size_t) y * W + x) * 3] == 64;
       for (int x = 0; x < W; x++) {
-        const uint8_t *px = rgb + ((size_t) y * W + x) * 3;
+        const uint8_t *px = f.rgb + ((size_t) y * W + x) * 3;
         int *b = NULL;
         if (x > W / 2 && (near (px, viridis_lo, 4) || near (px, viridis_hi, 4)))
           b = bar;
@@ -197,14 +214,12 @@ START_TEST (test_text_avoids_roi)
   st.roi.x = 300;
   st.roi.y = 300;
   st.roi.width = st.roi.height = 100;
-  sr_annotate_background (rgb, (size_t) W * 3, W, H);
-  sr_annotate (a, rgb, (size_t) W * 3, R, &st, &p, NULL, NULL);
-  ck_assert_int_gt (changed_in (rgb, W, 0, 0, 300, 100), 1000);
-  ck_assert_int_eq (changed_in (rgb, W, 0, H - 60, 280, H), 0);
-  ck_assert_int_eq (changed_in (rgb, W, 302, 302, 398, 398), 0);
-  sr_annotator_free (a);
-  free (R);
-  free (rgb);
+  sr_annotate_background (f.rgb, (size_t) W * 3, W, H);
+  sr_annotate (f.a, f.rgb, (size_t) W * 3, f.R, &st, &p, NULL, NULL);
+  ck_assert_int_gt (changed_in (f.rgb, W, 0, 0, 300, 100), 1000);
+  ck_assert_int_eq (changed_in (f.rgb, W, 0, H - 60, 280, H), 0);
+  ck_assert_int_eq (changed_in (f.rgb, W, 302, 302, 398, 398), 0);
+  frame_free (&f);
 }
 END_TEST
 

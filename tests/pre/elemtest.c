@@ -10,6 +10,15 @@ const int elem_sizes[][2] = {
 };
 const int elem_n_sizes = (int) G_N_ELEMENTS (elem_sizes);
 
+void
+elem_each_size (uint64_t seed, void (*fn) (SrTestRng * rng, int w, int h))
+{
+  SrTestRng rng;
+  sr_test_rng_seed (&rng, seed);
+  for (int si = 0; si < elem_n_sizes; si++)
+    fn (&rng, elem_sizes[si][0], elem_sizes[si][1]);
+}
+
 const FormatDesc elem_formats[] = {
   {"GRAY8", 0, 0, 0, 0, 1, 0},
   {"GRAY16_LE", 0, 0, 0, 0, 2, 1},

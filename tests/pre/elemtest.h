@@ -16,6 +16,10 @@
  * and the degenerate ones. */
 extern const int elem_sizes[][2];
 extern const int elem_n_sizes;
+/* Seeds a generator with `seed`, then runs fn (rng, w, h) for each size of
+ * elem_sizes in turn. */
+void elem_each_size (uint64_t seed, void (*fn) (SrTestRng * rng, int w,
+        int h));
 
 /* Where the test finds the grey value of each format: the byte offsets of
  * R, G, B in a pixel of plane 0 (grey formats: r = the value's byte). */

@@ -11,77 +11,79 @@
 #include "preref.h"
 #include "gstcheckutil.h"
 
+/* One size of test_bilateral_sizes_and_live_properties. */
+static void
+bilateral_at_size (SrTestRng * rng, int w, int h)
+{
+  gsize n = (gsize) w * h;
+  GstHarness *hs = gst_harness_new ("bilateral");
+  double *in = g_new (double, n), *ref = g_new (double, n);
+  GstBuffer *b, *out;
+  gint radius;
+  gdouble ss, sr;
+
+  g_object_get (hs->element, "radius", &radius, "sigma-space", &ss,
+      "sigma-range", &sr, NULL);
+  fail_unless_equals_int (radius, 5);
+  fail_unless_equals_float (ss, 2.0);
+  fail_unless_equals_float (sr, 0.15);
+  gst_harness_set_src_caps (hs, field_caps ("intensity", w, h));
+  fail_unless_equals_int (GST_STATE (hs->element), GST_STATE_PLAYING);
+
+  /* Defaults. */
+  b = random_field (rng, w, h, in);
+  GST_BUFFER_PTS (b) = 7;
+  out = gst_harness_push_and_pull (hs, b);
+  ref_bilateral (in, ref, w, h, 5, 2.0, 0.15);
+  fail_unless (max_diff_buffer (out, ref, n) <= 1e-4);
+  fail_unless_equals_uint64 (GST_BUFFER_PTS (out), 7);
+  gst_buffer_unref (out);
+
+  /* Changed while PLAYING: the next frame uses the new values. */
+  g_object_set (hs->element, "radius", 2, "sigma-space", 0.8,
+      "sigma-range", 0.4, NULL);
+  b = random_field (rng, w, h, in);
+  out = gst_harness_push_and_pull (hs, b);
+  ref_bilateral (in, ref, w, h, 2, 0.8, 0.4);
+  fail_unless (max_diff_buffer (out, ref, n) <= 1e-4, "%dx%d r=2", w, h);
+  /* ... and not the old ones (unless the frame is too small to tell). */
+  if (n > 4) {
+    double *old = g_new (double, n);
+    ref_bilateral (in, old, w, h, 5, 2.0, 0.15);
+    fail_unless (max_diff_buffer (out, old, n) > 1e-3);
+    g_free (old);
+  }
+  gst_buffer_unref (out);
+
+  /* Radius 0: passthrough, the very same buffer comes out. */
+  g_object_set (hs->element, "radius", 0, NULL);
+  b = random_field (rng, w, h, in);
+  out = gst_harness_push_and_pull (hs, gst_buffer_ref (b));
+  fail_unless (gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
+          (hs->element)));
+  fail_unless (out == b);
+  fail_unless (max_diff_buffer (out, in, n) == 0.0);
+  gst_buffer_unref (out);
+  gst_buffer_unref (b);
+
+  /* And back on. */
+  g_object_set (hs->element, "radius", 3, NULL);
+  b = random_field (rng, w, h, in);
+  out = gst_harness_push_and_pull (hs, b);
+  fail_unless (!gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
+          (hs->element)));
+  ref_bilateral (in, ref, w, h, 3, 0.8, 0.4);
+  fail_unless (max_diff_buffer (out, ref, n) <= 1e-4);
+  gst_buffer_unref (out);
+
+  g_free (in);
+  g_free (ref);
+  gst_harness_teardown (hs);
+}
+
 GST_START_TEST (test_bilateral_sizes_and_live_properties)
 {
-  SrTestRng rng;
-  sr_test_rng_seed (&rng, 4);
-  for (int si = 0; si < elem_n_sizes; si++) {
-    int w = elem_sizes[si][0], h = elem_sizes[si][1];
-    gsize n = (gsize) w * h;
-    GstHarness *hs = gst_harness_new ("bilateral");
-    double *in = g_new (double, n), *ref = g_new (double, n);
-    GstBuffer *b, *out;
-    gint radius;
-    gdouble ss, sr;
-
-    g_object_get (hs->element, "radius", &radius, "sigma-space", &ss,
-        "sigma-range", &sr, NULL);
-    fail_unless_equals_int (radius, 5);
-    fail_unless_equals_float (ss, 2.0);
-    fail_unless_equals_float (sr, 0.15);
-    gst_harness_set_src_caps (hs, field_caps ("intensity", w, h));
-    fail_unless_equals_int (GST_STATE (hs->element), GST_STATE_PLAYING);
-
-    /* Defaults. */
-    b = random_field (&rng, w, h, in);
-    GST_BUFFER_PTS (b) = 7;
-    out = gst_harness_push_and_pull (hs, b);
-    ref_bilateral (in, ref, w, h, 5, 2.0, 0.15);
-    fail_unless (max_diff_buffer (out, ref, n) <= 1e-4);
-    fail_unless_equals_uint64 (GST_BUFFER_PTS (out), 7);
-    gst_buffer_unref (out);
-
-    /* Changed while PLAYING: the next frame uses the new values. */
-    g_object_set (hs->element, "radius", 2, "sigma-space", 0.8,
-        "sigma-range", 0.4, NULL);
-    b = random_field (&rng, w, h, in);
-    out = gst_harness_push_and_pull (hs, b);
-    ref_bilateral (in, ref, w, h, 2, 0.8, 0.4);
-    fail_unless (max_diff_buffer (out, ref, n) <= 1e-4, "%dx%d r=2", w, h);
-    /* ... and not the old ones (unless the frame is too small to tell). */
-    if (n > 4) {
-      double *old = g_new (double, n);
-      ref_bilateral (in, old, w, h, 5, 2.0, 0.15);
-      fail_unless (max_diff_buffer (out, old, n) > 1e-3);
-      g_free (old);
-    }
-    gst_buffer_unref (out);
-
-    /* Radius 0: passthrough, the very same buffer comes out. */
-    g_object_set (hs->element, "radius", 0, NULL);
-    b = random_field (&rng, w, h, in);
-    out = gst_harness_push_and_pull (hs, gst_buffer_ref (b));
-    fail_unless (gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
-            (hs->element)));
-    fail_unless (out == b);
-    fail_unless (max_diff_buffer (out, in, n) == 0.0);
-    gst_buffer_unref (out);
-    gst_buffer_unref (b);
-
-    /* And back on. */
-    g_object_set (hs->element, "radius", 3, NULL);
-    b = random_field (&rng, w, h, in);
-    out = gst_harness_push_and_pull (hs, b);
-    fail_unless (!gst_base_transform_is_passthrough (GST_BASE_TRANSFORM
-            (hs->element)));
-    ref_bilateral (in, ref, w, h, 3, 0.8, 0.4);
-    fail_unless (max_diff_buffer (out, ref, n) <= 1e-4);
-    gst_buffer_unref (out);
-
-    g_free (in);
-    g_free (ref);
-    gst_harness_teardown (hs);
-  }
+  elem_each_size (4, bilateral_at_size);
 }
 GST_END_TEST;
 

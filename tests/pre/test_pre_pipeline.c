@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "elemtest.h"
+#include "gstcheckutil.h"
 #include "preref.h"
 
 typedef struct {
@@ -28,28 +29,6 @@ static const Case cases[] = {
   {"RGB", "videoscale ! ", ",width=385,height=289"},
   {"GRAY8", "videocrop left=50 right=77 top=100 bottom=123 ! ", ""},
 };
-
-/* Runs a pipeline to EOS; fails the test on an error message. */
-static void
-run_to_eos (GstElement * pipe)
-{
-  GstBus *bus = gst_element_get_bus (pipe);
-  GstMessage *msg;
-  fail_unless (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
-      GST_STATE_CHANGE_FAILURE);
-  msg = gst_bus_timed_pop_filtered (bus, 60 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  fail_unless (msg != NULL, "pipeline timed out");
-  if (GST_MESSAGE_TYPE (msg) == GST_MESSAGE_ERROR) {
-    GError *err = NULL;
-    gchar *dbg = NULL;
-    gst_message_parse_error (msg, &err, &dbg);
-    fail ("pipeline error: %s (%s)", err->message, dbg ? dbg : "");
-  }
-  gst_message_unref (msg);
-  gst_object_unref (bus);
-  gst_element_set_state (pipe, GST_STATE_NULL);
-}
 
 /* The decoded frame as the chain sees it, by an appsink on the same
  * decoding chain; returns its intensity g (luma, not stretched). */
@@ -120,7 +99,7 @@ GST_START_TEST (test_photo_chain)
       c->size_caps, out_path);
   pipe = gst_parse_launch (desc, &err);
   fail_unless (pipe != NULL, "%s: %s", desc, err ? err->message : "");
-  run_to_eos (pipe);
+  sr_gst_run_to_eos (pipe, 60 * GST_SECOND);
   gst_object_unref (pipe);
 
   fail_unless (g_file_get_contents (out_path, &contents, &len, NULL));

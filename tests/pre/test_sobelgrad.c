@@ -77,48 +77,50 @@ GST_START_TEST (test_sobel_ramp_quadratic_stencil)
 }
 GST_END_TEST;
 
+/* One size of test_sobel_sizes_and_saturation. */
+static void
+sobel_at_size (SrTestRng * rng, int w, int h)
+{
+  gsize n = (gsize) w * h;
+  GstHarness *hs = gst_harness_new ("sobelgrad");
+  double *in = g_new (double, n), *ref = g_new (double, 2 * n);
+  GstBuffer *out;
+  GstMapInfo m;
+  gsize marked = 0;
+
+  gst_harness_set_src_caps (hs, field_caps ("intensity", w, h));
+  out = gst_harness_push_and_pull (hs, random_field (rng, w, h, in));
+  ref_sobel (in, ref, ref + n, w, h, 0.125);
+  fail_unless (max_diff_buffer (out, ref, 2 * n) <= 1e-5, "%dx%d", w, h);
+  gst_buffer_unref (out);
+
+  /* Saturation on (while PLAYING): pixels >= 0.8 give NaN in both. */
+  g_object_set (hs->element, "saturation", 0.8, NULL);
+  out = gst_harness_push_and_pull (hs, random_field (rng, w, h, in));
+  ref_sobel (in, ref, ref + n, w, h, 0.125);
+  for (gsize i = 0; i < n; i++)
+    if ((float) in[i] >= 0.8f) {
+      ref[i] = ref[n + i] = NAN;
+      marked++;
+    }
+  fail_unless (max_diff_buffer (out, ref, 2 * n) <= 1e-5);
+  gst_buffer_map (out, &m, GST_MAP_READ);
+  {
+    gsize nan_count = 0;
+    for (gsize i = 0; i < 2 * n; i++)
+      nan_count += isnan (((const float *) m.data)[i]);
+    fail_unless_equals_uint64 (nan_count, 2 * marked);
+  }
+  gst_buffer_unmap (out, &m);
+  gst_buffer_unref (out);
+  g_free (in);
+  g_free (ref);
+  gst_harness_teardown (hs);
+}
+
 GST_START_TEST (test_sobel_sizes_and_saturation)
 {
-  SrTestRng rng;
-  sr_test_rng_seed (&rng, 12);
-  for (int si = 0; si < elem_n_sizes; si++) {
-    int w = elem_sizes[si][0], h = elem_sizes[si][1];
-    gsize n = (gsize) w * h;
-    GstHarness *hs = gst_harness_new ("sobelgrad");
-    double *in = g_new (double, n), *ref = g_new (double, 2 * n);
-    GstBuffer *out;
-    GstMapInfo m;
-    gsize marked = 0;
-
-    gst_harness_set_src_caps (hs, field_caps ("intensity", w, h));
-    out = gst_harness_push_and_pull (hs, random_field (&rng, w, h, in));
-    ref_sobel (in, ref, ref + n, w, h, 0.125);
-    fail_unless (max_diff_buffer (out, ref, 2 * n) <= 1e-5, "%dx%d", w, h);
-    gst_buffer_unref (out);
-
-    /* Saturation on (while PLAYING): pixels >= 0.8 give NaN in both. */
-    g_object_set (hs->element, "saturation", 0.8, NULL);
-    out = gst_harness_push_and_pull (hs, random_field (&rng, w, h, in));
-    ref_sobel (in, ref, ref + n, w, h, 0.125);
-    for (gsize i = 0; i < n; i++)
-      if ((float) in[i] >= 0.8f) {
-        ref[i] = ref[n + i] = NAN;
-        marked++;
-      }
-    fail_unless (max_diff_buffer (out, ref, 2 * n) <= 1e-5);
-    gst_buffer_map (out, &m, GST_MAP_READ);
-    {
-      gsize nan_count = 0;
-      for (gsize i = 0; i < 2 * n; i++)
-        nan_count += isnan (((const float *) m.data)[i]);
-      fail_unless_equals_uint64 (nan_count, 2 * marked);
-    }
-    gst_buffer_unmap (out, &m);
-    gst_buffer_unref (out);
-    g_free (in);
-    g_free (ref);
-    gst_harness_teardown (hs);
-  }
+  elem_each_size (12, sobel_at_size);
 }
 GST_END_TEST;
 

@@ -276,10 +276,8 @@ END_TEST
 
 START_TEST (test_full_hd)
 {
-  const Stage *s = &stages[_i];
-  GstHarness *hh = stage_harness (s, 1920, 1080);
-  GstBuffer *out = push_pull (hh, s, 1920, 1080, fill_wave, 0);
-  gst_buffer_unref (out);
+  GstHarness *hh = stage_harness (&stages[_i], 1920, 1080);
+  gst_buffer_unref (push_pull (hh, &stages[_i], 1920, 1080, fill_wave, 0));
   gst_harness_teardown (hh);
 }
 END_TEST

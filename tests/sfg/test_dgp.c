@@ -16,6 +16,7 @@
 #include "sfg/sfg.h"
 #include "sfg/baselines.h"
 #include "testutil.h"
+#include "sfgtest.h"
 
 extern void dgelsd_ (const int *m, const int *n, const int *nrhs, double *a,
     const int *lda, double *b, const int *ldb, double *s, const double *rcond,
@@ -329,50 +330,6 @@ START_TEST (test_plane_exact)
 }
 END_TEST
 
-/* 8-connected components of the valid facets (facets sharing a vertex),
- * by flood fill; returns the component of each vertex, -1 if none. */
-static int
-facet_components (int w, int h, const float *gx, const float *gy, int *vcomp)
-{
-  int nf = w * h, nc = 0, *fc = malloc (sizeof (int) * nf), *stack =
-      malloc (sizeof (int) * nf);
-  for (int f = 0; f < nf; f++)
-    fc[f] = -1;
-  for (int v = 0; v < (w + 1) * (h + 1); v++)
-    vcomp[v] = -1;
-  for (int f0 = 0; f0 < nf; f0++) {
-    int top = 0;
-    if (fc[f0] >= 0 || !valid (gx[f0], gy[f0]))
-      continue;
-    fc[f0] = nc;
-    stack[top++] = f0;
-    while (top) {
-      int f = stack[--top], i = f % w, j = f / w;
-      for (int dj = -1; dj <= 1; dj++)
-        for (int di = -1; di <= 1; di++) {
-          int ii = i + di, jj = j + dj, g;
-          if (ii < 0 || jj < 0 || ii >= w || jj >= h)
-            continue;
-          g = jj * w + ii;
-          if (fc[g] < 0 && valid (gx[g], gy[g])) {
-            fc[g] = nc;
-            stack[top++] = g;
-          }
-        }
-    }
-    nc++;
-  }
-  for (int f = 0; f < nf; f++)
-    if (fc[f] >= 0) {
-      int v[4];
-      facet_corners (w, f % w, f / w, v);
-      for (int c = 0; c < 4; c++)
-        vcomp[v[c]] = fc[f];
-    }
-  free (fc);
-  free (stack);
-  return nc;
-}
 
 /* A plane with holes: each part is the plane minus the part's mean. */
 START_TEST (test_plane_with_holes)
@@ -392,7 +349,7 @@ START_TEST (test_plane_with_holes)
     if (i == 12 || i == 24 || (i > 20 && (f / w) % 7 == 3) || f % 37 == 5)
       gx[f] = NAN;
   }
-  nc = facet_components (w, h, gx, gy, vcomp);
+  nc = sfgtest_vertex_parts (w, h, gx, gy, vcomp);
   ck_assert_int_gt (nc, 2);
   memset (sum, 0, sizeof sum);
   memset (cnt, 0, sizeof cnt);
@@ -468,7 +425,7 @@ START_TEST (test_dense_components_and_isolated)
   /* a single facet cut off in the corner: its own part */
   gx[5 * w + 1] = NAN;
   gx[4 * w + 0] = gx[4 * w + 1] = gx[4 * w + 2] = gx[5 * w + 2] = NAN;
-  ck_assert_int_eq (facet_components (w, h, gx, gy, vcomp), 3);
+  ck_assert_int_eq (sfgtest_vertex_parts (w, h, gx, gy, vcomp), 3);
   ck_assert_int_eq (vcomp[2 * (w + 1) + 5], -1);
   check_against_dense (w, h, gx, gy, "3 parts + isolated vertex");
 
@@ -879,7 +836,7 @@ START_TEST (test_masked_dense_cases)
   gx[3 * W + 3] = gx[3 * W + 4] = gx[4 * W + 3] = gx[4 * W + 4] = NAN;
   {
     int vcomp[(W + 1) * (H + 1)];
-    ck_assert_int_eq (facet_components (W, H, gx, gy, vcomp), 4);
+    ck_assert_int_eq (sfgtest_vertex_parts (W, H, gx, gy, vcomp), 4);
     ck_assert_int_eq (vcomp[4 * (W + 1) + 4], -1);
   }
   check_against_dense (W, H, gx, gy, "24x18 four parts + isolated");

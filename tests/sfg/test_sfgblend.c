@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "testutil.h"
+#include "sfgtest.h"
 #include "gstcheckutil.h"
 
 static int
@@ -62,12 +63,12 @@ dot (const double *a, const double *b, size_t n)
 static void
 cg_reference (int w, int h, const float *gx, const float *gy, double *z)
 {
-  int nx = w + 1, nf = w * h, nc = 0;
+  int nx = w + 1, nf = w * h, nc;
   size_t n = (size_t) nx * (h + 1);
   uint8_t *ok = g_malloc (nf);
   double *b = g_new0 (double, n), *r = g_new (double, n), *p = g_new (double, n);
   double *ap = g_new (double, n), rs, bn, *sum;
-  int *fc = g_new (int, nf), *stack = g_new (int, nf), *vc = g_new (int, n);
+  int *vc = g_new (int, n);
   int *cnt, it;
 
   /* b = sum_f S_f^T d_f, d the corner heights of the facet's plane */
@@ -111,35 +112,8 @@ cg_reference (int w, int h, const float *gx, const float *gy, double *z)
     r[v] = b[v] - ap[v];
   fail_unless (bn == 0 || sqrt (dot (r, r, n)) <= 1e-10 * bn);
 
-  /* parts: flood fill over facets, 8-connected (a shared vertex) */
-  for (int f = 0; f < nf; f++)
-    fc[f] = -1;
-  for (int f0 = 0; f0 < nf; f0++) {
-    int top = 0;
-    if (fc[f0] >= 0 || !ok[f0])
-      continue;
-    fc[f0] = nc;
-    stack[top++] = f0;
-    while (top) {
-      int f = stack[--top], i = f % w, j = f / w;
-      for (int dj = -1; dj <= 1; dj++)
-        for (int di = -1; di <= 1; di++) {
-          int ii = i + di, jj = j + dj, g = jj * w + ii;
-          if (ii >= 0 && jj >= 0 && ii < w && jj < h && fc[g] < 0 && ok[g]) {
-            fc[g] = nc;
-            stack[top++] = g;
-          }
-        }
-    }
-    nc++;
-  }
-  for (size_t v = 0; v < n; v++)
-    vc[v] = -1;
-  for (int f = 0; f < nf; f++)
-    if (fc[f] >= 0) {
-      size_t a = (size_t) (f / w) * nx + f % w;
-      vc[a] = vc[a + 1] = vc[a + nx] = vc[a + nx + 1] = fc[f];
-    }
+  /* parts: 8-connected (a shared vertex) */
+  nc = sfgtest_vertex_parts (w, h, gx, gy, vc);
   sum = g_new0 (double, nc + 1);
   cnt = g_new0 (int, nc + 1);
   for (size_t v = 0; v < n; v++)
@@ -155,8 +129,6 @@ cg_reference (int w, int h, const float *gx, const float *gy, double *z)
   g_free (r);
   g_free (p);
   g_free (ap);
-  g_free (fc);
-  g_free (stack);
   g_free (vc);
   g_free (sum);
   g_free (cnt);

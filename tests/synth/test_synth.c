@@ -254,6 +254,16 @@ START_TEST (test_deterministic)
 }
 END_TEST
 
+/* A w x h still mixed scene of three lesions from seed. */
+static void
+mixed_params (SrSynthParams * p, int w, int h, uint64_t seed)
+{
+  sr_synth_params_init (p, w, h);
+  p->scene = SR_SYNTH_SCENE_MIXED;
+  p->n_lesions = 3;
+  p->seed = seed;
+}
+
 /* The same seed gives the same skin whether the frame moves or not (the
  * moving scene covers a wider margin): heights agree at every point of the
  * frame, lesions sit at the same places, with hairs too. */
@@ -263,11 +273,8 @@ START_TEST (test_same_skin_still_and_moving)
   SrSynthScene *a, *b;
   int i, j;
   double worst = 0;
-  sr_synth_params_init (&p, 160, 120);
-  p.scene = SR_SYNTH_SCENE_MIXED;
-  p.n_lesions = 3;
+  mixed_params (&p, 160, 120, 8);
   p.hair_density = 3;
-  p.seed = 8;
   a = sr_synth_scene_new (&p, NULL, 0);
   p.motion = SR_SYNTH_MOTION_HANDHELD;
   b = sr_synth_scene_new (&p, NULL, 0);
@@ -299,11 +306,8 @@ START_TEST (test_lesion_rects)
   SrSynthScene *s;
   SrSynthRect r[8];
   int n, i;
-  sr_synth_params_init (&p, 200, 150);
-  p.scene = SR_SYNTH_SCENE_MIXED;
-  p.n_lesions = 3;
+  mixed_params (&p, 200, 150, 9);
   p.lesion_size = 0.12;
-  p.seed = 9;
   s = sr_synth_scene_new (&p, NULL, 0);
   ck_assert (s != NULL);
   n = sr_synth_lesion_rects (s, 0, r, 8);

@@ -232,3 +232,62 @@ clitest_rmtree (const char *dir)
   g_dir_close (d);
   g_rmdir (dir);
 }
+
+int
+clitest_reflect101 (int i, int n)
+{
+  if (n == 1)
+    return 0;
+  while (i < 0 || i >= n)
+    i = i < 0 ? -i : 2 * (n - 1) - i;
+  return i;
+}
+
+double
+clitest_bilateral_error (const float *I, const float *S, int w, int h,
+    int radius, double sigma_s, double sigma_r)
+{
+  double worst = 0;
+  for (int y = 0; y < h; y++)
+    for (int x = 0; x < w; x++) {
+      double num = 0, den = 0, c = I[y * w + x];
+      for (int dy = -radius; dy <= radius; dy++)
+        for (int dx = -radius; dx <= radius; dx++) {
+          double v, wgt;
+          if (dx * dx + dy * dy > radius * radius)
+            continue;
+          v = I[clitest_reflect101 (y + dy, h) * w
+              + clitest_reflect101 (x + dx, w)];
+          wgt = exp (-(dx * dx + dy * dy) / (2.0 * sigma_s * sigma_s))
+              * exp (-(v - c) * (v - c) / (2.0 * sigma_r * sigma_r));
+          num += wgt * v;
+          den += wgt;
+        }
+      worst = fmax (worst, fabs (num / den - S[y * w + x]));
+    }
+  return worst;
+}
+
+float *
+clitest_load_npy (const char *dir, const char *name, size_t rows, size_t cols)
+{
+  gchar *p = clitest_path (dir, name, ".npy");
+  float *v = clitest_check_npy (p, rows, cols);
+  g_free (p);
+  return v;
+}
+
+gchar *
+clitest_synth_set (const char *tmpl, int count)
+{
+  gchar *dir = g_dir_make_tmp (tmpl, NULL), *errs = NULL;
+  gchar *n = g_strdup_printf ("%d", count);
+  int rc;
+  ck_assert_msg (dir != NULL, "no temporary folder %s", tmpl);
+  rc = clitest_run (NULL, &errs, "skinsynth", "-o", dir, "--size", "40x30",
+      "--count", n, "--scene", "mixed", NULL);
+  ck_assert_msg (rc == 0, "skinsynth failed: %s", errs);
+  g_free (errs);
+  g_free (n);
+  return dir;
+}

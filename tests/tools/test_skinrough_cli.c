@@ -13,6 +13,7 @@
 #include "clitest.h"
 #include "common/cvglue.h"
 #include "gstcheckutil.h"
+#include "testutil.h"
 
 #define W 40
 #define H 30
@@ -22,15 +23,9 @@ static gchar *synth_dir;        /* skinsynth set made once */
 static void
 make_synth_set (void)
 {
-  gchar *errs = NULL;
-  int rc;
   if (synth_dir)
     return;
-  synth_dir = g_dir_make_tmp ("skinrough-in-XXXXXX", NULL);
-  rc = clitest_run (NULL, &errs, "skinsynth", "-o", synth_dir, "--size",
-      "40x30", "--count", "3", "--scene", "mixed", NULL);
-  ck_assert_msg (rc == 0, "skinsynth failed: %s", errs);
-  g_free (errs);
+  synth_dir = clitest_synth_set ("skinrough-in-XXXXXX", 3);
 }
 
 static gchar *
@@ -68,18 +63,6 @@ mean_of (const float *v, size_t n, size_t * count)
   return c ? s / c : NAN;
 }
 
-/* Reflect-101 as the mirror walk, written here on purpose rather than
- * taken from common/grid.h (sr_reflect101, a modulo formula): the test's
- * reference must not share code with what it checks. */
-static int
-reflect101 (int i, int n)
-{
-  if (n == 1)
-    return 0;
-  while (i < 0 || i >= n)
-    i = i < 0 ? -i : 2 * (n - 1) - i;
-  return i;
-}
 
 /* Checks every file of one frame folder for a W x H input; returns the
  * parsed stats.json text (g_free). */
@@ -96,16 +79,10 @@ check_frame_dir (const char *dir, int w, int h)
   int q;
   float *verts, *z, *R;
 
-  for (i = 0; i < 4; i++) {
-    p = clitest_path (dir, img[i], ".npy");
-    g_free (clitest_check_npy (p, h, w));
-    g_free (p);
-  }
-  for (i = 0; i < 3; i++) {
-    p = clitest_path (dir, vert[i], ".npy");
-    g_free (clitest_check_npy (p, h + 1, w + 1));
-    g_free (p);
-  }
+  for (i = 0; i < 4; i++)
+    g_free (clitest_load_npy (dir, img[i], h, w));
+  for (i = 0; i < 3; i++)
+    g_free (clitest_load_npy (dir, vert[i], h + 1, w + 1));
   p = clitest_path (dir, "mesh", ".ply");
   clitest_ply_counts (p, &nv, &nf, &q, &verts, NULL);
   g_free (p);
@@ -113,12 +90,8 @@ check_frame_dir (const char *dir, int w, int h)
   ck_assert_uint_eq (nf, (size_t) 2 * w * h);
   ck_assert (q);
   /* Vertex (x, y) at (x, y, z) with quality R, z and R as dumped. */
-  p = clitest_path (dir, "height", ".npy");
-  z = clitest_check_npy (p, h + 1, w + 1);
-  g_free (p);
-  p = clitest_path (dir, "roughness", ".npy");
-  R = clitest_check_npy (p, h + 1, w + 1);
-  g_free (p);
+  z = clitest_load_npy (dir, "height", h + 1, w + 1);
+  R = clitest_load_npy (dir, "roughness", h + 1, w + 1);
   for (i = 0; i < nv; i++) {
     ck_assert_msg (verts[4 * i] == (float) (i % (w + 1))
         && verts[4 * i + 1] == (float) (i / (w + 1)), "vertex %zu at (%g, %g)",
@@ -188,26 +161,18 @@ END_TEST
  * sums of intensity; gx, gy = Sobel of smoothed times 1/8 (contract). */
 START_TEST (test_first_stages)
 {
-  gchar *png = synth_png (1), *out = run_ok (png, NULL, NULL), *p;
+  gchar *png = synth_png (1), *out = run_ok (png, NULL, NULL);
   uint8_t *rgb = NULL;
-  int iw, ih, x, y, dx, dy;
+  int iw, ih, x, y;
   float *I, *S, *gx, *gy;
   double g[W * H], lo = 1e9, hi = -1e9, worst = 0;
 
   ck_assert (sr_cv_imread (png, 3, &rgb, &iw, &ih, NULL) == 0);
   ck_assert (iw == W && ih == H);
-  p = clitest_path (out, "intensity", ".npy");
-  I = clitest_check_npy (p, H, W);
-  g_free (p);
-  p = clitest_path (out, "smoothed", ".npy");
-  S = clitest_check_npy (p, H, W);
-  g_free (p);
-  p = clitest_path (out, "gx", ".npy");
-  gx = clitest_check_npy (p, H, W);
-  g_free (p);
-  p = clitest_path (out, "gy", ".npy");
-  gy = clitest_check_npy (p, H, W);
-  g_free (p);
+  I = clitest_load_npy (out, "intensity", H, W);
+  S = clitest_load_npy (out, "smoothed", H, W);
+  gx = clitest_load_npy (out, "gx", H, W);
+  gy = clitest_load_npy (out, "gy", H, W);
 
   for (x = 0; x < W * H; x++) {
     g[x] = (0.299 * rgb[3 * x] + 0.587 * rgb[3 * x + 1]
@@ -219,29 +184,14 @@ START_TEST (test_first_stages)
     worst = fmax (worst, fabs ((g[x] - lo) / (hi - lo) - I[x]));
   ck_assert_msg (worst < 1e-5, "intensity off by %g", worst);
 
-  worst = 0;
-  for (y = 0; y < H; y++)
-    for (x = 0; x < W; x++) {
-      double num = 0, den = 0, c = I[y * W + x];
-      for (dy = -5; dy <= 5; dy++)
-        for (dx = -5; dx <= 5; dx++) {
-          double v, wgt;
-          if (dx * dx + dy * dy > 25)
-            continue;
-          v = I[reflect101 (y + dy, H) * W + reflect101 (x + dx, W)];
-          wgt = exp (-(dx * dx + dy * dy) / (2.0 * 2 * 2))
-              * exp (-(v - c) * (v - c) / (2.0 * 0.15 * 0.15));
-          num += wgt * v;
-          den += wgt;
-        }
-      worst = fmax (worst, fabs (num / den - S[y * W + x]));
-    }
+  worst = clitest_bilateral_error (I, S, W, H, 5, 2.0, 0.15);
   ck_assert_msg (worst < 1e-4, "smoothed off by %g", worst);
 
   worst = 0;
   for (y = 0; y < H; y++)
     for (x = 0; x < W; x++) {
-#define AT(u, v) S[reflect101 ((v), H) * W + reflect101 ((u), W)]
+#define AT(u, v) \
+    S[clitest_reflect101 ((v), H) * W + clitest_reflect101 ((u), W)]
       double sx = (AT (x + 1, y - 1) + 2 * AT (x + 1, y) + AT (x + 1, y + 1))
           - (AT (x - 1, y - 1) + 2 * AT (x - 1, y) + AT (x - 1, y + 1));
       double sy = (AT (x - 1, y + 1) + 2 * AT (x, y + 1) + AT (x + 1, y + 1))
@@ -297,26 +247,11 @@ apply_element (const char *element, const char *in_kind, int w, int h,
   return res;
 }
 
-static float *
-load (const char *dir, const char *name, size_t rows, size_t cols)
-{
-  gchar *p = clitest_path (dir, name, ".npy");
-  float *v = clitest_check_npy (p, rows, cols);
-  g_free (p);
-  return v;
-}
-
+/* max_diff: NaN in both counts as equal, NaN in one as infinity. */
 static double
 max_diff (const float *a, const float *b, size_t n)
 {
-  double w = 0;
-  size_t i;
-  for (i = 0; i < n; i++) {
-    if (isnan (a[i]) && isnan (b[i]))
-      continue;
-    w = fmax (w, isnan (a[i]) != isnan (b[i]) ? INFINITY : fabs (a[i] - b[i]));
-  }
-  return w;
+  return sr_test_max_abs_diff_f (a, b, n);
 }
 
 /* Each dump equals the next element applied to the previous dump. */
@@ -324,11 +259,13 @@ START_TEST (test_dumps_match_elements)
 {
   gchar *png = synth_png (2), *out = run_ok (png, NULL, NULL);
   size_t np = (size_t) W * H, nv = (size_t) (W + 1) * (H + 1);
-  float *I = load (out, "intensity", H, W), *S = load (out, "smoothed", H, W);
-  float *gx = load (out, "gx", H, W), *gy = load (out, "gy", H, W);
-  float *z = load (out, "height", H + 1, W + 1);
-  float *K = load (out, "curvature", H + 1, W + 1);
-  float *R = load (out, "roughness", H + 1, W + 1);
+  float *I = clitest_load_npy (out, "intensity", H, W),
+      *S = clitest_load_npy (out, "smoothed", H, W);
+  float *gx = clitest_load_npy (out, "gx", H, W),
+      *gy = clitest_load_npy (out, "gy", H, W);
+  float *z = clitest_load_npy (out, "height", H + 1, W + 1);
+  float *K = clitest_load_npy (out, "curvature", H + 1, W + 1);
+  float *R = clitest_load_npy (out, "roughness", H + 1, W + 1);
   float *e;
   double d;
   {
@@ -492,19 +429,9 @@ START_TEST (test_video)
   gchar *desc = g_strdup_printf ("skintestsrc num-buffers=3 motion=handheld "
       "! video/x-raw,format=RGB,width=%d,height=%d,framerate=10/1 ! "
       "matroskamux ! filesink location=%s", W, H, mkv);
-  GstElement *pipe = gst_parse_launch (desc, NULL);
-  GstBus *bus = gst_element_get_bus (pipe);
-  GstMessage *m;
   gchar *out, *errs = NULL, *p, *csv;
   int i, rc;
-  gst_element_set_state (pipe, GST_STATE_PLAYING);
-  m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
-  gst_message_unref (m);
-  gst_element_set_state (pipe, GST_STATE_NULL);
-  gst_object_unref (bus);
-  gst_object_unref (pipe);
+  sr_gst_launch_to_eos (desc, 30 * GST_SECOND);
 
   out = g_build_filename (dir, "out", NULL);
   rc = clitest_run (NULL, &errs, "skinrough", mkv, "-o", out, "--progress",
@@ -630,18 +557,8 @@ START_TEST (test_bad_input)
     gchar *wav = g_build_filename (dir, "tone.wav", NULL);
     gchar *desc = g_strdup_printf ("audiotestsrc num-buffers=5 ! wavenc ! "
         "filesink location=%s", wav);
-    GstElement *pipe = gst_parse_launch (desc, NULL);
-    GstBus *bus = gst_element_get_bus (pipe);
-    GstMessage *m;
     const char *a[] = { wav, "-o", out, NULL };
-    gst_element_set_state (pipe, GST_STATE_PLAYING);
-    m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
-        GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-    ck_assert (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS);
-    gst_message_unref (m);
-    gst_element_set_state (pipe, GST_STATE_NULL);
-    gst_object_unref (bus);
-    gst_object_unref (pipe);
+    sr_gst_launch_to_eos (desc, 30 * GST_SECOND);
     expect_failure (1, "no video stream", a);
     g_free (desc);
     g_free (wav);

@@ -320,21 +320,6 @@ write_png (const char *path, int ch, int bits, int w, int h,
 
 /* ---- GStreamer encode / decode (WebP, JPEG) ---------------------------- */
 
-static void
-gst_run_to_eos (GstElement * pipe)
-{
-  GstBus *bus = gst_element_get_bus (pipe);
-  GstMessage *m;
-  ck_assert (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
-      GST_STATE_CHANGE_FAILURE);
-  m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  ck_assert_msg (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS,
-      "encoder pipeline failed");
-  gst_message_unref (m);
-  gst_object_unref (bus);
-}
-
 /* The known 8-bit RGB samples through ENCODER into path. */
 static void
 gst_encode (const char *path, const char *encoder)
@@ -363,8 +348,7 @@ gst_encode (const char *path, const char *encoder)
   }
   gst_app_src_push_buffer (GST_APP_SRC (src), buf);
   gst_app_src_end_of_stream (GST_APP_SRC (src));
-  gst_run_to_eos (pipe);
-  gst_element_set_state (pipe, GST_STATE_NULL);
+  sr_gst_run_to_eos (pipe, 30 * GST_SECOND);
   gst_object_unref (src);
   gst_object_unref (pipe);
   g_free (desc);
@@ -418,7 +402,7 @@ gst_decode_jpeg (const char *path, const char *format)
 static float *
 intensity_of (const char *path, int w, int h)
 {
-  gchar *out = g_build_filename (tmp_dir, "out", NULL), *errs = NULL, *p;
+  gchar *out = g_build_filename (tmp_dir, "out", NULL), *errs = NULL;
   float *I;
   int rc;
   clitest_rmtree (out);
@@ -426,9 +410,7 @@ intensity_of (const char *path, int w, int h)
       "npy,stats", NULL);
   ck_assert_msg (rc == 0, "skinrough %s: exit %d: %s", path, rc, errs);
   g_free (errs);
-  p = clitest_path (out, "intensity", ".npy");
-  I = clitest_check_npy (p, h, w);
-  g_free (p);
+  I = clitest_load_npy (out, "intensity", h, w);
   g_free (out);
   return I;
 }

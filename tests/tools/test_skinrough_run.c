@@ -30,15 +30,10 @@ static gchar *set_dir, *video;  /* skinsynth images, a long test video */
 static void
 make_inputs (void)
 {
-  gchar *errs = NULL, *desc;
-  int rc;
+  gchar *desc;
   if (set_dir)
     return;
-  set_dir = g_dir_make_tmp ("skinrough-run-XXXXXX", NULL);
-  rc = clitest_run (NULL, &errs, "skinsynth", "-o", set_dir, "--size",
-      "40x30", "--count", "2", "--scene", "mixed", NULL);
-  ck_assert_msg (rc == 0, "skinsynth failed: %s", errs);
-  g_free (errs);
+  set_dir = clitest_synth_set ("skinrough-run-XXXXXX", 2);
   /* 10 fps, long enough that a signal always lands in the middle. */
   video = g_build_filename (set_dir, "clip.mkv", NULL);
   /* Made by a gst-launch-1.0 child: a pipeline run in this process would
@@ -333,15 +328,6 @@ run_image (const char *png, const char *const *extra)
   return out;
 }
 
-static float *
-npy (const char *dir, const char *name, int rows, int cols)
-{
-  gchar *p = clitest_path (dir, name, ".npy");
-  float *v = clitest_check_npy (p, rows, cols);
-  g_free (p);
-  return v;
-}
-
 static gchar *
 json_of (const char *dir)
 {
@@ -360,8 +346,8 @@ START_TEST (test_height_and_pixel_scale)
   };
   gchar *a = run_image (png, NULL), *b = run_image (png, cal);
   gchar *ja = json_of (a), *jb = json_of (b);
-  float *za = npy (a, "height", H + 1, W + 1), *zb = npy (b, "height", H + 1,
-      W + 1);
+  float *za = clitest_load_npy (a, "height", H + 1, W + 1),
+      *zb = clitest_load_npy (b, "height", H + 1, W + 1);
   size_t i, nv = (size_t) (W + 1) * (H + 1);
   double worst = 0;
   static const char *lengths[] = { "sa", "sq", "sz" };
@@ -408,8 +394,9 @@ START_TEST (test_saturation)
   const char *ex[] = { "--saturation", "0.8", NULL };
   gchar *o = run_image (png, ex), *j = json_of (o);
   /* sobelgrad compares its own input, the smoothed intensity. */
-  float *I = npy (o, "smoothed", H, W), *gx = npy (o, "gx", H, W);
-  float *gy = npy (o, "gy", H, W);
+  float *I = clitest_load_npy (o, "smoothed", H, W),
+      *gx = clitest_load_npy (o, "gx", H, W);
+  float *gy = clitest_load_npy (o, "gy", H, W);
   int i, n = 0;
   for (i = 0; i < W * H; i++) {
     int hl = I[i] >= 0.8f;
@@ -429,40 +416,17 @@ START_TEST (test_saturation)
 }
 END_TEST
 
-static int
-reflect101 (int i, int n)
-{
-  while (i < 0 || i >= n)
-    i = i < 0 ? -i : 2 * (n - 1) - i;
-  return i;
-}
-
 START_TEST (test_bilateral_options)
 {
   gchar *png = sample_png (1);
   const char *ex[] = { "--bilateral", "3,1.5,0.1", NULL };
   const char *off[] = { "--bilateral", "0,2,0.15", NULL };
   gchar *o = run_image (png, ex), *o0 = run_image (png, off);
-  float *I = npy (o, "intensity", H, W), *S = npy (o, "smoothed", H, W);
-  float *I0 = npy (o0, "intensity", H, W), *S0 = npy (o0, "smoothed", H, W);
-  double worst = 0;
-  int x, y, dx, dy;
-  for (y = 0; y < H; y++)
-    for (x = 0; x < W; x++) {
-      double num = 0, den = 0, c = I[y * W + x];
-      for (dy = -3; dy <= 3; dy++)
-        for (dx = -3; dx <= 3; dx++) {
-          double v, w;
-          if (dx * dx + dy * dy > 9)
-            continue;
-          v = I[reflect101 (y + dy, H) * W + reflect101 (x + dx, W)];
-          w = exp (-(dx * dx + dy * dy) / (2.0 * 1.5 * 1.5))
-              * exp (-(v - c) * (v - c) / (2.0 * 0.1 * 0.1));
-          num += w * v;
-          den += w;
-        }
-      worst = fmax (worst, fabs (num / den - S[y * W + x]));
-    }
+  float *I = clitest_load_npy (o, "intensity", H, W),
+      *S = clitest_load_npy (o, "smoothed", H, W);
+  float *I0 = clitest_load_npy (o0, "intensity", H, W),
+      *S0 = clitest_load_npy (o0, "smoothed", H, W);
+  double worst = clitest_bilateral_error (I, S, W, H, 3, 1.5, 0.1);
   ck_assert_msg (worst < 1e-4, "bilateral 3,1.5,0.1 off by %g", worst);
   ck_assert (memcmp (I0, S0, sizeof (float) * W * H) == 0);
   g_free (I);
