@@ -343,22 +343,36 @@ START_TEST (test_icp_scale)
 }
 END_TEST
 
+/* ICP with ip of the bumpy mesh scaled by `scale` about the origin onto
+ * the bumpy mesh: its status, the result in r, the error in se. */
+static SrStatus
+icp_bumpy (double scale, const SrIcpParams * ip, SrIcpResult * r,
+    SrError * se)
+{
+  double I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, t0[3] = { 0, 0, 0 };
+  SrMesh a, b;
+  SrStatus st;
+  bumpy_mesh (&a);
+  bumpy_mesh (&b);
+  if (scale != 1.0)
+    move_mesh (&a, I, t0, scale);
+  st = sr_icp_align (&a, &b, ip, r, se);
+  sr_mesh_clear (&a);
+  sr_mesh_clear (&b);
+  return st;
+}
+
 START_TEST (test_icp_identity)
 {
-  SrMesh a, b;
   SrIcpParams ip;
   SrIcpResult r;
   SrError se;
-  bumpy_mesh (&a);
-  bumpy_mesh (&b);
   sr_icp_params_init (&ip);
-  ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
+  ck_assert_int_eq (icp_bumpy (1.0, &ip, &r, &se), SR_OK);
   ck_assert (r.converged && r.iterations <= 2);
   ck_assert (r.rms < 1e-9 && r.rms_start < 1e-9 && r.hausdorff < 1e-9);
   for (int k = 0; k < 3; k++)
     ck_assert (fabs (r.t[k]) < 1e-9);
-  sr_mesh_clear (&a);
-  sr_mesh_clear (&b);
 }
 END_TEST
 
@@ -502,21 +516,16 @@ END_TEST
  * 0.25 it finds 1/3. */
 START_TEST (test_icp_scale_bound)
 {
-  double I[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 }, t0[3] = { 0, 0, 0 };
+  SrIcpParams ip;
+  SrIcpResult r;
+  SrError se;
   for (int wide = 0; wide < 2; wide++) {
-    SrMesh a, b;
-    SrIcpParams ip;
-    SrIcpResult r;
-    SrError se;
-    bumpy_mesh (&a);
-    bumpy_mesh (&b);
-    move_mesh (&a, I, t0, 3);
     sr_icp_params_init (&ip);
     ip.estimate_scale = 1;
     ip.max_iterations = 300;
     if (wide)
       ip.scale_min = 0.25;
-    ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_OK);
+    ck_assert_int_eq (icp_bumpy (3.0, &ip, &r, &se), SR_OK);
     ck_assert (r.rms <= r.rms_start && r.hausdorff <= r.hausdorff_start);
     if (wide) {
       ck_assert_msg (fabs (r.s - 1.0 / 3) < 1e-6, "scale %g", r.s);
@@ -524,24 +533,13 @@ START_TEST (test_icp_scale_bound)
     } else {
       ck_assert_msg (r.s == 0.5 && r.scale_at_bound, "scale %g", r.s);
     }
-    sr_mesh_clear (&a);
-    sr_mesh_clear (&b);
   }
-  {
-    SrMesh a, b;
-    SrIcpParams ip;
-    SrIcpResult r;
-    SrError se;
-    bumpy_mesh (&a);
-    bumpy_mesh (&b);
-    sr_icp_params_init (&ip);
-    ip.estimate_scale = 1;
-    ip.scale_min = 1.5;
-    ck_assert_int_eq (sr_icp_align (&a, &b, &ip, &r, &se), SR_ERR_ARG);
-    ck_assert (strstr (se.msg, "scale bounds") != NULL);
-    sr_mesh_clear (&a);
-    sr_mesh_clear (&b);
-  }
+  /* bounds that do not hold the starting scale 1: refused */
+  sr_icp_params_init (&ip);
+  ip.estimate_scale = 1;
+  ip.scale_min = 1.5;
+  ck_assert_int_eq (icp_bumpy (1.0, &ip, &r, &se), SR_ERR_ARG);
+  ck_assert (strstr (se.msg, "scale bounds") != NULL);
 }
 END_TEST
 

@@ -291,3 +291,10 @@ clitest_synth_set (const char *tmpl, int count)
   g_free (n);
   return dir;
 }
+
+void
+clitest_drop (gchar * dir)
+{
+  clitest_rmtree (dir);
+  g_free (dir);
+}

@@ -57,5 +57,7 @@ double clitest_bilateral_error (const float *I, const float *S, int w, int h,
 /* Fails if dir (recursively) holds a temporary file of a writer. */
 void clitest_no_temp_files (const char *dir);
 void clitest_rmtree (const char *dir);
+/* clitest_rmtree, then g_free (dir). */
+void clitest_drop (gchar * dir);
 
 #endif

@@ -151,8 +151,7 @@ START_TEST (test_image_outputs)
   ck_assert (strstr (json, "roi_mean") == NULL);
   clitest_no_temp_files (out);
   g_free (json);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
   g_free (png);
 }
 END_TEST
@@ -207,8 +206,7 @@ START_TEST (test_first_stages)
   g_free (S);
   g_free (gx);
   g_free (gy);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
   g_free (png);
 }
 END_TEST
@@ -304,8 +302,7 @@ START_TEST (test_dumps_match_elements)
   g_free (z);
   g_free (K);
   g_free (R);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
   g_free (png);
 }
 END_TEST
@@ -341,8 +338,7 @@ START_TEST (test_roi)
   g_free (R);
   g_free (p);
   g_free (json);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
   g_free (png);
 }
 END_TEST
@@ -358,8 +354,7 @@ START_TEST (test_methods)
     ck_assert_msg (strstr (json, want) != NULL, "%s", json);
     g_free (want);
     g_free (json);
-    clitest_rmtree (out);
-    g_free (out);
+    clitest_drop (out);
     g_free (png);
   }
 }
@@ -404,8 +399,7 @@ START_TEST (test_folder)
   ck_assert_int_eq (count_lines (p), 3);
   g_free (p);
   clitest_no_temp_files (out);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
 }
 END_TEST
 

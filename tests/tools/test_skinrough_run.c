@@ -129,6 +129,21 @@ free_csv (gchar *** rows)
   g_free (rows);
 }
 
+/* The rows of res/stats.csv, which must hold n_frames rows, as many as
+ * res holds frame folders. */
+static gchar ***
+frame_rows (const char *res, int n_frames)
+{
+  gchar *csv = g_build_filename (res, "stats.csv", NULL);
+  gchar ***rows;
+  int n;
+  ck_assert_int_eq (count_entries (res, "frame-"), n_frames);
+  rows = read_csv (csv, &n);
+  ck_assert_int_eq (n, n_frames);
+  g_free (csv);
+  return rows;
+}
+
 /* ---- signals ----------------------------------------------------------- */
 
 static void
@@ -228,9 +243,9 @@ END_TEST
 
 START_TEST (test_outputs_every)
 {
-  gchar *out = tmp_out (), *errs = NULL, *csv, *d, *png = sample_png (0);
+  gchar *out = tmp_out (), *errs = NULL, *d, *png = sample_png (0);
   gchar ***rows;
-  int rc, n, i;
+  int rc, i;
   gchar *clip = g_build_filename (out, "ten.mkv", NULL);
   gchar *desc = g_strdup_printf ("skintestsrc num-buffers=10 ! "
       "video/x-raw,format=RGB,width=32,height=24,framerate=10/1 ! "
@@ -259,10 +274,7 @@ START_TEST (test_outputs_every)
       "3", "--outputs", "npy", NULL);
   ck_assert_msg (rc == 0, "%s", errs);
   g_free (errs);
-  ck_assert_int_eq (count_entries (res, "frame-"), 4);
-  csv = g_build_filename (res, "stats.csv", NULL);
-  rows = read_csv (csv, &n);
-  ck_assert_int_eq (n, 4);
+  rows = frame_rows (res, 4);
   for (i = 0; i < 4; i++) {
     gchar name[32];
     ck_assert_int_eq (atoi (rows[i][0]), 3 * i);
@@ -276,7 +288,6 @@ START_TEST (test_outputs_every)
     g_free (d);
   }
   free_csv (rows);
-  g_free (csv);
   clitest_rmtree (res);
 
   /* An image, the mesh alone. */
@@ -313,10 +324,12 @@ END_TEST
 
 /* ---- calibration ------------------------------------------------------- */
 
+/* Runs skinrough --quiet on sample image `sample` with the extra
+ * arguments (NULL-terminated, or NULL); returns its output folder. */
 static gchar *
-run_image (const char *png, const char *const *extra)
+run_sample (int sample, const char *const *extra)
 {
-  gchar *out = tmp_out (), *errs = NULL;
+  gchar *png = sample_png (sample), *out = tmp_out (), *errs = NULL;
   const char *args[24] = { png, "-o", out, "--quiet" };
   int i, rc;
   for (i = 0; extra && extra[i]; i++)
@@ -325,6 +338,7 @@ run_image (const char *png, const char *const *extra)
   rc = clitest_runv (NULL, &errs, "skinrough", args);
   ck_assert_msg (rc == 0, "skinrough failed (%d): %s", rc, errs);
   g_free (errs);
+  g_free (png);
   return out;
 }
 
@@ -340,11 +354,10 @@ json_of (const char *dir)
 
 START_TEST (test_height_and_pixel_scale)
 {
-  gchar *png = sample_png (1);
   const char *cal[] = { "--pixel-size", "0.25", "--height-scale", "0.25",
     "--unit", "mm", NULL
   };
-  gchar *a = run_image (png, NULL), *b = run_image (png, cal);
+  gchar *a = run_sample (1, NULL), *b = run_sample (1, cal);
   gchar *ja = json_of (a), *jb = json_of (b);
   float *za = clitest_load_npy (a, "height", H + 1, W + 1),
       *zb = clitest_load_npy (b, "height", H + 1, W + 1);
@@ -380,19 +393,15 @@ START_TEST (test_height_and_pixel_scale)
   g_free (zb);
   g_free (ja);
   g_free (jb);
-  clitest_rmtree (a);
-  clitest_rmtree (b);
-  g_free (a);
-  g_free (b);
-  g_free (png);
+  clitest_drop (a);
+  clitest_drop (b);
 }
 END_TEST
 
 START_TEST (test_saturation)
 {
-  gchar *png = sample_png (0);
   const char *ex[] = { "--saturation", "0.8", NULL };
-  gchar *o = run_image (png, ex), *j = json_of (o);
+  gchar *o = run_sample (0, ex), *j = json_of (o);
   /* sobelgrad compares its own input, the smoothed intensity. */
   float *I = clitest_load_npy (o, "smoothed", H, W),
       *gx = clitest_load_npy (o, "gx", H, W);
@@ -410,18 +419,15 @@ START_TEST (test_saturation)
   g_free (gx);
   g_free (gy);
   g_free (j);
-  clitest_rmtree (o);
-  g_free (o);
-  g_free (png);
+  clitest_drop (o);
 }
 END_TEST
 
 START_TEST (test_bilateral_options)
 {
-  gchar *png = sample_png (1);
   const char *ex[] = { "--bilateral", "3,1.5,0.1", NULL };
   const char *off[] = { "--bilateral", "0,2,0.15", NULL };
-  gchar *o = run_image (png, ex), *o0 = run_image (png, off);
+  gchar *o = run_sample (1, ex), *o0 = run_sample (1, off);
   float *I = clitest_load_npy (o, "intensity", H, W),
       *S = clitest_load_npy (o, "smoothed", H, W);
   float *I0 = clitest_load_npy (o0, "intensity", H, W),
@@ -433,11 +439,8 @@ START_TEST (test_bilateral_options)
   g_free (S);
   g_free (I0);
   g_free (S0);
-  clitest_rmtree (o);
-  clitest_rmtree (o0);
-  g_free (o);
-  g_free (o0);
-  g_free (png);
+  clitest_drop (o);
+  clitest_drop (o0);
 }
 END_TEST
 
@@ -477,10 +480,10 @@ copy_file (const char *from, const char *to)
 START_TEST (test_folder_numbers)
 {
   gchar *dir = tmp_out (), *in = g_build_filename (dir, "in", NULL);
-  gchar *res = g_build_filename (dir, "res", NULL), *p, *errs = NULL, *csv;
+  gchar *res = g_build_filename (dir, "res", NULL), *p, *errs = NULL;
   gchar *s0 = sample_png (0), *s1 = sample_png (1);
   gchar ***rows;
-  int rc, n, i;
+  int rc, i;
   static const int want[2] = { 0, 2 };
   g_mkdir (in, 0755);
   p = g_build_filename (in, "a.png", NULL);
@@ -500,10 +503,7 @@ START_TEST (test_folder_numbers)
       && strstr (strstr (errs, "images failed"), p), "%s", errs);
   g_free (p);
   g_free (errs);
-  ck_assert_int_eq (count_entries (res, "frame-"), 2);
-  csv = g_build_filename (res, "stats.csv", NULL);
-  rows = read_csv (csv, &n);
-  ck_assert_int_eq (n, 2);
+  rows = frame_rows (res, 2);
   for (i = 0; i < 2; i++) {
     gchar name[32], *d, *j;
     g_snprintf (name, sizeof name, "frame-%06d", want[i]);
@@ -516,7 +516,6 @@ START_TEST (test_folder_numbers)
     g_free (d);
   }
   free_csv (rows);
-  g_free (csv);
   /* All bad: exit 1. */
   p = g_build_filename (in, "a.png", NULL);
   g_unlink (p);
@@ -528,8 +527,7 @@ START_TEST (test_folder_numbers)
   ck_assert_msg (rc == 1 && strstr (errs, "1 of 1 images failed"), "%d %s",
       rc, errs);
   g_free (errs);
-  clitest_rmtree (dir);
-  g_free (dir);
+  clitest_drop (dir);
   g_free (in);
   g_free (res);
   g_free (s0);
@@ -576,8 +574,7 @@ START_TEST (test_summary_and_manual)
           needles[i]);
   }
   g_free (so);
-  clitest_rmtree (out);
-  g_free (out);
+  clitest_drop (out);
   g_free (png);
 }
 END_TEST
@@ -587,7 +584,7 @@ END_TEST
  * column of vertices). */
 START_TEST (test_manual_sizes)
 {
-  gchar *png = sample_png (1), *out = run_image (png, NULL);
+  gchar *out = run_sample (1, NULL);
   static const char *npys[] = { "intensity", "smoothed", "gx", "gy",
     "height", "curvature", "roughness"
   };
@@ -607,9 +604,7 @@ START_TEST (test_manual_sizes)
   }
   ck_assert_msg (llabs (n - 42 * P) < 0.1 * 42 * P, "mesh %" G_GINT64_FORMAT
       " bytes", n);
-  clitest_rmtree (out);
-  g_free (out);
-  g_free (png);
+  clitest_drop (out);
 }
 END_TEST
 

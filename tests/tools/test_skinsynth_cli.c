@@ -67,8 +67,7 @@ START_TEST (test_writes_files)
   }
   g_free (json);
   clitest_no_temp_files (dir);
-  clitest_rmtree (dir);
-  g_free (dir);
+  clitest_drop (dir);
   g_free (out);
   g_free (errs);
 }
@@ -100,10 +99,8 @@ START_TEST (test_deterministic_and_motion)
   g_free (pa);
   g_free (pb);
   g_free (p1);
-  clitest_rmtree (a);
-  clitest_rmtree (b);
-  g_free (a);
-  g_free (b);
+  clitest_drop (a);
+  clitest_drop (b);
 }
 END_TEST
 
@@ -133,8 +130,7 @@ START_TEST (test_lesions_rougher)
     g_free (p);
   }
   ck_assert_int_eq (rougher, 4);
-  clitest_rmtree (dir);
-  g_free (dir);
+  clitest_drop (dir);
 }
 END_TEST
 
@@ -168,8 +164,7 @@ START_TEST (test_scenes_and_options)
         cases[i].scene, r_holds);
     g_free (json);
     g_free (p);
-    clitest_rmtree (dir);
-    g_free (dir);
+    clitest_drop (dir);
   }
   {
     gchar *dir = g_dir_make_tmp ("skinsynth-XXXXXX", NULL), *p, *json;
@@ -183,8 +178,7 @@ START_TEST (test_scenes_and_options)
         "albedo r = %g", r_pigment, r_holds);
     g_free (json);
     g_free (p);
-    clitest_rmtree (dir);
-    g_free (dir);
+    clitest_drop (dir);
   }
 }
 END_TEST
