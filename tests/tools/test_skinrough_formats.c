@@ -467,28 +467,22 @@ tmp_path (const char *name)
 
 START_TEST (test_png)
 {
-  gchar *p;
-  p = tmp_path ("g8.png");
-  write_png (p, 1, 8, W, H, sample);
-  check_lossless ("g8.png", 1, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("rgb8.png");
-  write_png (p, 3, 8, W, H, sample);
-  check_lossless ("rgb8.png", 3, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("rgba8.png");
-  write_png (p, 4, 8, W, H, sample);
-  check_lossless ("rgba8.png", 4, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("g16.png");
-  write_png (p, 1, 16, W, H, sample);
-  check_lossless ("g16.png", 1, 16, TOL8);
-  g_free (p);
-  /* A red tint or swapped channels would be off by about 0.1. */
-  p = tmp_path ("rgb16.png");
-  write_png (p, 3, 16, W, H, sample);
-  check_lossless ("rgb16.png", 3, 16, TOL16C);
-  g_free (p);
+  /* rgb16: a red tint or swapped channels would be off by about 0.1 */
+  static const struct {
+    const char *name;
+    int ch, bits;
+    double tol;
+  } f[] = {
+    {"g8.png", 1, 8, TOL8}, {"rgb8.png", 3, 8, TOL8},
+    {"rgba8.png", 4, 8, TOL8}, {"g16.png", 1, 16, TOL8},
+    {"rgb16.png", 3, 16, TOL16C}
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (f); i++) {
+    gchar *p = tmp_path (f[i].name);
+    write_png (p, f[i].ch, f[i].bits, W, H, sample);
+    check_lossless (f[i].name, f[i].ch, f[i].bits, f[i].tol);
+    g_free (p);
+  }
 }
 END_TEST
 
@@ -536,20 +530,28 @@ START_TEST (test_png16_levels)
 }
 END_TEST
 
-START_TEST (test_tiff)
+/* The four files that `make` writes, grey 8 bits, RGB 8 bits, grey 16
+ * bits and RGB 16 bits, named g8, rgb8, g16 and rgb16: each lossless. */
+static void
+check_lossless_four (const char *g8, const char *rgb8, const char *g16,
+    const char *rgb16, void (*make) (const char *path, int ch, int bits))
 {
   static const int ch[4] = { 1, 3, 1, 3 }, bits[4] = { 8, 8, 16, 16 };
-  static const char *names[4] = { "g8.tif", "rgb8.tiff", "g16.tif",
-    "rgb16.tiff"
-  };
+  const char *names[4] = { g8, rgb8, g16, rgb16 };
   int i;
   for (i = 0; i < 4; i++) {
     gchar *p = tmp_path (names[i]);
-    write_tiff (p, ch[i], bits[i]);
+    make (p, ch[i], bits[i]);
     check_lossless (names[i], ch[i], bits[i], bits[i] == 16
         && ch[i] == 3 ? TOL16C : TOL8);
     g_free (p);
   }
+}
+
+START_TEST (test_tiff)
+{
+  check_lossless_four ("g8.tif", "rgb8.tiff", "g16.tif", "rgb16.tiff",
+      write_tiff);
 }
 END_TEST
 
@@ -564,18 +566,8 @@ END_TEST
 
 START_TEST (test_pnm)
 {
-  static const int ch[4] = { 1, 3, 1, 3 }, bits[4] = { 8, 8, 16, 16 };
-  static const char *names[4] = { "g8.pgm", "rgb8.ppm", "g16.pgm",
-    "rgb16.pnm"
-  };
-  int i;
-  for (i = 0; i < 4; i++) {
-    gchar *p = tmp_path (names[i]);
-    write_pnm (p, ch[i], bits[i]);
-    check_lossless (names[i], ch[i], bits[i], bits[i] == 16
-        && ch[i] == 3 ? TOL16C : TOL8);
-    g_free (p);
-  }
+  check_lossless_four ("g8.pgm", "rgb8.ppm", "g16.pgm", "rgb16.pnm",
+      write_pnm);
 }
 END_TEST
 
