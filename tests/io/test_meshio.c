@@ -41,6 +41,20 @@ assert_vertex (const SrMesh * m, size_t i, double x, double y, double z)
       m->v[3 * i + 1], m->v[3 * i + 2], x, y, z);
 }
 
+/* m has nv vertices and nt triangles, tri[0..nt); and vertex vx[k][0] of
+ * it is at (vx[k][1], vx[k][2], vx[k][3]), k < nx. */
+static void
+assert_mesh (const SrMesh * m, size_t nv, size_t nt, const int (*tri)[3],
+    size_t nx, const double (*vx)[4])
+{
+  ck_assert_uint_eq (m->n_vertices, nv);
+  ck_assert_uint_eq (m->n_triangles, nt);
+  for (size_t t = 0; t < nt; t++)
+    assert_tri (m, t, tri[t][0], tri[t][1], tri[t][2]);
+  for (size_t k = 0; k < nx; k++)
+    assert_vertex (m, (size_t) vx[k][0], vx[k][1], vx[k][2], vx[k][3]);
+}
+
 /* ------------------------------------------------------------ grid mesh */
 
 START_TEST (test_grid_full)
@@ -49,14 +63,12 @@ START_TEST (test_grid_full)
    * grid index y*2+x: 0=(0,0) 1=(1,0) 2=(0,1) 3=(1,1) */
   const float z[4] = { 1, 2, 3, 4 };
   SrMesh m;
+  static const int tri[2][3] = { {0, 1, 3}, {0, 3, 2} };
+  static const double vx[3][4] = { {1, 0.5, 0, 2}, {2, 0, 0.5, 3},
+  {3, 0.5, 0.5, 4}
+  };
   ck_assert_int_eq (sr_mesh_from_grid (&m, z, NULL, 2, 2, 0.5, NULL), 0);
-  ck_assert_uint_eq (m.n_vertices, 4);
-  ck_assert_uint_eq (m.n_triangles, 2);
-  assert_tri (&m, 0, 0, 1, 3);
-  assert_tri (&m, 1, 0, 3, 2);
-  assert_vertex (&m, 1, 0.5, 0, 2);
-  assert_vertex (&m, 2, 0, 0.5, 3);
-  assert_vertex (&m, 3, 0.5, 0.5, 4);
+  assert_mesh (&m, 4, 2, tri, 3, vx);
   ck_assert_ptr_null (m.quality);
   sr_mesh_clear (&m);
 }
@@ -70,14 +82,10 @@ START_TEST (test_grid_nan)
   float z[9] = { 0, 1, 2, 3, NAN, 5, 6, 7, 8 };
   float q[9] = { 10, 11, 12, 13, 14, 15, 16, 17, 18 };
   SrMesh m;
+  static const int tri[2][3] = { {0, 1, 3}, {2, 5, 4} };
+  static const double vx[3][4] = { {0, 2, 0, 1}, {2, 0, 2, 3}, {5, 2, 4, 7} };
   ck_assert_int_eq (sr_mesh_from_grid (&m, z, q, 3, 3, 2.0, NULL), 0);
-  ck_assert_uint_eq (m.n_vertices, 6);
-  ck_assert_uint_eq (m.n_triangles, 2);
-  assert_tri (&m, 0, 0, 1, 3);
-  assert_tri (&m, 1, 2, 5, 4);
-  assert_vertex (&m, 0, 2, 0, 1);
-  assert_vertex (&m, 2, 0, 2, 3);
-  assert_vertex (&m, 5, 2, 4, 7);
+  assert_mesh (&m, 6, 2, tri, 3, vx);
   ck_assert (m.quality[3] == 15);
   ck_assert_int_eq ((int) m.grid_index[4], 6);
   sr_mesh_clear (&m);
@@ -228,19 +236,14 @@ START_TEST (test_ply_ascii)
       "7 3 1 4 2 0\n";
   SrMesh m;
   char err[256];
+  static const int tri[3][3] = { {0, 1, 2}, {0, 2, 3}, {1, 4, 2} };
+  static const double vx[5][4] = { {0, 0, 0, 0.5}, {1, 1, 0, -0.5},
+  {2, 1, 1, 0.1}, {3, 0, 1, 0}, {4, 0.5, 0.5, 2}
+  };
   ck_assert_msg (parse_ply_str (s, &m, err) == 0, "%s", err);
-  ck_assert_uint_eq (m.n_vertices, 5);
-  ck_assert_uint_eq (m.n_triangles, 3);
-  assert_vertex (&m, 0, 0, 0, 0.5);
-  assert_vertex (&m, 1, 1, 0, -0.5);
-  assert_vertex (&m, 2, 1, 1, 0.1);
-  assert_vertex (&m, 3, 0, 1, 0);
-  assert_vertex (&m, 4, 0.5, 0.5, 2);
+  assert_mesh (&m, 5, 3, tri, 5, vx);
   ck_assert (m.quality[0] == 1 && m.quality[2] == 3 && isnan (m.quality[3]));
   ck_assert (m.quality[4] == 0.25f);
-  assert_tri (&m, 0, 0, 1, 2);
-  assert_tri (&m, 1, 0, 2, 3);
-  assert_tri (&m, 2, 1, 4, 2);
   sr_mesh_clear (&m);
 }
 END_TEST
@@ -283,15 +286,12 @@ START_TEST (test_ply_binary)
     SrMesh m;
     char err[256];
     build_binary (&b, be);
+    static const int tri[2][3] = { {3, 0, 1}, {1, 2, 3} };
+    static const double vx[4][4] = { {0, 0, 0, -3}, {1, 2, 0, 1},
+    {2, 2, 2, 5}, {3, 0, 2, 0}
+    };
     ck_assert_msg (sr_ply_parse (b.b, b.n, &m, err, 256) == 0, "%s", err);
-    ck_assert_uint_eq (m.n_vertices, 4);
-    ck_assert_uint_eq (m.n_triangles, 2);
-    assert_vertex (&m, 0, 0, 0, -3);
-    assert_vertex (&m, 1, 2, 0, 1);
-    assert_vertex (&m, 2, 2, 2, 5);
-    assert_vertex (&m, 3, 0, 2, 0);
-    assert_tri (&m, 0, 3, 0, 1);
-    assert_tri (&m, 1, 1, 2, 3);
+    assert_mesh (&m, 4, 2, tri, 4, vx);
     ck_assert_ptr_null (m.quality);
     sr_mesh_clear (&m);
     /* every truncation of the body fails cleanly */
@@ -413,18 +413,12 @@ START_TEST (test_obj_forms)
       "f\t2 3 5";                     /* no final newline */
   SrMesh m;
   char err[256];
+  static const int tri[7][3] = { {0, 1, 2}, {0, 1, 2}, {0, 2, 3},
+  {0, 1, 2}, {0, 2, 3}, {0, 1, 4}, {1, 2, 4}
+  };
+  static const double vx[2][4] = { {2, 1, 1, 0.5}, {3, -1, 1, 0.25} };
   ck_assert_msg (parse_obj_str (s, &m, err) == 0, "%s", err);
-  ck_assert_uint_eq (m.n_vertices, 5);
-  ck_assert_uint_eq (m.n_triangles, 7);
-  assert_vertex (&m, 2, 1, 1, 0.5);
-  assert_vertex (&m, 3, -1, 1, 0.25);
-  assert_tri (&m, 0, 0, 1, 2);
-  assert_tri (&m, 1, 0, 1, 2);
-  assert_tri (&m, 2, 0, 2, 3);
-  assert_tri (&m, 3, 0, 1, 2);
-  assert_tri (&m, 4, 0, 2, 3);
-  assert_tri (&m, 5, 0, 1, 4);
-  assert_tri (&m, 6, 1, 2, 4);
+  assert_mesh (&m, 5, 7, tri, 2, vx);
   ck_assert_ptr_null (m.quality);
   sr_mesh_clear (&m);
 }

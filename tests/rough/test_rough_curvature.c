@@ -385,6 +385,33 @@ max_abs (const double *v, size_t n)
   return m;
 }
 
+/* n heights z and two evaluations of K and R on them: the code's (K, R)
+ * and the test's direct one or a second run (K2, R2). */
+typedef struct {
+  float *z;
+  double *K, *R, *K2, *R2;
+} Fields;
+
+static void
+fields_new (Fields * f, size_t n)
+{
+  f->z = malloc (n * sizeof (float));
+  f->K = malloc (n * sizeof (double));
+  f->R = malloc (n * sizeof (double));
+  f->K2 = malloc (n * sizeof (double));
+  f->R2 = malloc (n * sizeof (double));
+}
+
+static void
+fields_free (Fields * f)
+{
+  free (f->z);
+  free (f->K);
+  free (f->R);
+  free (f->K2);
+  free (f->R2);
+}
+
 START_TEST (test_random_vs_direct)
 {
   const int sizes[][2] = { {64, 48}, {33, 71}, {2, 2}, {2, 9}, {120, 3},
@@ -398,32 +425,27 @@ START_TEST (test_random_vs_direct)
       int w = sizes[s][0], h = sizes[s][1];
       size_t n = (size_t) w * h;
       double p = 0.2 + sr_test_rng_uniform (&rng) * 2;
-      float *z = malloc (n * sizeof (float));
-      double *K = malloc (n * sizeof (double)), *R = malloc (n * sizeof (double));
-      double *Kd = malloc (n * sizeof (double)), *Rd = malloc (n * sizeof (double));
+      Fields f;
       /* smooth part plus noise: a field the code has never seen */
       double fx = sr_test_rng_uniform (&rng) * 0.3, fy = sr_test_rng_uniform (&rng) * 0.3;
+      fields_new (&f, n);
       for (size_t i = 0; i < n; i++) {
         int x = i % w, y = i / w;
-        z[i] = (float) (amps[a] * (sin (fx * x + 0.3) * cos (fy * y) +
+        f.z[i] = (float) (amps[a] * (sin (fx * x + 0.3) * cos (fy * y) +
                 0.3 * sr_test_rng_gauss (&rng)));
       }
-      run (z, w, h, p, K, R);
-      direct_eval (z, w, h, p, Kd, Rd);
-      double mk = max_abs (Kd, n), mr = max_abs (Rd, n);
-      double ek = sr_test_max_abs_diff_d (K, Kd, n);
-      double er = sr_test_max_abs_diff_d (R, Rd, n);
+      run (f.z, w, h, p, f.K, f.R);
+      direct_eval (f.z, w, h, p, f.K2, f.R2);
+      double mk = max_abs (f.K2, n), mr = max_abs (f.R2, n);
+      double ek = sr_test_max_abs_diff_d (f.K, f.K2, n);
+      double er = sr_test_max_abs_diff_d (f.R, f.R2, n);
       ck_assert_msg (ek <= 1e-3 * mk + 1e-12, "%dx%d amp %g: K diff %g of max %g",
           w, h, amps[a], ek, mk);
       ck_assert_msg (er <= 1e-3 * mr + 1e-12, "%dx%d amp %g: R diff %g of max %g",
           w, h, amps[a], er, mr);
       /* the double evaluation agrees far better than the criterion */
       ck_assert_msg (ek <= 1e-9 * (mk + 1), "K diff %g", ek);
-      free (z);
-      free (K);
-      free (R);
-      free (Kd);
-      free (Rd);
+      fields_free (&f);
     }
 }
 END_TEST
@@ -436,17 +458,16 @@ START_TEST (test_random_nan_vs_direct)
   const int w = 90, h = 70;
   size_t n = (size_t) w * h;
   SrTestRng rng;
-  float *z = malloc (n * sizeof (float));
-  double *K = malloc (n * sizeof (double)), *R = malloc (n * sizeof (double));
-  double *Kd = malloc (n * sizeof (double)), *Rd = malloc (n * sizeof (double));
+  Fields f;
   char *full = malloc (n);
+  fields_new (&f, n);
   sr_test_rng_seed (&rng, 77);
   for (size_t i = 0; i < n; i++)
-    z[i] = (float) sr_test_rng_gauss (&rng);
+    f.z[i] = (float) sr_test_rng_gauss (&rng);
   for (int k = 0; k < 150; k++)
-    z[(size_t) (sr_test_rng_uniform (&rng) * n)] = NAN;
-  run (z, w, h, 1.3, K, R);
-  direct_eval (z, w, h, 1.3, Kd, Rd);
+    f.z[(size_t) (sr_test_rng_uniform (&rng) * n)] = NAN;
+  run (f.z, w, h, 1.3, f.K, f.R);
+  direct_eval (f.z, w, h, 1.3, f.K2, f.R2);
   /* a vertex whose 3x3 block has no NaN has a complete fan */
   for (int y = 0; y < h; y++)
     for (int x = 0; x < w; x++) {
@@ -454,38 +475,34 @@ START_TEST (test_random_nan_vs_direct)
       for (int dy = -1; dy <= 1; dy++)
         for (int dx = -1; dx <= 1; dx++) {
           int xx = x + dx, yy = y + dy;
-          if (xx >= 0 && yy >= 0 && xx < w && yy < h && isnan (z[yy * w + xx]))
+          if (xx >= 0 && yy >= 0 && xx < w && yy < h && isnan (f.z[yy * w + xx]))
             ok = 0;
         }
       full[y * w + x] = ok;
     }
-  double mk = max_abs (Kd, n), mr = max_abs (Rd, n);
+  double mk = max_abs (f.K2, n), mr = max_abs (f.R2, n);
   int checked = 0;
   for (int y = 0; y < h; y++)
     for (int x = 0; x < w; x++) {
       int i = y * w + x, all = full[i];
-      if (isnan (z[i])) {
-        ck_assert (isnan (K[i]) && isnan (R[i]));
+      if (isnan (f.z[i])) {
+        ck_assert (isnan (f.K[i]) && isnan (f.R[i]));
         continue;
       }
       if (full[i])
-        ck_assert_msg (fabs (K[i] - Kd[i]) <= 1e-3 * mk, "K(%d,%d)", x, y);
+        ck_assert_msg (fabs (f.K[i] - f.K2[i]) <= 1e-3 * mk, "K(%d,%d)", x, y);
       for (int k = 0; k < 6 && all; k++) {
         int jx = x + dnb[k][0], jy = y + dnb[k][1];
         if (jx >= 0 && jy >= 0 && jx < w && jy < h && !full[jy * w + jx])
           all = 0;
       }
       if (all) {
-        ck_assert_msg (fabs (R[i] - Rd[i]) <= 1e-3 * mr, "R(%d,%d)", x, y);
+        ck_assert_msg (fabs (f.R[i] - f.R2[i]) <= 1e-3 * mr, "R(%d,%d)", x, y);
         checked++;
       }
     }
   ck_assert_int_gt (checked, (int) n / 2);
-  free (z);
-  free (K);
-  free (R);
-  free (Kd);
-  free (Rd);
+  fields_free (&f);
   free (full);
 }
 END_TEST
@@ -497,24 +514,20 @@ START_TEST (test_scale_invariance)
   const int w = 40, h = 30;
   size_t n = (size_t) w * h;
   SrTestRng rng;
-  float *z = malloc (n * sizeof (float)), *zs = malloc (n * sizeof (float));
-  double *K = malloc (n * sizeof (double)), *R = malloc (n * sizeof (double));
-  double *K2 = malloc (n * sizeof (double)), *R2 = malloc (n * sizeof (double));
+  Fields f;
+  float *zs = malloc (n * sizeof (float));
+  fields_new (&f, n);
   sr_test_rng_seed (&rng, 9);
   for (size_t i = 0; i < n; i++) {
-    z[i] = (float) sr_test_rng_gauss (&rng);
-    zs[i] = z[i] * 0.015625f;   /* exact power of two */
+    f.z[i] = (float) sr_test_rng_gauss (&rng);
+    zs[i] = f.z[i] * 0.015625f;   /* exact power of two */
   }
-  run (z, w, h, 1.0, K, R);
-  run (zs, w, h, 0.015625, K2, R2);
-  ck_assert (sr_test_max_abs_diff_d (K, K2, n) < 1e-12);
-  ck_assert (sr_test_max_abs_diff_d (R, R2, n) < 1e-11);
-  free (z);
+  run (f.z, w, h, 1.0, f.K, f.R);
+  run (zs, w, h, 0.015625, f.K2, f.R2);
+  ck_assert (sr_test_max_abs_diff_d (f.K, f.K2, n) < 1e-12);
+  ck_assert (sr_test_max_abs_diff_d (f.R, f.R2, n) < 1e-11);
+  fields_free (&f);
   free (zs);
-  free (K);
-  free (R);
-  free (K2);
-  free (R2);
 }
 END_TEST
 
