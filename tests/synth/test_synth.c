@@ -2,6 +2,7 @@
  * the light model on planes of known slope (intensity computed here),
  * determinism, zero-mean ground truth, lesion rectangles, bad parameters. */
 #include <check.h>
+#include "checkutil.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -253,6 +254,16 @@ START_TEST (test_deterministic)
 }
 END_TEST
 
+/* A w x h still mixed scene of three lesions from seed. */
+static void
+mixed_params (SrSynthParams * p, int w, int h, uint64_t seed)
+{
+  sr_synth_params_init (p, w, h);
+  p->scene = SR_SYNTH_SCENE_MIXED;
+  p->n_lesions = 3;
+  p->seed = seed;
+}
+
 /* The same seed gives the same skin whether the frame moves or not (the
  * moving scene covers a wider margin): heights agree at every point of the
  * frame, lesions sit at the same places, with hairs too. */
@@ -262,11 +273,8 @@ START_TEST (test_same_skin_still_and_moving)
   SrSynthScene *a, *b;
   int i, j;
   double worst = 0;
-  sr_synth_params_init (&p, 160, 120);
-  p.scene = SR_SYNTH_SCENE_MIXED;
-  p.n_lesions = 3;
+  mixed_params (&p, 160, 120, 8);
   p.hair_density = 3;
-  p.seed = 8;
   a = sr_synth_scene_new (&p, NULL, 0);
   p.motion = SR_SYNTH_MOTION_HANDHELD;
   b = sr_synth_scene_new (&p, NULL, 0);
@@ -298,11 +306,8 @@ START_TEST (test_lesion_rects)
   SrSynthScene *s;
   SrSynthRect r[8];
   int n, i;
-  sr_synth_params_init (&p, 200, 150);
-  p.scene = SR_SYNTH_SCENE_MIXED;
-  p.n_lesions = 3;
+  mixed_params (&p, 200, 150, 9);
   p.lesion_size = 0.12;
-  p.seed = 9;
   s = sr_synth_scene_new (&p, NULL, 0);
   ck_assert (s != NULL);
   n = sr_synth_lesion_rects (s, 0, r, 8);
@@ -459,32 +464,7 @@ START_TEST (test_noise_values)
 }
 END_TEST
 
-static Suite *
-synth_suite (void)
-{
-  Suite *s = suite_create ("synth");
-  TCase *tc = tcase_create ("core");
-  tcase_add_test (tc, test_gradient_matches_fd);
-  tcase_add_test (tc, test_frame_gradient_with_motion);
-  tcase_add_test (tc, test_render_plane);
-  tcase_add_test (tc, test_shade_view_axis);
-  tcase_add_test (tc, test_deterministic);
-  tcase_add_test (tc, test_lesion_rects);
-  tcase_add_test (tc, test_same_skin_still_and_moving);
-  tcase_add_test (tc, test_bad_params);
-  tcase_add_test (tc, test_raster_matches_reference);
-  tcase_add_test (tc, test_noise_values);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (synth_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("synth", "core", 0, test_gradient_matches_fd,
+    test_frame_gradient_with_motion, test_render_plane, test_shade_view_axis,
+    test_deterministic, test_lesion_rects, test_same_skin_still_and_moving,
+    test_bad_params, test_raster_matches_reference, test_noise_values)

@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "clitest.h"
+#include "gstcheckutil.h"
 
 #define W 37                    /* odd: rows of 8-bit images need padding */
 #define H 23
@@ -319,21 +320,6 @@ write_png (const char *path, int ch, int bits, int w, int h,
 
 /* ---- GStreamer encode / decode (WebP, JPEG) ---------------------------- */
 
-static void
-gst_run_to_eos (GstElement * pipe)
-{
-  GstBus *bus = gst_element_get_bus (pipe);
-  GstMessage *m;
-  ck_assert (gst_element_set_state (pipe, GST_STATE_PLAYING) !=
-      GST_STATE_CHANGE_FAILURE);
-  m = gst_bus_timed_pop_filtered (bus, 30 * GST_SECOND,
-      GST_MESSAGE_EOS | GST_MESSAGE_ERROR);
-  ck_assert_msg (m && GST_MESSAGE_TYPE (m) == GST_MESSAGE_EOS,
-      "encoder pipeline failed");
-  gst_message_unref (m);
-  gst_object_unref (bus);
-}
-
 /* The known 8-bit RGB samples through ENCODER into path. */
 static void
 gst_encode (const char *path, const char *encoder)
@@ -362,8 +348,7 @@ gst_encode (const char *path, const char *encoder)
   }
   gst_app_src_push_buffer (GST_APP_SRC (src), buf);
   gst_app_src_end_of_stream (GST_APP_SRC (src));
-  gst_run_to_eos (pipe);
-  gst_element_set_state (pipe, GST_STATE_NULL);
+  sr_gst_run_to_eos (pipe, 30 * GST_SECOND);
   gst_object_unref (src);
   gst_object_unref (pipe);
   g_free (desc);
@@ -417,7 +402,7 @@ gst_decode_jpeg (const char *path, const char *format)
 static float *
 intensity_of (const char *path, int w, int h)
 {
-  gchar *out = g_build_filename (tmp_dir, "out", NULL), *errs = NULL, *p;
+  gchar *out = g_build_filename (tmp_dir, "out", NULL), *errs = NULL;
   float *I;
   int rc;
   clitest_rmtree (out);
@@ -425,9 +410,7 @@ intensity_of (const char *path, int w, int h)
       "npy,stats", NULL);
   ck_assert_msg (rc == 0, "skinrough %s: exit %d: %s", path, rc, errs);
   g_free (errs);
-  p = clitest_path (out, "intensity", ".npy");
-  I = clitest_check_npy (p, h, w);
-  g_free (p);
+  I = clitest_load_npy (out, "intensity", h, w);
   g_free (out);
   return I;
 }
@@ -484,28 +467,22 @@ tmp_path (const char *name)
 
 START_TEST (test_png)
 {
-  gchar *p;
-  p = tmp_path ("g8.png");
-  write_png (p, 1, 8, W, H, sample);
-  check_lossless ("g8.png", 1, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("rgb8.png");
-  write_png (p, 3, 8, W, H, sample);
-  check_lossless ("rgb8.png", 3, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("rgba8.png");
-  write_png (p, 4, 8, W, H, sample);
-  check_lossless ("rgba8.png", 4, 8, TOL8);
-  g_free (p);
-  p = tmp_path ("g16.png");
-  write_png (p, 1, 16, W, H, sample);
-  check_lossless ("g16.png", 1, 16, TOL8);
-  g_free (p);
-  /* A red tint or swapped channels would be off by about 0.1. */
-  p = tmp_path ("rgb16.png");
-  write_png (p, 3, 16, W, H, sample);
-  check_lossless ("rgb16.png", 3, 16, TOL16C);
-  g_free (p);
+  /* rgb16: a red tint or swapped channels would be off by about 0.1 */
+  static const struct {
+    const char *name;
+    int ch, bits;
+    double tol;
+  } f[] = {
+    {"g8.png", 1, 8, TOL8}, {"rgb8.png", 3, 8, TOL8},
+    {"rgba8.png", 4, 8, TOL8}, {"g16.png", 1, 16, TOL8},
+    {"rgb16.png", 3, 16, TOL16C}
+  };
+  for (guint i = 0; i < G_N_ELEMENTS (f); i++) {
+    gchar *p = tmp_path (f[i].name);
+    write_png (p, f[i].ch, f[i].bits, W, H, sample);
+    check_lossless (f[i].name, f[i].ch, f[i].bits, f[i].tol);
+    g_free (p);
+  }
 }
 END_TEST
 
@@ -553,20 +530,28 @@ START_TEST (test_png16_levels)
 }
 END_TEST
 
-START_TEST (test_tiff)
+/* The four files that `make` writes, grey 8 bits, RGB 8 bits, grey 16
+ * bits and RGB 16 bits, named g8, rgb8, g16 and rgb16: each lossless. */
+static void
+check_lossless_four (const char *g8, const char *rgb8, const char *g16,
+    const char *rgb16, void (*make) (const char *path, int ch, int bits))
 {
   static const int ch[4] = { 1, 3, 1, 3 }, bits[4] = { 8, 8, 16, 16 };
-  static const char *names[4] = { "g8.tif", "rgb8.tiff", "g16.tif",
-    "rgb16.tiff"
-  };
+  const char *names[4] = { g8, rgb8, g16, rgb16 };
   int i;
   for (i = 0; i < 4; i++) {
     gchar *p = tmp_path (names[i]);
-    write_tiff (p, ch[i], bits[i]);
+    make (p, ch[i], bits[i]);
     check_lossless (names[i], ch[i], bits[i], bits[i] == 16
         && ch[i] == 3 ? TOL16C : TOL8);
     g_free (p);
   }
+}
+
+START_TEST (test_tiff)
+{
+  check_lossless_four ("g8.tif", "rgb8.tiff", "g16.tif", "rgb16.tiff",
+      write_tiff);
 }
 END_TEST
 
@@ -581,18 +566,8 @@ END_TEST
 
 START_TEST (test_pnm)
 {
-  static const int ch[4] = { 1, 3, 1, 3 }, bits[4] = { 8, 8, 16, 16 };
-  static const char *names[4] = { "g8.pgm", "rgb8.ppm", "g16.pgm",
-    "rgb16.pnm"
-  };
-  int i;
-  for (i = 0; i < 4; i++) {
-    gchar *p = tmp_path (names[i]);
-    write_pnm (p, ch[i], bits[i]);
-    check_lossless (names[i], ch[i], bits[i], bits[i] == 16
-        && ch[i] == 3 ? TOL16C : TOL8);
-    g_free (p);
-  }
+  check_lossless_four ("g8.pgm", "rgb8.ppm", "g16.pgm", "rgb16.pnm",
+      write_pnm);
 }
 END_TEST
 
@@ -679,23 +654,7 @@ START_TEST (test_float_tiff_refused)
 }
 END_TEST
 
-static Suite *
-formats_suite (void)
-{
-  Suite *s = suite_create ("skinrough-formats");
-  TCase *tc = tcase_create ("formats");
-  tcase_set_timeout (tc, 300);
-  tcase_add_checked_fixture (tc, setup, teardown);
-  tcase_add_test (tc, test_png);
-  tcase_add_test (tc, test_png16_levels);
-  tcase_add_test (tc, test_tiff);
-  tcase_add_test (tc, test_bmp);
-  tcase_add_test (tc, test_pnm);
-  tcase_add_test (tc, test_webp);
-  tcase_add_test (tc, test_jpeg);
-  tcase_add_test (tc, test_float_tiff_refused);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-GST_CHECK_MAIN (formats);
+SR_GST_CHECK_MAIN_FIXTURE (formats, "skinrough-formats", "formats", 300,
+    setup, teardown, TRUE,
+    test_png, test_png16_levels, test_tiff, test_bmp, test_pnm, test_webp,
+    test_jpeg, test_float_tiff_refused);

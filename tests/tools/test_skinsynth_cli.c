@@ -3,6 +3,7 @@
  * rougher than the skin around them in the ground truth, bad command
  * lines. */
 #include <check.h>
+#include "checkutil.h"
 #include <glib.h>
 #include <glib/gstdio.h>
 #include <math.h>
@@ -66,8 +67,7 @@ START_TEST (test_writes_files)
   }
   g_free (json);
   clitest_no_temp_files (dir);
-  clitest_rmtree (dir);
-  g_free (dir);
+  clitest_drop (dir);
   g_free (out);
   g_free (errs);
 }
@@ -99,10 +99,8 @@ START_TEST (test_deterministic_and_motion)
   g_free (pa);
   g_free (pb);
   g_free (p1);
-  clitest_rmtree (a);
-  clitest_rmtree (b);
-  g_free (a);
-  g_free (b);
+  clitest_drop (a);
+  clitest_drop (b);
 }
 END_TEST
 
@@ -132,8 +130,7 @@ START_TEST (test_lesions_rougher)
     g_free (p);
   }
   ck_assert_int_eq (rougher, 4);
-  clitest_rmtree (dir);
-  g_free (dir);
+  clitest_drop (dir);
 }
 END_TEST
 
@@ -167,8 +164,7 @@ START_TEST (test_scenes_and_options)
         cases[i].scene, r_holds);
     g_free (json);
     g_free (p);
-    clitest_rmtree (dir);
-    g_free (dir);
+    clitest_drop (dir);
   }
   {
     gchar *dir = g_dir_make_tmp ("skinsynth-XXXXXX", NULL), *p, *json;
@@ -182,8 +178,7 @@ START_TEST (test_scenes_and_options)
         "albedo r = %g", r_pigment, r_holds);
     g_free (json);
     g_free (p);
-    clitest_rmtree (dir);
-    g_free (dir);
+    clitest_drop (dir);
   }
 }
 END_TEST
@@ -224,28 +219,6 @@ START_TEST (test_bad_command_lines)
 }
 END_TEST
 
-static Suite *
-skinsynth_suite (void)
-{
-  Suite *s = suite_create ("skinsynth");
-  TCase *tc = tcase_create ("cli");
-  tcase_set_timeout (tc, 120);
-  tcase_add_test (tc, test_writes_files);
-  tcase_add_test (tc, test_deterministic_and_motion);
-  tcase_add_test (tc, test_lesions_rougher);
-  tcase_add_test (tc, test_scenes_and_options);
-  tcase_add_test (tc, test_bad_command_lines);
-  suite_add_tcase (s, tc);
-  return s;
-}
-
-int
-main (void)
-{
-  SRunner *sr = srunner_create (skinsynth_suite ());
-  int nf;
-  srunner_run_all (sr, CK_NORMAL);
-  nf = srunner_ntests_failed (sr);
-  srunner_free (sr);
-  return nf == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-}
+SR_CHECK_MAIN ("skinsynth", "cli", 120, test_writes_files,
+    test_deterministic_and_motion, test_lesions_rougher,
+    test_scenes_and_options, test_bad_command_lines)
