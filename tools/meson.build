@@ -69,6 +69,9 @@ if build_benchmarks
   bench_chain = executable('bench-chain', files('bench/bench-chain.c'),
     c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
     dependencies : [sr_benchutil_dep, gst_dep, gstapp_dep, sr_pre_dep])
+  bench_startup = executable('bench-startup', files('bench/bench-startup.c'),
+    c_args : ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)],
+    dependencies : [sr_benchutil_dep, gst_dep, sr_common_dep])
   bench_synth = executable('bench-synth', files('bench/bench-synth.c'),
     dependencies : [sr_benchutil_dep, sr_synth_dep])
   skinhapticbench = executable('skinhapticbench', files('bench/hapticbench.c'),

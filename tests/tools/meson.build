@@ -17,7 +17,8 @@ script_tests += [['skineval_quick', files('skineval_quick.sh'),
   [meson.project_build_root() / 'tools' / 'skineval', skineval_helper]]]
 # bench-chain and skinbench run and report what they measured. Owner: bench.
 script_tests += [['skinbench_smoke', files('skinbench_smoke.sh'),
-  [bench_chain, meson.project_build_root() / 'tools' / 'skinbench']]]
+  [bench_chain, meson.project_build_root() / 'tools' / 'skinbench',
+   bench_startup]]]
 # skinlaunch records the roughness messages as CSV. Owner: lead.
 script_tests += [['skinlaunch', files('skinlaunch.sh'), [skinlaunch]]]
 # pipelines/image-to-png.sh and video-to-mp4.sh: one PNG, videos refused,

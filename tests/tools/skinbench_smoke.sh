@@ -6,13 +6,18 @@
 #    its 1 kHz rate, the peak memory is there; a bad size is refused;
 #  - skinbench against stub benchmarks that print known timings: the table
 #    pairs each stage with its baseline, the ratio is stage / baseline
-#    (worked out by hand below), the per-process peak memory column is
+#    (worked out by hand below; bench-startup's starts against its
+#    bilateral frame), the per-process peak memory column is
 #    filled, and the CSV has the documented header.
 # Timings themselves are not checked (benchmark figures, not timed tests).
-# Usage: skinbench_smoke.sh BENCH_CHAIN SKINBENCH
+#  - bench-startup at 64x48, two starts: both starts reach a first frame,
+#    the rows skinbench reads are there with positive times, and the
+#    second start's factor is its median over the bilateral frame's.
+# Usage: skinbench_smoke.sh BENCH_CHAIN SKINBENCH BENCH_STARTUP
 set -u
 CHAIN=${1:?path to bench-chain}
 SB=${2:?path to skinbench}
+STARTUP=${3:?path to bench-startup}
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
@@ -72,6 +77,41 @@ elif ! grep -q "not WxH" "$T/err"; then
   bad "bench-chain's error does not name the size:"; cat "$T/err"
 fi
 
+# --- bench-startup: new processes to the chain's first frame ---
+if ! "$STARTUP" --size 64x48 --starts 2 >"$T/start.txt" 2>"$T/start.err"; then
+  bad "bench-startup failed:"; cat "$T/start.err"
+fi
+python3 - "$T/start.txt" <<'EOF' || fail=1
+import re, sys
+txt = open(sys.argv[1]).read()
+row = lambda n: re.search(r"^\s*%s\s+median\s+([\d.]+) ms\s+p95\s+([\d.]+) ms"
+                          r"(?:\s+x([\d.]+))?" % re.escape(n), txt, re.M)
+ok = True
+got = {}
+for n in ("first start to first frame", "second start to first frame",
+          "cv::bilateralFilter frame"):
+    m = row(n)
+    if not m or not float(m.group(1)) > 0:
+        print("FAIL: bench-startup row %r missing or not positive" % n)
+        ok = False
+    else:
+        got[n] = m
+if ok:
+    sec = float(got["second start to first frame"].group(1))
+    cvm = float(got["cv::bilateralFilter frame"].group(1))
+    x = float(got["second start to first frame"].group(3))
+    if abs(x - sec / cvm) > 0.05 + 0.01 * x:
+        print("FAIL: factor x%s is not %g / %g" % (x, sec, cvm)); ok = False
+if txt.count("start ") < 2 or "first frame" not in txt:
+    print("FAIL: bench-startup output:\n" + txt); ok = False
+sys.exit(0 if ok else 1)
+EOF
+if "$STARTUP" --size 64 >/dev/null 2>"$T/err"; then
+  bad "bench-startup accepted size '64'"
+elif ! grep -q "WxH" "$T/err"; then
+  bad "bench-startup's error does not name the size:"; cat "$T/err"
+fi
+
 # --- skinbench over stub benchmarks with known timings ---
 mkdir "$T/stub"
 cat >"$T/stub/bench-pre" <<'EOF'
@@ -92,6 +132,13 @@ cat >"$T/stub/bench-rough" <<'EOF'
 #!/bin/sh
 echo "surface field (K+R+stats)          median    3.00 ms  p95    4.00 ms  (cpu median 3.0 ms)"
 echo "baseline double loop (K+R+mean)    median   30.00 ms  p95   31.00 ms  (cpu median 30 ms)"
+EOF
+cat >"$T/stub/bench-startup" <<'EOF'
+#!/bin/sh
+echo "bench-startup 1280x720, 3 starts, each a new process"
+echo "  first start to first frame      median   1500.0 ms   p95   1500.0 ms   x7.5 of a bilateral frame"
+echo "  second start to first frame     median    800.0 ms   p95    900.0 ms   x4.0 of a bilateral frame"
+echo "  cv::bilateralFilter frame       median    200.0 ms   p95    210.0 ms   one thread"
 EOF
 cat >"$T/stub/bench-chain" <<'EOF'
 #!/bin/sh
@@ -115,7 +162,9 @@ rows = {r["stage"]: r for r in csv.DictReader(lines)}
 want = [("bench-pre: bilateral (sr_bilateral_f32)", "cv::bilateralFilter", 1.2),
         ("bench-pre: sobel (sr_sobel_f32 + mark)", "cv::Sobel", 0.5),
         ("bench-sfg: dgp full grid (DCT-I)", "CHOLMOD per-frame", 0.125),
-        ("bench-rough: surface field (K+R+stats)", "baseline double loop", 0.1)]
+        ("bench-rough: surface field (K+R+stats)", "baseline double loop", 0.1),
+        ("bench-startup: first start to first frame", "cv::bilateralFilter", 7.5),
+        ("bench-startup: second start to first frame", "cv::bilateralFilter", 4.0)]
 for st, base, ratio in want:
     r = rows.get(st)
     if not r:

@@ -7,6 +7,8 @@ Runs bench-pre (640x480, the size it measures; bench-chain's "pre" rows
 give bilateral and sobel against OpenCV at every size), bench-sfg (by default at
 640x480 and 1280x720: frames with moving holes and the first frame with holes
 against a frame without, in wall and CPU time) and bench-rough once per size, and
+bench-startup (a new process per start of the annotated 1280x720 chain, to
+its first frame, against a cv::bilateralFilter frame), and
 bench-chain (one child process per size, servo at SCHED_FIFO 50, OpenCV on
 one thread), each in its own process so its peak resident memory
 (ru_maxrss) is its own. Prints one table
@@ -54,6 +56,8 @@ PAIRS = [
     ("bench-rough", r"^surface field.*\[cpu\]", r"^baseline double loop.*\[cpu\]"),
     ("bench-rough", r"^surface field", r"^baseline double loop"),
     ("bench-rough", r".", None),
+    ("bench-startup", r"start", r"^cv::bilateralFilter"),
+    ("bench-startup", r".", None),
 ]
 
 
@@ -212,6 +216,10 @@ examples:
                             "5" if q else "15"], 300)
         if out:
             rows += stage_rows("bench-rough", out, s, peak)
+    out, peak, _ = run([t("bench-startup"), "--size", "1280x720", "--starts",
+                        "3" if q else "5"], 600)
+    if out:
+        rows += stage_rows("bench-startup", out, "1280x720", peak)
     cmd = [t("bench-chain"), "--csv", "--sizes", a.sizes, "--priority",
            a.priority, "--cv-threads", a.cv_threads]
     cmd += (["--frames", "15", "--warmup", "3", "--paced", "15", "--pre",
