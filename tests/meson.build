@@ -11,6 +11,9 @@ test_env.set('CK_DEFAULT_TIMEOUT', '300')
 test_env.set('SR_TEST_DATA', meson.current_source_dir() / 'data')
 test_env.set('SR_BUILD_ROOT', meson.project_build_root())
 test_env.set('SR_SOURCE_ROOT', meson.project_source_root())
+# FFTW wisdom and other caches go to the build folder, not the user's
+# ~/.cache/skinrough (tests that check the cache set their own folder)
+test_env.set('XDG_CACHE_HOME', meson.current_build_dir() / 'cache')
 
 testutil_lib = static_library('srtestutil', 'testutil.c',
   dependencies : [glib_dep, m_dep])
