@@ -95,7 +95,8 @@ struct SrDgpMg {
   real *ndr;            /* the same for the V-cycle */
   real *jd;             /* nv: OMEGA / diagonal, 0 on empty rows */
   real *row;            /* a coarse row (restriction, prolongation) */
-  double *r, *z, *p, *q;        /* PCG vectors (padded) */
+  double *r, *p, *q;    /* PCG vectors (padded); z = B r is level 0's x
+                           (single precision, as the V-cycle leaves it) */
   double G[2][2][10];   /* E^T P E of a full fine cell, per position */
   const SrDgpParts *parts;
 };
@@ -182,10 +183,12 @@ double
 sr_dgp_mg_bytes (int w, int h)
 {
   double nv = (double) (w + 1) * (h + 1);
-  /* mask, facet mask and means, n, Jacobi weights, 4 PCG vectors, level-0
-   * residual; coarse levels (1/3 of nv): stencil, cells, full flags,
-   * 1 / diagonal, three vectors */
-  return nv * (1 + 4 * 8 + 5 * 8) + nv / 3.0 * (20 + 80 + 1 + 4 + 12);
+  /* per vertex: mask 1, facet mask 4, means 8 + 4, n 8 + 4, Jacobi
+   * weights 4, three PCG vectors 3 x 8, level 0's three vectors 3 x 4;
+   * coarse levels (1/3 of nv): stencil 20, cells 80, full flags 1,
+   * 1 / diagonal 4, three vectors 12 */
+  return nv * (1 + 4 + 12 + 12 + 4 + 24 + 12)
+      + nv / 3.0 * (20 + 80 + 1 + 4 + 12);
 }
 
 void
@@ -213,7 +216,6 @@ sr_dgp_mg_free (SrDgpMg * m)
   free (m->row);
   free (m->jd);
   vec_free (m->r);
-  vec_free (m->z);
   vec_free (m->p);
   vec_free (m->q);
   free (m);
@@ -244,10 +246,9 @@ sr_dgp_mg_new (int w, int h, SrError * err)
   m->jd = malloc (sizeof (real) * nv);
   m->row = calloc ((size_t) w + 4, sizeof (real));
   m->r = vec_new (nv);
-  m->z = vec_new (nv);
   m->p = vec_new (nv);
   m->q = vec_new (nv);
-  ok = m->mp && m->cm && m->M && m->Mr && m->nd && m->ndr && m->jd && m->row && m->r && m->z && m->p && m->q;
+  ok = m->mp && m->cm && m->M && m->Mr && m->nd && m->ndr && m->jd && m->row && m->r && m->p && m->q;
   for (int l = 0; ok && l < MAX_LEVELS; l++) {
     Level *L = &m->lev[l];
     L->nx = nx;
@@ -311,7 +312,6 @@ sr_dgp_mg_touch (SrDgpMg * m)
   memset (m->ndr, 0, sizeof (real) * nv);
   memset (m->jd, 0, sizeof (real) * nv);
   memset (m->r, 0, sizeof (double) * nv);
-  memset (m->z, 0, sizeof (double) * nv);
   memset (m->p, 0, sizeof (double) * nv);
   memset (m->q, 0, sizeof (double) * nv);
   for (int l = 0; l < m->nlev; l++) {
@@ -722,11 +722,11 @@ vcycle_coarse (SrDgpMg * m, int l)
     jacobi_coarse (L, 0);
 }
 
-/* x = B b on the finest level (one V-cycle from zero; damped Jacobi on
- * the finest level, the same before and after, so B is symmetric);
- * returns b.x. */
+/* z = B b on the finest level, left in level 0's x (one V-cycle from
+ * zero; damped Jacobi on the finest level, the same before and after, so
+ * B is symmetric); returns b.z. */
 HOT static double
-precondition (SrDgpMg * m, const double *b, double *x)
+precondition (SrDgpMg * m, const double *b)
 {
   double bx = 0.0;
   Level *L = &m->lev[0];
@@ -749,10 +749,8 @@ precondition (SrDgpMg * m, const double *b, double *x)
     for (int s = 0; s < FINE_SWEEPS; s++)
       jacobi_fine (m, bf, xf);
   }
-  for (size_t v = 0; v < nv; v++) {
-    x[v] = xf[v];
-    bx += b[v] * x[v];
-  }
+  for (size_t v = 0; v < nv; v++)
+    bx += b[v] * xf[v];
   return bx;
 }
 
@@ -779,9 +777,9 @@ cg_step (double *x, double *r, const double *p, const double *q, double alpha,
   return rr;
 }
 
-/* p = z + beta p */
+/* p = z + beta p (z in single precision) */
 HOT static void
-cg_direction (double *p, const double *z, double beta, size_t n)
+cg_direction (double *p, const real * z, double beta, size_t n)
 {
   for (size_t v = 0; v < n; v++)
     p[v] = z[v] + beta * p[v];
@@ -792,7 +790,8 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
     double *x, double tol, int max_iter, SrDgpStats * st, SrError * err)
 {
   size_t nv = pt->nv;
-  double *r = m->r, *z = m->z, *p = m->p, *q = m->q;
+  double *r = m->r, *p = m->p, *q = m->q;
+  const real *z = m->lev[0].x;
   double bn, rz, rn;
   int it = 0;
 
@@ -817,8 +816,9 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
     st->residual = rn / bn;
     return SR_OK;               /* the warm start already solves it */
   }
-  rz = precondition (m, r, z);
-  memcpy (p, z, sizeof (double) * nv);
+  rz = precondition (m, r);
+  for (size_t v = 0; v < nv; v++)
+    p[v] = z[v];
   while (rn > tol * bn && it < max_iter) {
     double pq, alpha, rz1;
     pq = apply_fine (m, p, q);
@@ -829,7 +829,7 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
     it++;
     if (rn <= tol * bn)
       break;
-    rz1 = precondition (m, r, z);
+    rz1 = precondition (m, r);
     if (!(rz1 > 0.0))
       break;
     cg_direction (p, z, rz1 / rz, nv);
