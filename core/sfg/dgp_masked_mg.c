@@ -91,8 +91,8 @@ struct SrDgpMg {
   float *cm;            /* nf: 1 valid facet, 0 missing */
   double *M;            /* (w+2)(h+2): valid facets' corner means, zero border */
   real *Mr;             /* the same for the V-cycle */
-  double *nd;           /* nv: valid facets around the vertex */
-  real *ndr;            /* the same for the V-cycle */
+  real *ndr;            /* nv: valid facets around the vertex (exact in
+                           single precision; CG's operator reads it too) */
   real *jd;             /* nv: OMEGA / diagonal, 0 on empty rows */
   real *row;            /* a coarse row (restriction, prolongation) */
   double *r, *p, *q;    /* PCG vectors (padded); z = B r is level 0's x
@@ -183,11 +183,11 @@ double
 sr_dgp_mg_bytes (int w, int h)
 {
   double nv = (double) (w + 1) * (h + 1);
-  /* per vertex: mask 1, facet mask 4, means 8 + 4, n 8 + 4, Jacobi
+  /* per vertex: mask 1, facet mask 4, means 8 + 4, n 4, Jacobi
    * weights 4, three PCG vectors 3 x 8, level 0's three vectors 3 x 4;
    * coarse levels (1/3 of nv): stencil 20, cells 80, full flags 1,
    * 1 / diagonal 4, three vectors 12 */
-  return nv * (1 + 4 + 12 + 12 + 4 + 24 + 12)
+  return nv * (1 + 4 + 12 + 4 + 4 + 24 + 12)
       + nv / 3.0 * (20 + 80 + 1 + 4 + 12);
 }
 
@@ -211,7 +211,6 @@ sr_dgp_mg_free (SrDgpMg * m)
   free (m->cm);
   free (m->M);
   free (m->Mr);
-  free (m->nd);
   free (m->ndr);
   free (m->row);
   free (m->jd);
@@ -241,14 +240,13 @@ sr_dgp_mg_new (int w, int h, SrError * err)
   m->cm = malloc (sizeof (float) * w * h);
   m->M = calloc ((size_t) (w + 2) * (h + 2), sizeof (double));
   m->Mr = calloc ((size_t) (w + 2) * (h + 2), sizeof (real));
-  m->nd = malloc (sizeof (double) * nv);
   m->ndr = malloc (sizeof (real) * nv);
   m->jd = malloc (sizeof (real) * nv);
   m->row = calloc ((size_t) w + 4, sizeof (real));
   m->r = vec_new (nv);
   m->p = vec_new (nv);
   m->q = vec_new (nv);
-  ok = m->mp && m->cm && m->M && m->Mr && m->nd && m->ndr && m->jd && m->row && m->r && m->p && m->q;
+  ok = m->mp && m->cm && m->M && m->Mr && m->ndr && m->jd && m->row && m->r && m->p && m->q;
   for (int l = 0; ok && l < MAX_LEVELS; l++) {
     Level *L = &m->lev[l];
     L->nx = nx;
@@ -308,7 +306,6 @@ sr_dgp_mg_touch (SrDgpMg * m)
   memset (m->cm, 0, sizeof (float) * m->w * m->h);
   memset (m->M, 0, sizeof (double) * (m->w + 2) * (m->h + 2));
   memset (m->Mr, 0, sizeof (real) * (m->w + 2) * (m->h + 2));
-  memset (m->nd, 0, sizeof (double) * nv);
   memset (m->ndr, 0, sizeof (real) * nv);
   memset (m->jd, 0, sizeof (real) * nv);
   memset (m->r, 0, sizeof (double) * nv);
@@ -384,7 +381,6 @@ build_levels (SrDgpMg * m)
     size_t v0 = (size_t) j * (w + 1);
     for (int i = 0; i <= w; i++) {
       int n = mu[i] + mu[i + 1] + md[i] + md[i + 1];
-      m->nd[v0 + i] = n;
       m->ndr[v0 + i] = (real) n;
       m->jd[v0 + i] = n ? (real) (OMEGA / (0.75 * n)) : 0.0f;
     }
@@ -477,7 +473,7 @@ residual_fine (SrDgpMg * m, const double *b, const double *x, double *r)
     size_t v0 = (size_t) j * nx;
     for (int i = 0; i < nx; i++) {
       size_t v = v0 + i;
-      r[v] = b[v] - LX (m->nd, v, Mu, Md, i, x);
+      r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x);
     }
   }
 }
@@ -511,7 +507,7 @@ apply_fine (SrDgpMg * m, const double *x, double *y)
     double s = 0.0;
     for (int i = 0; i < nx; i++) {
       size_t v = v0 + i;
-      y[v] = LX (m->nd, v, Mu, Md, i, x);
+      y[v] = LX (m->ndr, v, Mu, Md, i, x);
       s += x[v] * y[v];
     }
     xy += s;
