@@ -25,3 +25,11 @@ sr_field_pool_add_if_missing (GstQuery * query)
     gst_query_add_allocation_pool (query, pool, size, 2, 0);
   gst_object_unref (pool);
 }
+
+gboolean
+sr_field_decide_allocation (GstBaseTransform * trans, GstQuery * query)
+{
+  GstBaseTransformClass *base = g_type_class_peek (GST_TYPE_BASE_TRANSFORM);
+  sr_field_pool_add_if_missing (query);
+  return base->decide_allocation (trans, query);
+}

@@ -2,6 +2,7 @@
  * The filter is core/pre/bilateral.c; this file is properties and glue. */
 #include "gstbilateral.h"
 #include "skinelements.h"
+#include "skinprops.h"
 #include "pre/bilateral.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_bilateral_debug);
@@ -74,80 +75,29 @@ sr_bilateral_before_transform (GstBaseTransform * trans, GstBuffer * buffer)
 }
 
 static void
-sr_bilateral_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrBilateral *self = SR_BILATERAL (object);
-  switch (prop_id) {
-    case PROP_RADIUS:
-      GST_OBJECT_LOCK (self);
-      self->radius = g_value_get_int (value);
-      GST_OBJECT_UNLOCK (self);
-      break;
-    case PROP_SIGMA_SPACE:
-      GST_OBJECT_LOCK (self);
-      self->sigma_space = g_value_get_double (value);
-      GST_OBJECT_UNLOCK (self);
-      break;
-    case PROP_SIGMA_RANGE:
-      GST_OBJECT_LOCK (self);
-      self->sigma_range = g_value_get_double (value);
-      GST_OBJECT_UNLOCK (self);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-}
-
-static void
-sr_bilateral_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrBilateral *self = SR_BILATERAL (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_RADIUS:
-      g_value_set_int (value, self->radius);
-      break;
-    case PROP_SIGMA_SPACE:
-      g_value_set_double (value, self->sigma_space);
-      break;
-    case PROP_SIGMA_RANGE:
-      g_value_set_double (value, self->sigma_range);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
 sr_bilateral_class_init (SrBilateralClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
+  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
   GST_DEBUG_CATEGORY_INIT (sr_bilateral_debug, "bilateral", 0,
       "skinrough bilateral filter");
-  oc->set_property = sr_bilateral_set_property;
-  oc->get_property = sr_bilateral_get_property;
 
-  g_object_class_install_property (oc, PROP_RADIUS,
+  sr_props_install (oc, PROP_RADIUS, G_STRUCT_OFFSET (SrBilateral, radius),
       g_param_spec_int ("radius", "Radius",
           "Window radius in pixels, 0 to 50: the circular window "
           "dx^2 + dy^2 <= radius^2 (eq. 3). 0 passes frames through "
           "unchanged. Default 5", 0, 50, DEFAULT_RADIUS, flags));
-  g_object_class_install_property (oc, PROP_SIGMA_SPACE,
+  sr_props_install (oc, PROP_SIGMA_SPACE,
+      G_STRUCT_OFFSET (SrBilateral, sigma_space),
       g_param_spec_double ("sigma-space", "Spatial sigma",
           "Standard deviation of the spatial Gaussian exp(-d^2/(2 s^2)) in "
           "pixels, 0.01 to 1000. Default 2.0", 0.01, 1000.0,
           DEFAULT_SIGMA_SPACE, flags));
-  g_object_class_install_property (oc, PROP_SIGMA_RANGE,
+  sr_props_install (oc, PROP_SIGMA_RANGE,
+      G_STRUCT_OFFSET (SrBilateral, sigma_range),
       g_param_spec_double ("sigma-range", "Range sigma",
           "Standard deviation of the range Gaussian in intensity units (the "
           "field is in [0,1]), 0.0001 to 1000. Default 0.15", 0.0001, 1000.0,

@@ -218,15 +218,6 @@ sr_field_filter_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
   return TRUE;
 }
 
-/* Frames reuse pooled memory unless downstream brings its own pool. */
-static gboolean
-sr_field_filter_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_field_filter_parent_class)->
-      decide_allocation (trans, query);
-}
-
 static gboolean
 sr_field_filter_stop (GstBaseTransform * trans)
 {
@@ -247,7 +238,8 @@ sr_field_filter_class_init (SrFieldFilterClass * klass)
   bt->transform = sr_field_filter_transform;
   bt->transform_meta = sr_field_filter_transform_meta;
   bt->stop = sr_field_filter_stop;
-  bt->decide_allocation = sr_field_filter_decide_allocation;
+    /* frames reuse pooled memory unless downstream brings its own pool */
+  bt->decide_allocation = sr_field_decide_allocation;
   bt->passthrough_on_same_caps = FALSE;
 }
 

@@ -15,6 +15,7 @@
  * properties for that frame; without the meta the properties apply. */
 #include "gstroughness.h"
 #include "skinelements.h"
+#include "skinprops.h"
 #include "skinfield.h"
 #include "skinmeta.h"
 #include "fieldpool.h"
@@ -407,14 +408,6 @@ size_state_build (SrRoughness * self, SizeState * z, GstCaps * incaps,
   return TRUE;
 }
 
-static gboolean
-sr_roughness_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_roughness_parent_class)->
-      decide_allocation (trans, query);
-}
-
 /* The source frame has done its job here; video downstream need not keep
  * the camera frame alive. */
 static gboolean
@@ -682,83 +675,10 @@ sr_roughness_stop (GstBaseTransform * trans)
 
 /* ------------------------------------------------------------ properties */
 
-/* Every property is a plain field of the instance: a double, an int, a
- * boolean or an enum (int-sized), found through this table. */
-static const gsize prop_offset[] = {
-  [PROP_PIXEL_SIZE] = G_STRUCT_OFFSET (SrRoughness, props.p),
-  [PROP_FORM_DEGREE] = G_STRUCT_OFFSET (SrRoughness, form_degree),
-  [PROP_ROI_X] = G_STRUCT_OFFSET (SrRoughness, props.roi.x),
-  [PROP_ROI_Y] = G_STRUCT_OFFSET (SrRoughness, props.roi.y),
-  [PROP_ROI_WIDTH] = G_STRUCT_OFFSET (SrRoughness, props.roi.width),
-  [PROP_ROI_HEIGHT] = G_STRUCT_OFFSET (SrRoughness, props.roi.height),
-  [PROP_MESSAGE] = G_STRUCT_OFFSET (SrRoughness, message),
-  [PROP_SCALE_MODE] = G_STRUCT_OFFSET (SrRoughness, scale_mode),
-  [PROP_SCALE_MIN] = G_STRUCT_OFFSET (SrRoughness, props.ap.scale_min),
-  [PROP_SCALE_MAX] = G_STRUCT_OFFSET (SrRoughness, props.ap.scale_max),
-  [PROP_COLORMAP] = G_STRUCT_OFFSET (SrRoughness, props.ap.cmap),
-  [PROP_ALPHA] = G_STRUCT_OFFSET (SrRoughness, props.ap.alpha),
-  [PROP_VIEW] = G_STRUCT_OFFSET (SrRoughness, props.view),
-  [PROP_ELEVATION] = G_STRUCT_OFFSET (SrRoughness, props.rp.elevation),
-  [PROP_AZIMUTH] = G_STRUCT_OFFSET (SrRoughness, props.rp.azimuth),
-  [PROP_EXAGGERATION] = G_STRUCT_OFFSET (SrRoughness, props.rp.exaggeration),
-  [PROP_LIGHT_ELEVATION] =
-      G_STRUCT_OFFSET (SrRoughness, props.rp.light_elevation),
-  [PROP_LIGHT_AZIMUTH] = G_STRUCT_OFFSET (SrRoughness, props.rp.light_azimuth),
-};
-
+/* The enum properties are kept as ints (skinprops.h). */
 G_STATIC_ASSERT (sizeof (SrRoughnessScaleMode) == sizeof (gint)
     && sizeof (SrColormap) == sizeof (gint)
     && sizeof (SrView) == sizeof (gint));
-
-static void
-sr_roughness_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrRoughness *self = SR_ROUGHNESS (object);
-  GType t = G_PARAM_SPEC_VALUE_TYPE (pspec);
-  guint8 *f;
-
-  if (prop_id == PROP_0 || prop_id >= G_N_ELEMENTS (prop_offset)) {
-    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-    return;
-  }
-  f = (guint8 *) self + prop_offset[prop_id];
-  GST_OBJECT_LOCK (self);
-  if (t == G_TYPE_DOUBLE)
-    *(gdouble *) f = g_value_get_double (value);
-  else if (t == G_TYPE_INT)
-    *(gint *) f = g_value_get_int (value);
-  else if (t == G_TYPE_BOOLEAN)
-    *(gboolean *) f = g_value_get_boolean (value);
-  else
-    *(gint *) f = g_value_get_enum (value);
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-sr_roughness_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrRoughness *self = SR_ROUGHNESS (object);
-  GType t = G_PARAM_SPEC_VALUE_TYPE (pspec);
-  const guint8 *f;
-
-  if (prop_id == PROP_0 || prop_id >= G_N_ELEMENTS (prop_offset)) {
-    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-    return;
-  }
-  f = (const guint8 *) self + prop_offset[prop_id];
-  GST_OBJECT_LOCK (self);
-  if (t == G_TYPE_DOUBLE)
-    g_value_set_double (value, *(const gdouble *) f);
-  else if (t == G_TYPE_INT)
-    g_value_set_int (value, *(const gint *) f);
-  else if (t == G_TYPE_BOOLEAN)
-    g_value_set_boolean (value, *(const gboolean *) f);
-  else
-    g_value_set_enum (value, *(const gint *) f);
-  GST_OBJECT_UNLOCK (self);
-}
 
 static void
 sr_roughness_finalize (GObject * object)
@@ -773,16 +693,13 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   GObjectClass *gobject_class = G_OBJECT_CLASS (klass);
   GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
   GstBaseTransformClass *bt_class = GST_BASE_TRANSFORM_CLASS (klass);
-  const GParamFlags rw = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
-#define INSTALL(id, spec) \
-  g_object_class_install_property (gobject_class, id, spec)
+  const GParamFlags rw = SR_PROP_MUTABLE_FLAGS;
+#define INSTALL(id, field, spec) sr_props_install (gobject_class, id, \
+      G_STRUCT_OFFSET (SrRoughness, field), spec)
 
   GST_DEBUG_CATEGORY_INIT (sr_roughness_debug, "roughness", 0,
       "skin roughness from the height mesh");
 
-  gobject_class->set_property = sr_roughness_set_property;
-  gobject_class->get_property = sr_roughness_get_property;
   gobject_class->finalize = sr_roughness_finalize;
 
   gst_element_class_add_static_pad_template (element_class, &sink_template);
@@ -793,75 +710,93 @@ sr_roughness_class_init (SrRoughnessClass * klass)
       "the height mesh, with ISO 25178 statistics on the bus, as an "
       "annotated video or a surface field (z, K, R)", "skinrough");
 
-  INSTALL (PROP_PIXEL_SIZE, g_param_spec_double ("pixel-size", "Pixel size",
+  INSTALL (PROP_PIXEL_SIZE, props.p,
+      g_param_spec_double ("pixel-size", "Pixel size",
           "Mesh spacing: the length of one pixel on the skin, in the unit "
           "the heights are in (e.g. mm per pixel). Range 1e-12 .. 1e12, "
           "default 1", 1e-12, 1e12, DEFAULT_PIXEL_SIZE, rw));
-  INSTALL (PROP_FORM_DEGREE, g_param_spec_int ("form-degree", "Form degree",
+  INSTALL (PROP_FORM_DEGREE, form_degree,
+      g_param_spec_int ("form-degree", "Form degree",
           "Total degree of the least-squares polynomial form removed from "
           "the heights before Sa, Sq, Ssk, Sku, Sz (0 = mean only, 2 = "
           "1, x, y, x^2, xy, y^2). Range 0 .. 4, default 2", 0,
           SR_FORM_DEGREE_MAX, DEFAULT_FORM_DEGREE, rw));
-  INSTALL (PROP_ROI_X, g_param_spec_int ("roi-x", "ROI x",
+  INSTALL (PROP_ROI_X, props.roi.x,
+      g_param_spec_int ("roi-x", "ROI x",
           "Left edge of the region of interest, pixels of the input frame. "
           "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_Y, g_param_spec_int ("roi-y", "ROI y",
+  INSTALL (PROP_ROI_Y, props.roi.y,
+      g_param_spec_int ("roi-y", "ROI y",
           "Top edge of the region of interest, pixels of the input frame. "
           "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_WIDTH, g_param_spec_int ("roi-width", "ROI width",
+  INSTALL (PROP_ROI_WIDTH, props.roi.width,
+      g_param_spec_int ("roi-width", "ROI width",
           "Width of the region of interest in pixels; it holds the vertices "
           "roi-x .. roi-x + roi-width. 0 = no region. Range 0 .. 32767, "
           "default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_HEIGHT, g_param_spec_int ("roi-height", "ROI height",
+  INSTALL (PROP_ROI_HEIGHT, props.roi.height,
+      g_param_spec_int ("roi-height", "ROI height",
           "Height of the region of interest in pixels; it holds the "
           "vertices roi-y .. roi-y + roi-height. 0 = no region. Range "
           "0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_MESSAGE, g_param_spec_boolean ("message", "Message",
+  INSTALL (PROP_MESSAGE, message,
+      g_param_spec_boolean ("message", "Message",
           "Post a 'roughness' element message with the statistics for "
           "every frame. Default true", DEFAULT_MESSAGE, rw));
-  INSTALL (PROP_SCALE_MODE, g_param_spec_enum ("scale-mode", "Scale mode",
+  INSTALL (PROP_SCALE_MODE, scale_mode,
+      g_param_spec_enum ("scale-mode", "Scale mode",
           "Colour scale of the roughness map: auto (per frame) or fixed "
           "(scale-min .. scale-max, no flicker). Default auto",
           SR_TYPE_ROUGHNESS_SCALE_MODE, DEFAULT_SCALE_MODE, rw));
-  INSTALL (PROP_SCALE_MIN, g_param_spec_double ("scale-min", "Scale minimum",
+  INSTALL (PROP_SCALE_MIN, props.ap.scale_min,
+      g_param_spec_double ("scale-min", "Scale minimum",
           "Roughness R (radians) shown at the bottom of the colour bar in "
           "fixed mode. Default 0", -G_MAXDOUBLE, G_MAXDOUBLE,
           DEFAULT_SCALE_MIN, rw));
-  INSTALL (PROP_SCALE_MAX, g_param_spec_double ("scale-max", "Scale maximum",
+  INSTALL (PROP_SCALE_MAX, props.ap.scale_max,
+      g_param_spec_double ("scale-max", "Scale maximum",
           "Roughness R (radians) shown at the top of the colour bar in "
           "fixed mode. Default 0.005 (suits the uncalibrated chain, pixel-size = "
           "height-scale = 1)", -G_MAXDOUBLE, G_MAXDOUBLE,
           DEFAULT_SCALE_MAX, rw));
-  INSTALL (PROP_COLORMAP, g_param_spec_enum ("colormap", "Colour map",
+  INSTALL (PROP_COLORMAP, props.ap.cmap,
+      g_param_spec_enum ("colormap", "Colour map",
           "Colour map of the roughness overlay (OpenCV's). Default viridis",
           SR_TYPE_ROUGHNESS_COLORMAP, DEFAULT_COLORMAP, rw));
-  INSTALL (PROP_ALPHA, g_param_spec_double ("alpha", "Overlay alpha",
+  INSTALL (PROP_ALPHA, props.ap.alpha,
+      g_param_spec_double ("alpha", "Overlay alpha",
           "Weight of the colour map over the source frame: 0 = frame only, "
           "1 = map only. Range 0 .. 1, default 0.6", 0.0, 1.0,
           DEFAULT_ALPHA, rw));
-  INSTALL (PROP_VIEW, g_param_spec_enum ("view", "View",
+  INSTALL (PROP_VIEW, props.view,
+      g_param_spec_enum ("view", "View",
           "map (the roughness map over the camera frame), relief (shaded 3D "
           "view of the mesh coloured by R) or split (both side by side), all "
           "at the same size. Default map", SR_TYPE_ROUGHNESS_VIEW,
           DEFAULT_VIEW, rw));
-  INSTALL (PROP_ELEVATION, g_param_spec_double ("elevation", "Relief elevation",
+  INSTALL (PROP_ELEVATION, props.rp.elevation,
+      g_param_spec_double ("elevation", "Relief elevation",
           "Angle of the relief's line of sight above the skin, degrees (90 = "
           "from straight above). Range 5 .. 90, default 40", 5, 90, 40, rw));
-  INSTALL (PROP_AZIMUTH, g_param_spec_double ("azimuth", "Relief azimuth",
+  INSTALL (PROP_AZIMUTH, props.rp.azimuth,
+      g_param_spec_double ("azimuth", "Relief azimuth",
           "Where the relief's viewer stands, degrees: 0 beyond the bottom edge "
           "of the frame, 90 beyond its right edge. Default 0", -360, 360, 0,
           rw));
-  INSTALL (PROP_EXAGGERATION, g_param_spec_double ("exaggeration",
+  INSTALL (PROP_EXAGGERATION, props.rp.exaggeration,
+      g_param_spec_double ("exaggeration",
           "Height exaggeration",
           "Relief heights: 0 = automatic per frame (6 standard deviations "
           "of z span a sixth of the frame), > 0 = that many times the "
           "true shape (z / pixel-size), steady for recordings. Range "
           "0 .. 1e6, default 0", 0.0, 1e6, 0.0, rw));
-  INSTALL (PROP_LIGHT_ELEVATION, g_param_spec_double ("light-elevation",
+  INSTALL (PROP_LIGHT_ELEVATION, props.rp.light_elevation,
+      g_param_spec_double ("light-elevation",
           "Light elevation",
           "Height of the relief's light above the skin, degrees. Default 45",
           0, 90, 45, rw));
-  INSTALL (PROP_LIGHT_AZIMUTH, g_param_spec_double ("light-azimuth",
+  INSTALL (PROP_LIGHT_AZIMUTH, props.rp.light_azimuth,
+      g_param_spec_double ("light-azimuth",
           "Light azimuth",
           "Where the relief's light comes from, degrees as for azimuth, fixed "
           "to the skin. Default -45 (front left)", -360, 360, -45, rw));
@@ -871,7 +806,7 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   bt_class->get_unit_size = GST_DEBUG_FUNCPTR (sr_roughness_get_unit_size);
   bt_class->set_caps = GST_DEBUG_FUNCPTR (sr_roughness_set_caps);
   bt_class->decide_allocation =
-      GST_DEBUG_FUNCPTR (sr_roughness_decide_allocation);
+      GST_DEBUG_FUNCPTR (sr_field_decide_allocation);
   bt_class->transform_meta = GST_DEBUG_FUNCPTR (sr_roughness_transform_meta);
   bt_class->transform = GST_DEBUG_FUNCPTR (sr_roughness_transform);
   bt_class->stop = GST_DEBUG_FUNCPTR (sr_roughness_stop);

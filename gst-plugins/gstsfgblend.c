@@ -13,6 +13,7 @@
  * worker too, since freeing an FFTW plan waits for the planner. */
 #include "gstsfgblend.h"
 #include "skinelements.h"
+#include "skinprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sfg_blend_debug);
 #define GST_CAT_DEFAULT sr_sfg_blend_debug
@@ -52,6 +53,9 @@ struct _SrSfgBlend {
   SrSfgSolver *ready;
   GThreadPool *pool;
 };
+
+/* the method property is kept as an int (skinprops.h) */
+G_STATIC_ASSERT (sizeof (SrSfgMethod) == sizeof (gint));
 
 G_DEFINE_TYPE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER);
 GST_ELEMENT_REGISTER_DEFINE (sfgblend, "sfgblend", GST_RANK_NONE,
@@ -315,62 +319,19 @@ sr_sfg_blend_finalize (GObject * object)
 }
 
 static void
-sr_sfg_blend_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrSfgBlend *self = SR_SFG_BLEND (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_METHOD:
-      self->method = g_value_get_enum (value);
-      break;
-    case PROP_HEIGHT_SCALE:
-      self->height_scale = g_value_get_double (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-sr_sfg_blend_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrSfgBlend *self = SR_SFG_BLEND (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_METHOD:
-      g_value_set_enum (value, self->method);
-      break;
-    case PROP_HEIGHT_SCALE:
-      g_value_set_double (value, self->height_scale);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
 sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
+  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
   GST_DEBUG_CATEGORY_INIT (sr_sfg_blend_debug, "sfgblend", 0,
       "skinrough surface from gradients");
-  oc->set_property = sr_sfg_blend_set_property;
-  oc->get_property = sr_sfg_blend_get_property;
   oc->finalize = sr_sfg_blend_finalize;
 
-  g_object_class_install_property (oc, PROP_METHOD,
+  sr_props_install (oc, PROP_METHOD, G_STRUCT_OFFSET (SrSfgBlend, method),
       g_param_spec_enum ("method", "Method",
           "Integrator: dgp (the exact DGP minimiser of eq. 16, holes "
           "allowed), fc (Frankot-Chellappa) or poisson (DCT Poisson, Neumann "
@@ -378,7 +339,8 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
           "beside the stream, which keeps the old one until it is ready. "
           "Default dgp",
           SR_TYPE_SFG_METHOD, DEFAULT_METHOD, flags));
-  g_object_class_install_property (oc, PROP_HEIGHT_SCALE,
+  sr_props_install (oc, PROP_HEIGHT_SCALE,
+      G_STRUCT_OFFSET (SrSfgBlend, height_scale),
       g_param_spec_double ("height-scale", "Height scale",
           "Factor on the output heights (heights are in gradient units "
           "times pixels), -1e9 to 1e9. Default 1", -1e9, 1e9,

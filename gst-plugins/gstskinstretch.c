@@ -241,14 +241,6 @@ sr_skin_stretch_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
 }
 
 static gboolean
-sr_skin_stretch_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_skin_stretch_parent_class)->
-      decide_allocation (trans, query);
-}
-
-static gboolean
 sr_skin_stretch_stop (GstBaseTransform * trans)
 {
   SrSkinStretch *self = SR_SKIN_STRETCH (trans);
@@ -294,7 +286,7 @@ sr_skin_stretch_class_init (SrSkinStretchClass * klass)
   bt->transform = sr_skin_stretch_transform;
   bt->transform_meta = sr_skin_stretch_transform_meta;
   bt->stop = sr_skin_stretch_stop;
-  bt->decide_allocation = sr_skin_stretch_decide_allocation;
+  bt->decide_allocation = sr_field_decide_allocation;
   bt->passthrough_on_same_caps = FALSE;
 }
 

@@ -2,6 +2,7 @@
  * gy plane). The stencil is core/pre/sobel.c; this file is properties and glue. */
 #include "gstsobelgrad.h"
 #include "skinelements.h"
+#include "skinprops.h"
 #include "pre/sobel.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sobel_grad_debug);
@@ -83,68 +84,26 @@ sr_sobel_grad_finalize (GObject * object)
 }
 
 static void
-sr_sobel_grad_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrSobelGrad *self = SR_SOBEL_GRAD (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_SCALE:
-      self->scale = g_value_get_double (value);
-      break;
-    case PROP_SATURATION:
-      self->saturation = g_value_get_double (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-sr_sobel_grad_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrSobelGrad *self = SR_SOBEL_GRAD (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_SCALE:
-      g_value_set_double (value, self->scale);
-      break;
-    case PROP_SATURATION:
-      g_value_set_double (value, self->saturation);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
 sr_sobel_grad_class_init (SrSobelGradClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
+  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
   GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
       "skinrough Sobel gradients");
-  oc->set_property = sr_sobel_grad_set_property;
-  oc->get_property = sr_sobel_grad_get_property;
   oc->finalize = sr_sobel_grad_finalize;
 
-  g_object_class_install_property (oc, PROP_SCALE,
+  sr_props_install (oc, PROP_SCALE, G_STRUCT_OFFSET (SrSobelGrad, scale),
       g_param_spec_double ("scale", "Scale",
           "Factor on the 3x3 Sobel sums (no unit: gradients are intensity "
           "per pixel), -1e6 to 1e6. The default 0.125 makes a ramp "
           "I = a*x give gx = a. Default 0.125", -1e6, 1e6, DEFAULT_SCALE,
           flags));
-  g_object_class_install_property (oc, PROP_SATURATION,
+  sr_props_install (oc, PROP_SATURATION,
+      G_STRUCT_OFFSET (SrSobelGrad, saturation),
       g_param_spec_double ("saturation", "Saturation",
           "Intensity (0 to 1) at or above which a pixel counts as a specular "
           "highlight and gets NaN in gx and gy, so the surface solver leaves "

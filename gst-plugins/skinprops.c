@@ -1,0 +1,72 @@
+/* skinprops.c: see skinprops.h. The field's offset rides on the param
+ * spec as qdata (never 0: offset 0 is the parent instance). */
+#include "skinprops.h"
+
+G_DEFINE_QUARK (sr-props-field-offset, sr_props_offset);
+
+void
+sr_props_install (GObjectClass * oc, guint prop_id, gsize offset,
+    GParamSpec * pspec)
+{
+  g_param_spec_set_qdata (pspec, sr_props_offset_quark (),
+      GSIZE_TO_POINTER (offset));
+  oc->set_property = sr_props_set;
+  oc->get_property = sr_props_get;
+  g_object_class_install_property (oc, prop_id, pspec);
+}
+
+/* The field of pspec in object, or NULL (with the warning) when pspec was
+ * not installed by sr_props_install or holds a type it does not keep. */
+static gpointer
+field_of (GObject * object, guint prop_id, GParamSpec * pspec)
+{
+  gsize offset = GPOINTER_TO_SIZE (g_param_spec_get_qdata (pspec,
+          sr_props_offset_quark ()));
+  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  if (offset == 0 || (t != G_TYPE_DOUBLE && t != G_TYPE_INT &&
+          t != G_TYPE_BOOLEAN && t != G_TYPE_ENUM)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return NULL;
+  }
+  return (guint8 *) object + offset;
+}
+
+void
+sr_props_set (GObject * object, guint prop_id, const GValue * value,
+    GParamSpec * pspec)
+{
+  gpointer f = field_of (object, prop_id, pspec);
+  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  if (!f)
+    return;
+  GST_OBJECT_LOCK (object);
+  if (t == G_TYPE_DOUBLE)
+    *(gdouble *) f = g_value_get_double (value);
+  else if (t == G_TYPE_INT)
+    *(gint *) f = g_value_get_int (value);
+  else if (t == G_TYPE_BOOLEAN)
+    *(gboolean *) f = g_value_get_boolean (value);
+  else
+    *(gint *) f = g_value_get_enum (value);
+  GST_OBJECT_UNLOCK (object);
+}
+
+void
+sr_props_get (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec)
+{
+  gpointer f = field_of (object, prop_id, pspec);
+  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  if (!f)
+    return;
+  GST_OBJECT_LOCK (object);
+  if (t == G_TYPE_DOUBLE)
+    g_value_set_double (value, *(const gdouble *) f);
+  else if (t == G_TYPE_INT)
+    g_value_set_int (value, *(const gint *) f);
+  else if (t == G_TYPE_BOOLEAN)
+    g_value_set_boolean (value, *(const gboolean *) f);
+  else
+    g_value_set_enum (value, *(const gint *) f);
+  GST_OBJECT_UNLOCK (object);
+}
