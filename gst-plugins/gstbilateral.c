@@ -80,7 +80,6 @@ sr_bilateral_class_init (SrBilateralClass * klass)
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
   GST_DEBUG_CATEGORY_INIT (sr_bilateral_debug, "bilateral", 0,
       "skinrough bilateral filter");
@@ -89,19 +88,20 @@ sr_bilateral_class_init (SrBilateralClass * klass)
       g_param_spec_int ("radius", "Radius",
           "Window radius in pixels, 0 to 50: the circular window "
           "dx^2 + dy^2 <= radius^2 (eq. 3). 0 passes frames through "
-          "unchanged. Default 5", 0, 50, DEFAULT_RADIUS, flags));
+          "unchanged. Default 5", 0, 50, DEFAULT_RADIUS,
+          SR_PROP_MUTABLE_FLAGS));
   sr_props_install (oc, PROP_SIGMA_SPACE,
       G_STRUCT_OFFSET (SrBilateral, sigma_space),
       g_param_spec_double ("sigma-space", "Spatial sigma",
           "Standard deviation of the spatial Gaussian exp(-d^2/(2 s^2)) in "
           "pixels, 0.01 to 1000. Default 2.0", 0.01, 1000.0,
-          DEFAULT_SIGMA_SPACE, flags));
+          DEFAULT_SIGMA_SPACE, SR_PROP_MUTABLE_FLAGS));
   sr_props_install (oc, PROP_SIGMA_RANGE,
       G_STRUCT_OFFSET (SrBilateral, sigma_range),
       g_param_spec_double ("sigma-range", "Range sigma",
           "Standard deviation of the range Gaussian in intensity units (the "
           "field is in [0,1]), 0.0001 to 1000. Default 0.15", 0.0001, 1000.0,
-          DEFAULT_SIGMA_RANGE, flags));
+          DEFAULT_SIGMA_RANGE, SR_PROP_MUTABLE_FLAGS));
 
   sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_INTENSITY,
       0);

@@ -168,6 +168,16 @@ sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
   return sr_caps_buffer_size (caps, size);
 }
 
+void
+sr_field_transform_class_init (GstBaseTransformClass * bt)
+{
+  bt->transform_size = sr_field_transform_size;
+  bt->get_unit_size = sr_field_get_unit_size;
+  /* frames reuse pooled memory unless downstream brings its own pool */
+  bt->decide_allocation = sr_field_decide_allocation;
+  bt->passthrough_on_same_caps = FALSE;
+}
+
 static GstFlowReturn
 sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     GstBuffer * outbuf)
@@ -231,16 +241,12 @@ static void
 sr_field_filter_class_init (SrFieldFilterClass * klass)
 {
   GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
+  sr_field_transform_class_init (bt);
   bt->transform_caps = sr_field_filter_transform_caps;
   bt->set_caps = sr_field_filter_set_caps;
-  bt->transform_size = sr_field_transform_size;
-  bt->get_unit_size = sr_field_get_unit_size;
   bt->transform = sr_field_filter_transform;
   bt->transform_meta = sr_field_filter_transform_meta;
   bt->stop = sr_field_filter_stop;
-    /* frames reuse pooled memory unless downstream brings its own pool */
-  bt->decide_allocation = sr_field_decide_allocation;
-  bt->passthrough_on_same_caps = FALSE;
 }
 
 static void

@@ -45,6 +45,11 @@ gboolean sr_field_transform_size (GstBaseTransform * trans,
 gboolean sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
     gsize * size);
 
+/* Sets the two above, sr_field_decide_allocation (fieldpool.h) and
+ * passthrough_on_same_caps = FALSE: what such a transform shares; call in
+ * class_init before setting its own functions. */
+void sr_field_transform_class_init (GstBaseTransformClass * bt);
+
 /* The negotiated formats (valid after setup). */
 const SrFieldInfo *sr_field_filter_get_in_info (SrFieldFilter * filter);
 const SrFieldInfo *sr_field_filter_get_out_info (SrFieldFilter * filter);

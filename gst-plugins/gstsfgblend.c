@@ -57,7 +57,9 @@ struct _SrSfgBlend {
 /* the method property is kept as an int (skinprops.h) */
 G_STATIC_ASSERT (sizeof (SrSfgMethod) == sizeof (gint));
 
-G_DEFINE_TYPE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER);
+G_DEFINE_TYPE_WITH_CODE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER,
+    GST_DEBUG_CATEGORY_INIT (sr_sfg_blend_debug, "sfgblend", 0,
+        "skinrough surface from gradients"));
 GST_ELEMENT_REGISTER_DEFINE (sfgblend, "sfgblend", GST_RANK_NONE,
     SR_TYPE_SFG_BLEND);
 
@@ -322,13 +324,8 @@ static void
 sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
-  GST_DEBUG_CATEGORY_INIT (sr_sfg_blend_debug, "sfgblend", 0,
-      "skinrough surface from gradients");
   oc->finalize = sr_sfg_blend_finalize;
 
   sr_props_install (oc, PROP_METHOD, G_STRUCT_OFFSET (SrSfgBlend, method),
@@ -338,19 +335,21 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
           "borders). May change while PLAYING: the new solver is prepared "
           "beside the stream, which keeps the old one until it is ready. "
           "Default dgp",
-          SR_TYPE_SFG_METHOD, DEFAULT_METHOD, flags));
+          SR_TYPE_SFG_METHOD, DEFAULT_METHOD,
+          SR_PROP_MUTABLE_FLAGS));
   sr_props_install (oc, PROP_HEIGHT_SCALE,
       G_STRUCT_OFFSET (SrSfgBlend, height_scale),
       g_param_spec_double ("height-scale", "Height scale",
           "Factor on the output heights (heights are in gradient units "
           "times pixels), -1e9 to 1e9. Default 1", -1e9, 1e9,
-          DEFAULT_HEIGHT_SCALE, flags));
+          DEFAULT_HEIGHT_SCALE, SR_PROP_MUTABLE_FLAGS));
 
   sr_field_filter_class_set_kinds (fc, SR_FIELD_GRADIENT, SR_FIELD_HEIGHT, 1);
   fc->setup = sr_sfg_blend_setup;
   fc->process = sr_sfg_blend_process;
-  bt->stop = sr_sfg_blend_stop;
-  gst_element_class_set_static_metadata (ec, "Surface from gradients",
+  GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sfg_blend_stop;
+  gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
+      "Surface from gradients",
       "Filter/Analyzer",
       "Height of the facet corners, (W+1)x(H+1), from a W x H gradient field "
       "by discrete geometry processing (local shaping, then the exact global "

@@ -279,15 +279,12 @@ sr_skin_stretch_class_init (SrSkinStretchClass * klass)
       "gives zeros. Attaches the source frame for later annotation.",
       "skinrough");
 
+  sr_field_transform_class_init (bt);  /* sizes: video in, field out */
   bt->transform_caps = sr_skin_stretch_transform_caps;
   bt->set_caps = sr_skin_stretch_set_caps;
-  bt->transform_size = sr_field_transform_size;   /* video in, field out */
-  bt->get_unit_size = sr_field_get_unit_size;
   bt->transform = sr_skin_stretch_transform;
   bt->transform_meta = sr_skin_stretch_transform_meta;
   bt->stop = sr_skin_stretch_stop;
-  bt->decide_allocation = sr_field_decide_allocation;
-  bt->passthrough_on_same_caps = FALSE;
 }
 
 static void

@@ -25,7 +25,9 @@ struct _SrSobelGrad {
   gfloat *scratch;              /* 2 * width floats */
 };
 
-G_DEFINE_TYPE (SrSobelGrad, sr_sobel_grad, SR_TYPE_FIELD_FILTER);
+G_DEFINE_TYPE_WITH_CODE (SrSobelGrad, sr_sobel_grad, SR_TYPE_FIELD_FILTER,
+    GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
+        "skinrough Sobel gradients"));
 GST_ELEMENT_REGISTER_DEFINE (sobelgrad, "sobelgrad", GST_RANK_NONE,
     SR_TYPE_SOBEL_GRAD);
 
@@ -87,13 +89,8 @@ static void
 sr_sobel_grad_class_init (SrSobelGradClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
   SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = SR_PROP_MUTABLE_FLAGS;
 
-  GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
-      "skinrough Sobel gradients");
   oc->finalize = sr_sobel_grad_finalize;
 
   sr_props_install (oc, PROP_SCALE, G_STRUCT_OFFSET (SrSobelGrad, scale),
@@ -101,21 +98,22 @@ sr_sobel_grad_class_init (SrSobelGradClass * klass)
           "Factor on the 3x3 Sobel sums (no unit: gradients are intensity "
           "per pixel), -1e6 to 1e6. The default 0.125 makes a ramp "
           "I = a*x give gx = a. Default 0.125", -1e6, 1e6, DEFAULT_SCALE,
-          flags));
+          SR_PROP_MUTABLE_FLAGS));
   sr_props_install (oc, PROP_SATURATION,
       G_STRUCT_OFFSET (SrSobelGrad, saturation),
       g_param_spec_double ("saturation", "Saturation",
           "Intensity (0 to 1) at or above which a pixel counts as a specular "
           "highlight and gets NaN in gx and gy, so the surface solver leaves "
           "it out; 0 turns this off. Default 0 (off)", 0.0, 1.0,
-          DEFAULT_SATURATION, flags));
+          DEFAULT_SATURATION, SR_PROP_MUTABLE_FLAGS));
 
   sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_GRADIENT,
       0);
   fc->setup = sr_sobel_grad_setup;
   fc->process = sr_sobel_grad_process;
-  bt->stop = sr_sobel_grad_stop;
-  gst_element_class_set_static_metadata (ec, "Sobel gradient",
+  GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sobel_grad_stop;
+  gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
+      "Sobel gradient",
       "Filter/Analyzer",
       "Gradient field of the intensity (eqs. 7-11): gx and gy by the 3x3 "
       "Sobel kernels with reflect-101 borders, times scale; gx plane then "

@@ -15,31 +15,10 @@ sr_props_install (GObjectClass * oc, guint prop_id, gsize offset,
   g_object_class_install_property (oc, prop_id, pspec);
 }
 
-/* The field of pspec in object, or NULL (with the warning) when pspec was
- * not installed by sr_props_install or holds a type it does not keep. */
-static gpointer
-field_of (GObject * object, guint prop_id, GParamSpec * pspec)
+/* value -> field, for a field of fundamental type t */
+static void
+put (gpointer f, GType t, const GValue * value)
 {
-  gsize offset = GPOINTER_TO_SIZE (g_param_spec_get_qdata (pspec,
-          sr_props_offset_quark ()));
-  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
-  if (offset == 0 || (t != G_TYPE_DOUBLE && t != G_TYPE_INT &&
-          t != G_TYPE_BOOLEAN && t != G_TYPE_ENUM)) {
-    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-    return NULL;
-  }
-  return (guint8 *) object + offset;
-}
-
-void
-sr_props_set (GObject * object, guint prop_id, const GValue * value,
-    GParamSpec * pspec)
-{
-  gpointer f = field_of (object, prop_id, pspec);
-  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
-  if (!f)
-    return;
-  GST_OBJECT_LOCK (object);
   if (t == G_TYPE_DOUBLE)
     *(gdouble *) f = g_value_get_double (value);
   else if (t == G_TYPE_INT)
@@ -48,18 +27,12 @@ sr_props_set (GObject * object, guint prop_id, const GValue * value,
     *(gboolean *) f = g_value_get_boolean (value);
   else
     *(gint *) f = g_value_get_enum (value);
-  GST_OBJECT_UNLOCK (object);
 }
 
-void
-sr_props_get (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
+/* field -> value */
+static void
+take (gconstpointer f, GType t, GValue * value)
 {
-  gpointer f = field_of (object, prop_id, pspec);
-  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
-  if (!f)
-    return;
-  GST_OBJECT_LOCK (object);
   if (t == G_TYPE_DOUBLE)
     g_value_set_double (value, *(const gdouble *) f);
   else if (t == G_TYPE_INT)
@@ -68,5 +41,43 @@ sr_props_get (GObject * object, guint prop_id, GValue * value,
     g_value_set_boolean (value, *(const gboolean *) f);
   else
     g_value_set_enum (value, *(const gint *) f);
+}
+
+/* Copies between value and the field of pspec under the object lock; the
+ * warning for a pspec not installed by sr_props_install or of a type it
+ * does not keep. */
+static void
+transfer (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec, gboolean to_field)
+{
+  gsize offset = GPOINTER_TO_SIZE (g_param_spec_get_qdata (pspec,
+          sr_props_offset_quark ()));
+  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  guint8 *f = (guint8 *) object + offset;
+
+  if (offset == 0 || (t != G_TYPE_DOUBLE && t != G_TYPE_INT &&
+          t != G_TYPE_BOOLEAN && t != G_TYPE_ENUM)) {
+    G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
+    return;
+  }
+  GST_OBJECT_LOCK (object);
+  if (to_field)
+    put (f, t, value);
+  else
+    take (f, t, value);
   GST_OBJECT_UNLOCK (object);
+}
+
+void
+sr_props_set (GObject * object, guint prop_id, const GValue * value,
+    GParamSpec * pspec)
+{
+  transfer (object, prop_id, (GValue *) value, pspec, TRUE);
+}
+
+void
+sr_props_get (GObject * object, guint prop_id, GValue * value,
+    GParamSpec * pspec)
+{
+  transfer (object, prop_id, value, pspec, FALSE);
 }
