@@ -16,7 +16,8 @@
 #define MAX_ITER 500
 
 struct SrDgpPlan {
-  int w, h, nv, nf;
+  SR_SFG_PLAN_HEAD;
+  int nv, nf;
   unsigned flags;
   int threads;
   SrDgpStats stats;
@@ -54,8 +55,6 @@ sr_dgp_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
   p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
   if (!p)
     return NULL;
-  p->w = w;
-  p->h = h;
   p->nv = (w + 1) * (h + 1);
   p->nf = w * h;
   p->flags = flags;

@@ -21,7 +21,8 @@
 #include <stdlib.h>
 
 struct SrFcPlan {
-  int w, h, nc;                 /* nc = W/2 + 1 complex columns */
+  SR_SFG_PLAN_HEAD;
+  int nc;                       /* W/2 + 1 complex columns */
   double *gx, *gy, *zc;         /* W*H */
   fftw_complex *cx, *cy;        /* H*nc */
   double *wx, *wy;              /* angular frequencies */
@@ -61,8 +62,6 @@ sr_fc_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
   p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
   if (!p)
     return NULL;
-  p->w = w;
-  p->h = h;
   p->nc = w / 2 + 1;
   n = (size_t) w * h;
   ncx = (size_t) h * p->nc;

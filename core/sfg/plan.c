@@ -19,13 +19,17 @@ sr_sfg_check_size (int w, int h, SrError * err)
 void *
 sr_sfg_plan_calloc (size_t size, int w, int h, SrError * err)
 {
-  void *p;
+  SrSfgPlanHead *p;
   if (sr_sfg_check_size (w, h, err) != SR_OK)
     return NULL;
   p = calloc (1, size);
-  if (!p)
+  if (!p) {
     sr_error_set (err, SR_ERR_NOMEM, "out of memory for the plan of a %dx%d "
         "gradient field", w, h);
+    return NULL;
+  }
+  p->w = w;
+  p->h = h;
   return p;
 }
 

@@ -1,6 +1,7 @@
 /* sfg/plan.h: what every surface-from-gradients plan shares: the size a
- * gradient field may have, the zeroed allocation of the plan, and the FFTW
- * plan mode that the common flag bits ask for. */
+ * gradient field may have, the field size at the head of the plan, the
+ * zeroed allocation of the plan, and the FFTW plan mode that the common
+ * flag bits ask for. */
 #ifndef SR_SFG_PLAN_H
 #define SR_SFG_PLAN_H
 
@@ -17,7 +18,15 @@ enum { SR_SFG_FLAG_ESTIMATE = 1 << 1, SR_SFG_FLAG_WISDOM = 1 << 5 };
  * the solvers' 32-bit indexing; SR_ERR_ARG with the sentence otherwise. */
 SrStatus sr_sfg_check_size (int w, int h, SrError * err);
 
-/* The size check, then calloc(1, size); NULL with err set on failure. */
+/* Every plan struct begins with these members, the field size. */
+#define SR_SFG_PLAN_HEAD int w, h
+typedef struct {
+  SR_SFG_PLAN_HEAD;
+} SrSfgPlanHead;
+
+/* The size check, then calloc(1, size) with the head's w and h set; NULL
+ * with err set on failure. size is that of a struct that begins with
+ * SR_SFG_PLAN_HEAD. */
 void *sr_sfg_plan_calloc (size_t size, int w, int h, SrError * err);
 
 /* FFTW plan mode of the flags: ESTIMATE, else WISDOM, else MEASURE. */

@@ -22,7 +22,7 @@
 #include <string.h>
 
 struct SrPoissonPlan {
-  int w, h;
+  SR_SFG_PLAN_HEAD;
   double *gx, *gy, *f;          /* W*H; f is transformed in place */
   double *inv;                  /* W*H: 1 / (eigenvalue * 4WH), 0 at (0,0) */
   double *acc;                  /* (W+1)*(H+1): vertex rule scratch */
@@ -56,8 +56,6 @@ sr_poisson_plan_new (int w, int h, unsigned flags, int threads, SrError * err)
   p = sr_sfg_plan_calloc (sizeof *p, w, h, err);
   if (!p)
     return NULL;
-  p->w = w;
-  p->h = h;
   n = (size_t) w * h;
   p->gx = malloc (sizeof (double) * n);
   p->gy = malloc (sizeof (double) * n);
