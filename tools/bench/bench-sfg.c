@@ -24,21 +24,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 typedef struct {
   double median, p95;
 } Stat;
-
-/* CPU time of this thread in ms: on a loaded machine the wall clock also
- * counts the time other processes held the cores. */
-static double
-cpu_ms (void)
-{
-  struct timespec t;
-  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &t);
-  return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
-}
 
 static Stat
 stat_of (const double *t, int n)
@@ -258,18 +247,18 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
     }
   }
   t0 = sr_bench_now_ms ();
-  c0 = cpu_ms ();
+  c0 = sr_bench_thread_cpu_ms ();
   solve (s, gx, gy, z);
   first = sr_bench_now_ms () - t0;
-  first_cpu = cpu_ms () - c0;
+  first_cpu = sr_bench_thread_cpu_ms () - c0;
   for (int k = 0; k < frames; k++) {
     field (w, h, k + 1, gx, gy);
     holes (w, h, frac, gx);
     t0 = sr_bench_now_ms ();
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     solve (s, gx, gy, z);
     t[k] = sr_bench_now_ms () - t0;
-    tc[k] = cpu_ms () - c0;
+    tc[k] = sr_bench_thread_cpu_ms () - c0;
     sr_dgp_plan_get_stats (sr_sfg_solver_dgp (s), &st);
     iters += st.iterations;
     if (k >= frames - checks) {
@@ -332,10 +321,10 @@ bench_size (int w, int h, int frames, int threads, int do_gemm,
   solve (p, gx, gy, z);
   for (int k = 0; k < frames; k++) {
     t0 = sr_bench_now_ms ();
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     solve (p, gx, gy, z);
     t[k] = sr_bench_now_ms () - t0;
-    tc[k] = cpu_ms () - c0;
+    tc[k] = sr_bench_thread_cpu_ms () - c0;
   }
   dgp = stat_of (t, frames);
   dgp_cpu = stat_of (tc, frames);

@@ -16,18 +16,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "benchutil.h"
 #include "synth/synth.h"
-
-static double
-cpu_ms (void)
-{
-  struct timespec ts;
-  clock_gettime (CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
 
 static void
 report (const char *what, const double *t, const double *c, int n)
@@ -70,7 +61,7 @@ bench_size (int W, int H, int n, int n_slow, SrSynthSceneKind kind,
   printf ("%dx%d, hand-held, specular %g, noise %g:\n", W, H, specular,
       noise);
   printf ("  scene build      %8.2f ms\n", sr_bench_now_ms () - t0);
-  c0 = cpu_ms ();
+  c0 = sr_bench_thread_cpu_ms ();
   t0 = sr_bench_now_ms ();
   r = sr_synth_raster_new (s, err, sizeof err);
   if (!r) {
@@ -78,44 +69,44 @@ bench_size (int W, int H, int n, int n_slow, SrSynthSceneKind kind,
     return 1;
   }
   printf ("  raster build     %8.2f ms  (cpu %8.2f ms, once per scene)\n",
-      sr_bench_now_ms () - t0, cpu_ms () - c0);
+      sr_bench_now_ms () - t0, sr_bench_thread_cpu_ms () - c0);
   sr_synth_light_init (&l);
   l.specular = specular;
   l.noise = noise;
   l.noise_seed = 7;
 
   for (k = 0; k < n_slow; k++) {
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     t0 = sr_bench_now_ms ();
     sr_synth_sample (s, k, vh, ph, gx, gy, pg);
     sr_synth_render (&l, W, H, ph, gx, gy, pg, img, (size_t) W * 3, 3, 0, 1,
         2, -1);
     t[k] = sr_bench_now_ms () - t0;
-    c[k] = cpu_ms () - c0;
+    c[k] = sr_bench_thread_cpu_ms () - c0;
   }
   report ("sample+render", t, c, n_slow);
   for (k = 0; k < n_slow; k++) {
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     t0 = sr_bench_now_ms ();
     sr_synth_render_reference (s, &l, k, img, (size_t) W * 3, 3, 0, 1, 2, -1);
     t[k] = sr_bench_now_ms () - t0;
-    c[k] = cpu_ms () - c0;
+    c[k] = sr_bench_thread_cpu_ms () - c0;
   }
   report ("reference", t, c, n_slow);
   for (k = 0; k < n; k++) {
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     t0 = sr_bench_now_ms ();
     sr_synth_raster_render (r, &l, k, img, (size_t) W * 3, 3, 0, 1, 2, -1);
     t[k] = sr_bench_now_ms () - t0;
-    c[k] = cpu_ms () - c0;
+    c[k] = sr_bench_thread_cpu_ms () - c0;
   }
   report ("raster", t, c, n);
   for (k = 0; k < n_slow; k++) {
-    c0 = cpu_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
     t0 = sr_bench_now_ms ();
     sr_synth_sample (s, k, vh, NULL, NULL, NULL, NULL);
     t[k] = sr_bench_now_ms () - t0;
-    c[k] = cpu_ms () - c0;
+    c[k] = sr_bench_thread_cpu_ms () - c0;
   }
   report ("truth (vertices)", t, c, n_slow);
 
