@@ -25,7 +25,8 @@ skincompare = executable('skincompare', files('cli/skincompare.c'),
 skinsynth = executable('skinsynth', files('cli/skinsynth.c'),
   dependencies : [sr_toolio_dep, sr_synth_dep, sr_rough_dep, sr_io_dep],
   install : true)
-skinrough_tool = executable('skinrough', files('cli/skinrough.c', 'cli/skinplots.c'),
+skinrough_tool = executable('skinrough', files('cli/skinrough.c', 'cli/skinplots.c',
+  'cli/roughmsg.c'),
   c_args : tool_c_args,
   include_directories : include_directories('../gst-plugins'),
   dependencies : [sr_toolio_dep, sr_io_dep, sr_rough_dep, sr_annotate_dep,
@@ -33,7 +34,7 @@ skinrough_tool = executable('skinrough', files('cli/skinrough.c', 'cli/skinplots
   install : true)
 skinhidtest = executable('skinhidtest', files('cli/hidtest.c'),
   dependencies : [sr_toolio_dep, sr_haptics_dep], install : true)
-skinlaunch = executable('skinlaunch', files('cli/skinlaunch.c'),
+skinlaunch = executable('skinlaunch', files('cli/skinlaunch.c', 'cli/roughmsg.c'),
   c_args : tool_c_args,
   dependencies : [gst_dep, sr_toolio_dep], install : true)
 

@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "toolio.h"
+#include "roughmsg.h"
 
 static const char usage[] =
     "NAME\n"
@@ -188,17 +189,9 @@ write_roughness_row (App * app, GstObject * src, const GstStructure * s)
   }
   method = sfg_method (app->pipeline);
   row.method = method;
-  gst_structure_get_double (s, "mean", &row.mean);
-  gst_structure_get_double (s, "variance", &row.variance);
-  gst_structure_get_double (s, "sa", &row.sa);
-  gst_structure_get_double (s, "sq", &row.sq);
-  gst_structure_get_double (s, "ssk", &row.ssk);
-  gst_structure_get_double (s, "sku", &row.sku);
-  gst_structure_get_double (s, "sz", &row.sz);
-  row.has_roi = gst_structure_get_int (s, "roi-x", &row.roi[0]) &&
-      gst_structure_get_int (s, "roi-y", &row.roi[1]) &&
-      gst_structure_get_int (s, "roi-width", &row.roi[2]) &&
-      gst_structure_get_int (s, "roi-height", &row.roi[3]);
+  sr_roughmsg_surface (s, &row.mean, &row.variance, &row.sa, &row.sq,
+      &row.ssk, &row.sku, &row.sz);
+  row.has_roi = sr_roughmsg_roi (s, row.roi);
   if (row.has_roi) {
     gst_structure_get_double (s, "roi-mean", &row.roi_mean);
     gst_structure_get_double (s, "roi-variance", &row.roi_variance);

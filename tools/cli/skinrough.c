@@ -32,6 +32,7 @@
 #include "skinmeta.h"
 #include "skinplots.h"
 #include "toolio.h"
+#include "roughmsg.h"
 
 static const char help_text[] =
     "NAME\n"
@@ -224,16 +225,11 @@ parse_args (int argc, char **argv, Options * o)
   };
   int c, pixel_given = 0;
 
-  memset (o, 0, sizeof (*o));
-  o->method = "dgp";
-  o->pixel_size = 1;
-  o->height_scale = 1;
-  o->form_degree = 2;
-  o->every = 1;
-  o->bil_radius = 5;
-  o->bil_space = 2;
-  o->bil_range = 0.15;
-  o->progress = -1;
+  *o = (Options) {
+    .method = "dgp", .pixel_size = 1, .height_scale = 1, .form_degree = 2,
+    .every = 1, .bil_radius = 5, .bil_space = 2, .bil_range = 0.15,
+    .progress = -1,
+  };
   opterr = 0;
   while ((c = getopt_long (argc, argv, ":o:qh", longopts, NULL)) != -1) {
     switch (c) {
@@ -316,13 +312,8 @@ parse_args (int argc, char **argv, Options * o)
       case 'q':
         o->quiet = 1;
         break;
-      case 'h':
-        sr_cli_help (help_text);
-      case ':':
-        sr_usage_error ("missing value after", argv[optind - 1]);
-        break;
       default:
-        sr_usage_error ("unknown option", argv[optind - 1]);
+        sr_cli_other_option (c, help_text, argv);
     }
   }
   if (optind < argc)
@@ -573,19 +564,11 @@ bus_sync (GstBus * bus, GstMessage * msg, gpointer user_data)
   gst_structure_get_uint64 (s, "timestamp", &st.ts);
   gst_structure_get_uint64 (s, "duration", &st.duration);
   st.mean = st.variance = st.sa = st.sq = st.ssk = st.sku = st.sz = NAN;
-  gst_structure_get_double (s, "mean", &st.mean);
-  gst_structure_get_double (s, "variance", &st.variance);
-  gst_structure_get_double (s, "sa", &st.sa);
-  gst_structure_get_double (s, "sq", &st.sq);
-  gst_structure_get_double (s, "ssk", &st.ssk);
-  gst_structure_get_double (s, "sku", &st.sku);
-  gst_structure_get_double (s, "sz", &st.sz);
+  sr_roughmsg_surface (s, &st.mean, &st.variance, &st.sa, &st.sq, &st.ssk,
+      &st.sku, &st.sz);
   st.has_roi = gst_structure_has_field (s, "roi-mean");
   if (st.has_roi) {
-    gst_structure_get_int (s, "roi-x", &st.roi[0]);
-    gst_structure_get_int (s, "roi-y", &st.roi[1]);
-    gst_structure_get_int (s, "roi-width", &st.roi[2]);
-    gst_structure_get_int (s, "roi-height", &st.roi[3]);
+    sr_roughmsg_roi (s, st.roi);
     st.roi_mean = st.roi_variance = NAN;
     gst_structure_get_double (s, "roi-mean", &st.roi_mean);
     gst_structure_get_double (s, "roi-variance", &st.roi_variance);

@@ -158,14 +158,10 @@ parse_args (int argc, char **argv, Options * o)
   int c, w = 320, h = 240;
   long v;
 
-  memset (o, 0, sizeof (*o));
-  o->count = 1;
-  o->frames = 1;
-  o->seed = 1;
-  o->form_degree = 2;
-  o->pixel_size = 1;
-  o->az = 0;
-  o->el = 90;
+  *o = (Options) {
+    .count = 1, .frames = 1, .seed = 1, .form_degree = 2, .pixel_size = 1,
+    .az = 0, .el = 90,
+  };
   sr_synth_params_init (&o->p, w, h);
   o->p.scene = SR_SYNTH_SCENE_MIXED;
   sr_synth_light_init (&o->light);
@@ -269,13 +265,8 @@ parse_args (int argc, char **argv, Options * o)
         if (sr_parse_int (optarg, 0, SR_FORM_DEGREE_MAX, &o->form_degree))
           sr_usage_error ("--form-degree wants 0..4, not", optarg);
         break;
-      case 'h':
-        sr_cli_help (help_text);
-      case ':':
-        sr_usage_error ("missing value after", argv[optind - 1]);
-        break;
       default:
-        sr_usage_error ("unknown option", argv[optind - 1]);
+        sr_cli_other_option (c, help_text, argv);
     }
   }
   if (optind < argc)

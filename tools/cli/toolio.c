@@ -2,6 +2,7 @@
 #include "toolio.h"
 
 #include <errno.h>
+#include <getopt.h>
 #include <glib/gstdio.h>
 #include <math.h>
 #include <stdio.h>
@@ -46,6 +47,15 @@ sr_cli_help (const char *text)
 {
   fputs (text, stdout);
   exit (fflush (stdout) == 0 ? 0 : 1);
+}
+
+void
+sr_cli_other_option (int c, const char *help_text, char *const *argv)
+{
+  if (c == 'h')
+    sr_cli_help (help_text);
+  sr_usage_error (c == ':' ? "missing value after" : "unknown option",
+      argv[optind - 1]);
 }
 
 int

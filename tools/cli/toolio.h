@@ -21,6 +21,12 @@ int sr_usage_message (const char *msg, const char *arg);
 G_GNUC_NORETURN void sr_usage_error (const char *msg, const char *arg);
 /* Prints the manual on standard output and exits 0. */
 G_GNUC_NORETURN void sr_cli_help (const char *text);
+/* The rest of a getopt_long loop whose optstring starts with ':' and has
+ * 'h' for --help: for c == 'h' the manual (sr_cli_help), for ':' "missing
+ * value after" and for anything else "unknown option", naming the
+ * argument getopt stopped at (argv[optind - 1]). */
+G_GNUC_NORETURN void sr_cli_other_option (int c, const char *help_text,
+    char *const *argv);
 
 /* Exactly n comma-separated numbers: "5,2,0.15". 0 or -1. */
 int sr_parse_doubles (const char *s, int n, double *out);
