@@ -106,30 +106,19 @@ sr_synth_lesion_name (SrSynthLesionKind k)
 void
 sr_synth_params_init (SrSynthParams * p, int width, int height)
 {
-  memset (p, 0, sizeof (*p));
-  p->seed = 1;
-  p->width = width;
-  p->height = height;
-  p->scene = SR_SYNTH_SCENE_NORMAL;
-  p->n_lesions = -1;
-  p->site = SR_SYNTH_SITE_FOREARM;
-  p->furrow_depth = 1.2;
-  p->furrow_width = 1.6;
-  p->furrow_spacing = 28.0;
-  p->secondary_depth = 0.4;
-  p->secondary_width = 0.7;
-  p->pore_fraction = 0.35;
-  p->pore_depth = 1.0;
-  p->pore_radius = 1.2;
-  p->hair_density = 0;
-  p->lesion_pigment = 1.0;
-  p->form = SR_SYNTH_FORM_DOME;
-  p->curvature = 3.0;
-  p->lesion_size = 0.16;
-  p->lesion_roughness = 1.0;
-  p->motion = SR_SYNTH_MOTION_NONE;
-  p->motion_shift = 6.0;
-  p->motion_rotation = 2.0;
+  *p = (SrSynthParams) {
+    .seed = 1, .width = width, .height = height,
+    .scene = SR_SYNTH_SCENE_NORMAL, .n_lesions = -1,
+    .site = SR_SYNTH_SITE_FOREARM,
+    .furrow_depth = 1.2, .furrow_width = 1.6, .furrow_spacing = 28.0,
+    .secondary_depth = 0.4, .secondary_width = 0.7,
+    .pore_fraction = 0.35, .pore_depth = 1.0, .pore_radius = 1.2,
+    .hair_density = 0, .lesion_pigment = 1.0,
+    .form = SR_SYNTH_FORM_DOME, .curvature = 3.0,
+    .lesion_size = 0.16, .lesion_roughness = 1.0,
+    .motion = SR_SYNTH_MOTION_NONE, .motion_shift = 6.0,
+    .motion_rotation = 2.0,
+  };
 }
 
 static int

@@ -37,45 +37,60 @@ get_u32 (const uint8_t * b)
       | ((uint32_t) b[3] << 24);
 }
 
+/* The layout both reports share: report id, protocol version, a 16-bit
+ * word at 2 (flags or status), the sequence number at 4, three signed
+ * 32-bit axis values at 8 (force or position) and a 32-bit word at 20
+ * (force limit or buttons), little-endian; the rest of the report zero. */
+static void
+put_report (uint8_t * buf, uint8_t id, uint16_t word, uint32_t seq,
+    const int32_t axis[3], uint32_t word20)
+{
+  memset (buf, 0, SR_HID_REPORT_SIZE);
+  buf[0] = id;
+  buf[1] = SR_HID_PROTOCOL_VERSION;
+  put_u16 (buf + 2, word);
+  put_u32 (buf + 4, seq);
+  for (int a = 0; a < 3; a++)
+    put_u32 (buf + 8 + 4 * a, (uint32_t) axis[a]);
+  put_u32 (buf + 20, word20);
+}
+
+/* The same fields out of at least min_len bytes of report id; -1 when the
+ * bytes are not that report of this protocol version. */
+static int
+get_report (const uint8_t * buf, size_t len, size_t min_len, uint8_t id,
+    uint16_t * word, uint32_t * seq, int32_t axis[3], uint32_t * word20)
+{
+  if (len < min_len || buf[0] != id || buf[1] != SR_HID_PROTOCOL_VERSION)
+    return -1;
+  *word = get_u16 (buf + 2);
+  *seq = get_u32 (buf + 4);
+  for (int a = 0; a < 3; a++)
+    axis[a] = (int32_t) get_u32 (buf + 8 + 4 * a);
+  *word20 = get_u32 (buf + 20);
+  return 0;
+}
+
 size_t
 sr_hid_encode_output (const SrHidOutput * o, uint8_t * buf)
 {
-  memset (buf, 0, SR_HID_REPORT_SIZE);
-  buf[0] = SR_HID_OUTPUT_REPORT_ID;
-  buf[1] = SR_HID_PROTOCOL_VERSION;
-  put_u16 (buf + 2, o->flags);
-  put_u32 (buf + 4, o->seq);
-  for (int a = 0; a < 3; a++)
-    put_u32 (buf + 8 + 4 * a, (uint32_t) o->force_mN[a]);
-  put_u32 (buf + 20, o->max_force_mN);
+  put_report (buf, SR_HID_OUTPUT_REPORT_ID, o->flags, o->seq, o->force_mN,
+      o->max_force_mN);
   return SR_HID_REPORT_SIZE;
 }
 
 int
 sr_hid_decode_output (const uint8_t * buf, size_t len, SrHidOutput * o)
 {
-  if (len < 24 || buf[0] != SR_HID_OUTPUT_REPORT_ID
-      || buf[1] != SR_HID_PROTOCOL_VERSION)
-    return -1;
-  o->flags = get_u16 (buf + 2);
-  o->seq = get_u32 (buf + 4);
-  for (int a = 0; a < 3; a++)
-    o->force_mN[a] = (int32_t) get_u32 (buf + 8 + 4 * a);
-  o->max_force_mN = get_u32 (buf + 20);
-  return 0;
+  return get_report (buf, len, 24, SR_HID_OUTPUT_REPORT_ID, &o->flags,
+      &o->seq, o->force_mN, &o->max_force_mN);
 }
 
 size_t
 sr_hid_encode_input (const SrHidInput * in, uint8_t * buf)
 {
-  memset (buf, 0, SR_HID_REPORT_SIZE);
-  buf[0] = SR_HID_INPUT_REPORT_ID;
-  buf[1] = SR_HID_PROTOCOL_VERSION;
-  put_u16 (buf + 2, in->status);
-  put_u32 (buf + 4, in->seq);
-  for (int a = 0; a < 3; a++)
-    put_u32 (buf + 8 + 4 * a, (uint32_t) in->pos_um[a]);
-  put_u32 (buf + 20, in->buttons);
+  put_report (buf, SR_HID_INPUT_REPORT_ID, in->status, in->seq, in->pos_um,
+      in->buttons);
   put_u32 (buf + 24, in->ack_seq);
   return SR_HID_REPORT_SIZE;
 }
@@ -83,14 +98,9 @@ sr_hid_encode_input (const SrHidInput * in, uint8_t * buf)
 int
 sr_hid_decode_input (const uint8_t * buf, size_t len, SrHidInput * in)
 {
-  if (len < SR_HID_INPUT_MIN_SIZE || buf[0] != SR_HID_INPUT_REPORT_ID
-      || buf[1] != SR_HID_PROTOCOL_VERSION)
+  if (get_report (buf, len, SR_HID_INPUT_MIN_SIZE, SR_HID_INPUT_REPORT_ID,
+          &in->status, &in->seq, in->pos_um, &in->buttons) != 0)
     return -1;
-  in->status = get_u16 (buf + 2);
-  in->seq = get_u32 (buf + 4);
-  for (int a = 0; a < 3; a++)
-    in->pos_um[a] = (int32_t) get_u32 (buf + 8 + 4 * a);
-  in->buttons = get_u32 (buf + 20);
   in->ack_seq = get_u32 (buf + 24);
   return 0;
 }

@@ -20,12 +20,10 @@ typedef struct {
 void
 sr_sim_path_init (SrSimPath * p)
 {
-  p->speed_mm_s = 20.0;
-  p->lines = 8;
-  p->margin = 0.1;
-  p->depth_mm = 0.5;
-  p->approach_mm = 2.0;
-  p->fail_after_s = 0.0;
+  *p = (SrSimPath) {
+    .speed_mm_s = 20.0, .lines = 8, .margin = 0.1, .depth_mm = 0.5,
+    .approach_mm = 2.0, .fail_after_s = 0.0,
+  };
 }
 
 /* Boustrophedon raster (docs/haptics.md, "sim device"): an approach from
