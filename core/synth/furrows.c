@@ -356,12 +356,9 @@ sr_furrow_net_eval (const SrFurrowNet * net, double x, double y, double *gx,
       e++) {
     const SrFurrowSeg *g = &net->seg[net->cell_items[e]];
     /* Distance to the segment: the nearest point a + t (b - a). */
-    double px = x - g->ax, py = y - g->ay;
-    double t = (px * g->ux + py * g->uy) / g->len2, dx, dy, d2, q, w;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    dx = px - t * g->ux;
-    dy = py - t * g->uy;
-    d2 = dx * dx + dy * dy;
+    double dx, dy, q, w;
+    double d2 = sr_segment_dist2 (x - g->ax, y - g->ay, g->ux, g->uy,
+        g->len2, &dx, &dy);
     if (d2 >= g->rho2)
       continue;
     /* phi = (1 - d^2/rho^2)^3, grad d^2 = 2 (x - nearest point). */

@@ -17,6 +17,21 @@
 
 #include <stdint.h>
 
+/* Squared distance from the point (px, py), relative to a segment's start,
+ * to the segment of direction (ux, uy) (len2 = ux^2 + uy^2): the nearest
+ * point is t (ux, uy) with t clamped to [0, 1]; *dx, *dy get the offset
+ * from it. Furrows and hairs both measure their capsules with it. */
+static inline double
+sr_segment_dist2 (double px, double py, double ux, double uy, double len2,
+    double *dx, double *dy)
+{
+  double t = (px * ux + py * uy) / len2;
+  t = t < 0 ? 0 : t > 1 ? 1 : t;
+  *dx = px - t * ux;
+  *dy = py - t * uy;
+  return *dx * *dx + *dy * *dy;
+}
+
 typedef struct {
   double spacing;               /* mean primary cell size, px */
   double anisotropy;            /* >= 1: cell length along / across */

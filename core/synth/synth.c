@@ -589,16 +589,11 @@ eval_hairs (const SrSynthScene * s, double x, double y, double *gx,
   int i;
   for (i = 0; i < s->n_hairs; i++) {
     const Hair *hr = &s->hairs[i];
-    double px, py, t, dx, dy, d2, q;
+    double dx, dy, d2, q;
     if (x < hr->x0 || x > hr->x1 || y < hr->y0 || y > hr->y1)
       continue;
-    px = x - hr->ax;
-    py = y - hr->ay;
-    t = (px * hr->ux + py * hr->uy) / hr->len2;
-    t = t < 0 ? 0 : t > 1 ? 1 : t;
-    dx = px - t * hr->ux;
-    dy = py - t * hr->uy;
-    d2 = dx * dx + dy * dy;
+    d2 = sr_segment_dist2 (x - hr->ax, y - hr->ay, hr->ux, hr->uy, hr->len2,
+        &dx, &dy);
     if (d2 >= hr->rho2)
       continue;
     q = 1 - d2 / hr->rho2;
