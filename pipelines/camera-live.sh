@@ -19,14 +19,13 @@
 #   SR_CAMERA_SOURCE="videotestsrc num-buffers=5" SR_CAMERA_SINK=fakesink \
 #     camera-live.sh
 set -eu
-here=$(cd "$(dirname "$0")" && pwd)
-build=${SR_BUILD_DIR:-$here/../build}
+. "$(dirname "$0")/common.sh"
 src=${SR_CAMERA_SOURCE:-v4l2src device=${SR_CAMERA_DEVICE:-/dev/video0}}
 sink=${SR_CAMERA_SINK:-autovideosink sync=false}
 caps=${SR_CAMERA_CAPS:+! $SR_CAMERA_CAPS}
 msg=
 [ "${SR_MESSAGES:-0}" = 1 ] && msg=-m
-export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+sr_use_build_plugins
 # shellcheck disable=SC2086
 exec gst-launch-1.0 -e $msg $src $caps ! decodebin ! videoconvert ! \
   skinstretch ! bilateral ${SR_PRE_PROPS:-} ! sobelgrad ! \

@@ -17,14 +17,10 @@
 # The per-frame statistics are printed as the 'roughness' element message.
 # Exit status: 0 done, 1 unreadable input or not an image, 2 usage.
 set -eu
-if [ $# -lt 2 ]; then
-  sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
-  exit 2
-fi
+. "$(dirname "$0")/common.sh"
+sr_need_args 2 "$@"
 in=$1 out=$2
 shift 2
-here=$(cd "$(dirname "$0")" && pwd)
-build=${SR_BUILD_DIR:-$here/../build}
 [ -r "$in" ] && [ -f "$in" ] || { echo "image-to-png.sh: cannot read '$in'" >&2; exit 1; }
 # What the file is, by content (gst-typefind-1.0 ships with gstreamer1.0-tools
 # like gst-launch-1.0). Unknown types are left to decodebin, which says why.
@@ -37,7 +33,7 @@ case $type in
       "video-to-mp4.sh, or skinrough '$in' -o DIR --outputs png --every N" >&2
     exit 1 ;;
 esac
-export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+sr_use_build_plugins
 # snapshot=true: pngenc ends the stream after one picture whatever comes.
 # shellcheck disable=SC2086
 exec gst-launch-1.0 -m filesrc location="$in" ! decodebin ! videoconvert ! \

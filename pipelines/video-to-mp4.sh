@@ -19,20 +19,16 @@
 #   SR_ODD_SIZE    crop (default) or pad, for odd widths and heights
 # Exit status: 0 done, 1 unreadable input or a pipeline error, 2 usage.
 set -eu
-if [ $# -lt 2 ]; then
-  sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
-  exit 2
-fi
+. "$(dirname "$0")/common.sh"
+sr_need_args 2 "$@"
 in=$1 out=$2
 shift 2
-here=$(cd "$(dirname "$0")" && pwd)
-build=${SR_BUILD_DIR:-$here/../build}
 odd=${SR_ODD_SIZE:-crop}
 case $odd in crop | pad) ;; *)
   echo "video-to-mp4.sh: SR_ODD_SIZE is crop or pad, not '$odd'" >&2; exit 2 ;;
 esac
 [ -r "$in" ] && [ -f "$in" ] || { echo "video-to-mp4.sh: cannot read '$in'" >&2; exit 1; }
-export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+sr_use_build_plugins
 # The decoded size, from the caps of the first frame.
 size=$(gst-launch-1.0 -v filesrc location="$in" ! decodebin ! videoconvert ! \
   fakesink num-buffers=1 2>/dev/null | \

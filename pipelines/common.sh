@@ -1,0 +1,24 @@
+# common.sh: what the pipeline scripts here share; each sources it right
+# after `set -eu`.
+#   here    the folder of the scripts
+#   build   the meson build folder: SR_BUILD_DIR, default ../build next to
+#           the scripts
+# shellcheck shell=bash
+here=$(cd "$(dirname "$0")" && pwd)
+build=${SR_BUILD_DIR:-$here/../build}
+
+# sr_need_args N ARG...: with fewer than N arguments, prints the script's
+# header comment (its usage: line 2 down to `set -eu`) on standard error
+# and exits 2.
+sr_need_args () {
+  if [ $(($# - 1)) -lt "$1" ]; then
+    sed -n '2,/^set -eu/p' "$0" | sed '$d; s/^# \{0,1\}//' >&2
+    exit 2
+  fi
+}
+
+# sr_use_build_plugins: gst-launch-1.0 finds the elements of the build
+# folder first.
+sr_use_build_plugins () {
+  export GST_PLUGIN_PATH="$build/gst-plugins${GST_PLUGIN_PATH:+:$GST_PLUGIN_PATH}"
+}
