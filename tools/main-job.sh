@@ -25,12 +25,7 @@ BUILD=${BUILD:-build}
 FRAMES=${FRAMES:-150}
 
 sh tools/ci/install-deps.sh
-if [ -f "$BUILD/build.ninja" ]; then
-  meson setup --reconfigure "$BUILD" >/dev/null
-else
-  meson setup "$BUILD" >/dev/null
-fi
-ninja -C "$BUILD"
+sh tools/ci/build.sh "$BUILD"
 
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)

@@ -5,7 +5,8 @@
 #   eval/   the study's experiments (skineval and its C helpers)
 #   bench/  the benchmarks (skinbench and the bench-* programs, the servo
 #           timing, the soak), built with -Dbenchmarks (auto: always here)
-#   ci/     install-deps, the sanitizer pass and the test counter
+#   ci/     install-deps, the setup-and-build step, the sanitizer pass and
+#           the test counter
 # main-job.sh and run-tests.sh are the README's two commands.
 tools_build_dir = meson.current_build_dir()
 tool_c_args = ['-DSR_BUILD_TOOLS_DIR="@0@"'.format(tools_build_dir),

@@ -12,12 +12,7 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 ASAN_BUILD=${BUILD}-asan
 sh tools/ci/install-deps.sh
-if [ -f "$BUILD/build.ninja" ]; then
-  meson setup --reconfigure "$BUILD" >/dev/null
-else
-  meson setup "$BUILD" >/dev/null
-fi
-ninja -C "$BUILD"
+sh tools/ci/build.sh "$BUILD"
 rc=0
 meson test -C "$BUILD" --print-errorlogs --num-processes 2 || rc=$?
 logs="$BUILD/meson-logs/testlog.json"

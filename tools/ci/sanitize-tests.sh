@@ -9,14 +9,7 @@ set -eu
 cd "$(dirname "$0")/../.."
 SRC=$(pwd)
 BUILD=${1:-build-asan}
-if [ -f "$BUILD/build.ninja" ]; then
-  meson setup --reconfigure "$BUILD" -Db_sanitize=address,undefined \
-    -Db_lundef=false >/dev/null
-else
-  meson setup "$BUILD" -Db_sanitize=address,undefined -Db_lundef=false \
-    >/dev/null
-fi
-ninja -C "$BUILD"
+sh tools/ci/build.sh "$BUILD" -Db_sanitize=address,undefined -Db_lundef=false
 
 # The plugin is loaded by programs that are not instrumented (gst-launch-1.0
 # and gst-inspect-1.0 in the script tests), so the sanitizer runtimes must
