@@ -391,6 +391,19 @@ def bars(out, png, title, rows, inp, key):
     return png
 
 
+def wins_per_method(rows, inp, key):
+    """For the rows of one input, how many surfaces each method has the
+    lowest value of key on (the first row wins a tie)."""
+    best = {}
+    for r in rows:
+        if r["input"] == inp:
+            k = r["surface"]
+            if k not in best or r[key] < best[k][key]:
+                best[k] = r
+    return {m: sum(1 for b in best.values() if b["method"] == m)
+            for m in METHODS}
+
+
 def report(out, size1, size2, rows1, figs1, rows2, figs2, plots, cmdline,
            seconds):
     L = []
@@ -444,26 +457,10 @@ def report(out, size1, size2, rows1, figs1, rows2, figs2, plots, cmdline,
                       fmt(r["rms"]), fmt(r["rms_rel"], ".3f"),
                       fmt(r["hausdorff"])))
         a("")
-        best = {}
-        for r in rows1:
-            if r["input"] == inp:
-                k = r["surface"]
-                if k not in best or r["rerr"] < best[k]["rerr"]:
-                    best[k] = r
-        counts = {m: sum(1 for b in best.values() if b["method"] == m)
-                  for m in METHODS}
-        a("Lowest Rerr per surface: " + ", ".join(
-            "%s %d of 6" % (m, counts[m]) for m in METHODS) + ".")
-        best = {}
-        for r in rows1:
-            if r["input"] == inp:
-                k = r["surface"]
-                if k not in best or r["rms"] < best[k]["rms"]:
-                    best[k] = r
-        counts = {m: sum(1 for b in best.values() if b["method"] == m)
-                  for m in METHODS}
-        a("Lowest RMS height error per surface: " + ", ".join(
-            "%s %d of 6" % (m, counts[m]) for m in METHODS) + ".")
+        for key, what in (("rerr", "Rerr"), ("rms", "RMS height error")):
+            counts = wins_per_method(rows1, inp, key)
+            a("Lowest %s per surface: " % what + ", ".join(
+                "%s %d of 6" % (m, counts[m]) for m in METHODS) + ".")
         a("")
     a("Plots: [Rerr, gradient input](%s), [Rerr, image input](%s), "
       "[RMS / std(h), gradient input](%s)." % tuple(plots))
