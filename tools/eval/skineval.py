@@ -199,18 +199,27 @@ def chain_on_folder(images, names, dest, method, extra=()):
     shutil.rmtree(tmp)
 
 
+def synth_set(out, exp, size, specs):
+    """Draws each (name, synth arguments after size, synth keyword
+    arguments) of specs into out/exp/NAME/truth and copies its picture into
+    out/exp/images, the folder the chain then runs on. Returns that folder
+    and the synth results by name."""
+    images = os.path.join(out, exp, "images")
+    os.makedirs(images, exist_ok=True)
+    truth = {}
+    for name, args, kwargs in specs:
+        truth[name] = synth(os.path.join(out, exp, name, "truth"), size,
+                            *args, **kwargs)
+        shutil.copyfile(truth[name][0] + ".png",
+                        os.path.join(images, name + ".png"))
+    return images, truth
+
+
 def experiment1(out, size, log):
     rows = []
     figs = []
-    truth = {}
-    images = os.path.join(out, "exp1", "images")
-    os.makedirs(images, exist_ok=True)
-    for (name, scene, form, curv, furrow, lrough, seed) in SURFACES:
-        d = os.path.join(out, "exp1", name)
-        truth[name] = synth(os.path.join(d, "truth"), size, scene, form,
-                            curv, furrow, lrough, seed)
-        shutil.copyfile(truth[name][0] + ".png",
-                        os.path.join(images, name + ".png"))
+    images, truth = synth_set(out, "exp1", size,
+                              [(s[0], s[1:], {}) for s in SURFACES])
     names = [s[0] for s in SURFACES]
     for m in METHODS:
         chain_on_folder(images, names, {
@@ -306,14 +315,9 @@ def experiment1(out, size, log):
 def experiment2(out, size, log):
     rows = []
     figs = []
-    truth = {}
-    images = os.path.join(out, "exp2", "images")
-    os.makedirs(images, exist_ok=True)
-    for (name, scene, seed) in LESION_IMAGES:
-        truth[name] = synth(os.path.join(out, "exp2", name, "truth"), size,
-                            scene, seed=seed)
-        shutil.copyfile(truth[name][0] + ".png",
-                        os.path.join(images, name + ".png"))
+    images, truth = synth_set(out, "exp2", size, [
+        (name, (scene,), {"seed": seed})
+        for (name, scene, seed) in LESION_IMAGES])
     names = [n[0] for n in LESION_IMAGES]
     chain_on_folder(images, names, {
         n: os.path.join(out, "exp2", n, "whole") for n in names}, "dgp")
