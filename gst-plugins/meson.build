@@ -16,7 +16,7 @@ plugin_sources += files('gstroughness.c')
 #@ELEMENT_SOURCES@
 
 plugin_common_lib = static_library('skinplugincommon', plugin_common_sources,
-  c_args : plugin_c_args, include_directories : config_inc,
+  c_args : plugin_c_args, include_directories : [config_inc, core_inc],
   dependencies : [gst_dep, gstbase_dep, gstvideo_dep], pic : true)
 plugin_common_dep = declare_dependency(link_with : plugin_common_lib,
   include_directories : [include_directories('.'), config_inc],

@@ -2,6 +2,7 @@
 #include "skinfield.h"
 
 #include <gst/video/video.h>
+#include "common/names.h"
 
 static const gchar *const kind_names[SR_FIELD_N_KINDS] = {
   "intensity", "gradient", "height", "surface"
@@ -11,16 +12,14 @@ static const guint kind_planes[SR_FIELD_N_KINDS] = { 1, 2, 1, 3 };
 const gchar *
 sr_field_kind_name (SrFieldKind kind)
 {
-  return (guint) kind < SR_FIELD_N_KINDS ? kind_names[kind] : "unknown";
+  return sr_name_of (kind_names, SR_FIELD_N_KINDS, (int) kind);
 }
 
 SrFieldKind
 sr_field_kind_from_name (const gchar * name)
 {
-  for (guint i = 0; name && i < SR_FIELD_N_KINDS; i++)
-    if (g_str_equal (name, kind_names[i]))
-      return (SrFieldKind) i;
-  return SR_FIELD_N_KINDS;
+  int i = sr_name_index (kind_names, SR_FIELD_N_KINDS, name);
+  return i < 0 ? SR_FIELD_N_KINDS : (SrFieldKind) i;
 }
 
 guint

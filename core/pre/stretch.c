@@ -1,5 +1,6 @@
 /* pre/stretch.c: see stretch.h. */
 #include "pre/stretch.h"
+#include "common/names.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -66,9 +67,7 @@ sr_luma_row_func (SrPixelLayout layout)
 const char *
 sr_pixel_layout_name (SrPixelLayout layout)
 {
-  if ((unsigned) layout >= SR_PIXEL_N_LAYOUTS)
-    return "unknown";
-  return layout_names[layout];
+  return sr_name_of (layout_names, SR_PIXEL_N_LAYOUTS, (int) layout);
 }
 
 SrStatus

@@ -2,6 +2,7 @@
 #include "sfg/sfg.h"
 #include "sfg/baselines.h"
 #include "sfg/dgp.h"
+#include "common/names.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,16 +23,13 @@ static const char *const names[SR_SFG_N_METHODS] = { "dgp", "fc", "poisson" };
 const char *
 sr_sfg_method_name (SrSfgMethod m)
 {
-  return (unsigned) m < SR_SFG_N_METHODS ? names[m] : "unknown";
+  return sr_name_of (names, SR_SFG_N_METHODS, (int) m);
 }
 
 int
 sr_sfg_method_from_name (const char *name)
 {
-  for (int m = 0; name && m < SR_SFG_N_METHODS; m++)
-    if (strcmp (name, names[m]) == 0)
-      return m;
-  return -1;
+  return sr_name_index (names, SR_SFG_N_METHODS, name);
 }
 
 void

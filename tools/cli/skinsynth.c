@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "common/names.h"
 #include "io/fileio.h"
 #include "rough/surfstats.h"
 #include "synth/synth.h"
@@ -104,16 +105,6 @@ static const char *site_names[] = { "forearm", "cheek", "back", "isotropic" };
 static const char *form_names[] = { "dome", "cylinder", "flat" };
 static const char *motion_names[] = { "none", "handheld" };
 
-static int
-lookup (const char *v, const char **names, int n)
-{
-  int i;
-  for (i = 0; i < n; i++)
-    if (strcmp (v, names[i]) == 0)
-      return i;
-  return -1;
-}
-
 typedef struct {
   const char *out;
   long count, frames, form_degree;
@@ -187,13 +178,13 @@ parse_args (int argc, char **argv, Options * o)
           sr_usage_error ("--size wants WxH (1..32767 each), not", optarg);
         break;
       case O_SCENE:
-        if ((c = lookup (optarg, scene_names, 6)) < 0)
+        if ((c = sr_name_index (scene_names, 6, optarg)) < 0)
           sr_usage_error ("--scene is normal, papule, plaque, psoriasis, "
               "wrinkled or mixed, not", optarg);
         o->p.scene = c;
         break;
       case O_SITE:
-        if ((c = lookup (optarg, site_names, 4)) < 0)
+        if ((c = sr_name_index (site_names, 4, optarg)) < 0)
           sr_usage_error ("--site is forearm, cheek, back or isotropic, not",
               optarg);
         o->p.site = c;
@@ -219,7 +210,7 @@ parse_args (int argc, char **argv, Options * o)
         o->p.n_lesions = (int) v;
         break;
       case O_FORM:
-        if ((c = lookup (optarg, form_names, 3)) < 0)
+        if ((c = sr_name_index (form_names, 3, optarg)) < 0)
           sr_usage_error ("--form is dome, cylinder or flat, not", optarg);
         o->p.form = c;
         break;
@@ -240,7 +231,7 @@ parse_args (int argc, char **argv, Options * o)
           sr_usage_error ("--frames wants 1..100000, not", optarg);
         break;
       case O_MOTION:
-        if ((c = lookup (optarg, motion_names, 2)) < 0)
+        if ((c = sr_name_index (motion_names, 2, optarg)) < 0)
           sr_usage_error ("--motion is none or handheld, not", optarg);
         o->p.motion = c;
         break;
