@@ -119,7 +119,5 @@ sr_bilateral_class_init (SrBilateralClass * klass)
 static void
 sr_bilateral_init (SrBilateral * self)
 {
-  self->radius = DEFAULT_RADIUS;
-  self->sigma_space = DEFAULT_SIGMA_SPACE;
-  self->sigma_range = DEFAULT_SIGMA_RANGE;
+  sr_props_reset (G_OBJECT (self));
 }

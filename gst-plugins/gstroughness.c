@@ -822,13 +822,6 @@ sr_roughness_init (SrRoughness * self)
 {
   sr_annotate_params_init (&self->props.ap);
   sr_relief_params_init (&self->props.rp);
-  self->props.p = DEFAULT_PIXEL_SIZE;
-  self->form_degree = DEFAULT_FORM_DEGREE;
-  self->message = DEFAULT_MESSAGE;
-  self->scale_mode = DEFAULT_SCALE_MODE;
-  self->props.ap.scale_min = DEFAULT_SCALE_MIN;
-  self->props.ap.scale_max = DEFAULT_SCALE_MAX;
-  self->props.ap.cmap = DEFAULT_COLORMAP;
-  self->props.ap.alpha = DEFAULT_ALPHA;
-  self->props.view = DEFAULT_VIEW;
+  /* the properties' fields: the defaults of their param specs */
+  sr_props_reset (G_OBJECT (self));
 }

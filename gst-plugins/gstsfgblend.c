@@ -363,9 +363,8 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 static void
 sr_sfg_blend_init (SrSfgBlend * self)
 {
-  self->method = DEFAULT_METHOD;
+  sr_props_reset (G_OBJECT (self));
   self->requested = DEFAULT_METHOD;
-  self->height_scale = DEFAULT_HEIGHT_SCALE;
   g_mutex_init (&self->lock);
   self->pool = g_thread_pool_new (worker, NULL, 1, FALSE, NULL);
 }

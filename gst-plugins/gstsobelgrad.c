@@ -124,6 +124,5 @@ sr_sobel_grad_class_init (SrSobelGradClass * klass)
 static void
 sr_sobel_grad_init (SrSobelGrad * self)
 {
-  self->scale = DEFAULT_SCALE;
-  self->saturation = DEFAULT_SATURATION;
+  sr_props_reset (G_OBJECT (self));
 }

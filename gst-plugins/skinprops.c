@@ -43,20 +43,32 @@ take (gconstpointer f, GType t, GValue * value)
     g_value_set_enum (value, *(const gint *) f);
 }
 
+/* The offset of the field of pspec, or 0 when pspec was not installed by
+ * sr_props_install or holds a type it does not keep; *t its fundamental
+ * type. */
+static gsize
+field_offset (GParamSpec * pspec, GType * t)
+{
+  gsize offset = GPOINTER_TO_SIZE (g_param_spec_get_qdata (pspec,
+          sr_props_offset_quark ()));
+  *t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  if (*t != G_TYPE_DOUBLE && *t != G_TYPE_INT && *t != G_TYPE_BOOLEAN &&
+      *t != G_TYPE_ENUM)
+    return 0;
+  return offset;
+}
+
 /* Copies between value and the field of pspec under the object lock; the
- * warning for a pspec not installed by sr_props_install or of a type it
- * does not keep. */
+ * warning for a pspec it does not keep. */
 static void
 transfer (GObject * object, guint prop_id, GValue * value,
     GParamSpec * pspec, gboolean to_field)
 {
-  gsize offset = GPOINTER_TO_SIZE (g_param_spec_get_qdata (pspec,
-          sr_props_offset_quark ()));
-  GType t = G_TYPE_FUNDAMENTAL (G_PARAM_SPEC_VALUE_TYPE (pspec));
+  GType t;
+  gsize offset = field_offset (pspec, &t);
   guint8 *f = (guint8 *) object + offset;
 
-  if (offset == 0 || (t != G_TYPE_DOUBLE && t != G_TYPE_INT &&
-          t != G_TYPE_BOOLEAN && t != G_TYPE_ENUM)) {
+  if (offset == 0) {
     G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
     return;
   }
@@ -80,4 +92,24 @@ sr_props_get (GObject * object, guint prop_id, GValue * value,
     GParamSpec * pspec)
 {
   transfer (object, prop_id, value, pspec, FALSE);
+}
+
+void
+sr_props_reset (GObject * object)
+{
+  guint n;
+  GParamSpec **specs =
+      g_object_class_list_properties (G_OBJECT_GET_CLASS (object), &n);
+  for (guint i = 0; i < n; i++) {
+    GType t;
+    gsize offset = field_offset (specs[i], &t);
+    GValue v = G_VALUE_INIT;
+    if (offset == 0)
+      continue;
+    g_value_init (&v, G_PARAM_SPEC_VALUE_TYPE (specs[i]));
+    g_param_value_set_default (specs[i], &v);
+    put ((guint8 *) object + offset, t, &v);
+    g_value_unset (&v);
+  }
+  g_free (specs);
 }

@@ -22,6 +22,10 @@ G_BEGIN_DECLS
 void sr_props_install (GObjectClass * oc, guint prop_id, gsize offset,
     GParamSpec * pspec);
 
+/* Sets every such field of object to its property's default: call from
+ * instance_init, so that the defaults are stated once, in the param specs. */
+void sr_props_reset (GObject * object);
+
 void sr_props_set (GObject * object, guint prop_id, const GValue * value,
     GParamSpec * pspec);
 void sr_props_get (GObject * object, guint prop_id, GValue * value,
