@@ -183,7 +183,6 @@ sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     GstBuffer * outbuf)
 {
   SrFieldFilter *self = SR_FIELD_FILTER (trans);
-  SrFieldFilterClass *klass = SR_FIELD_FILTER_GET_CLASS (trans);
   SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (self);
   GstMapInfo im, om;
   GstFlowReturn ret;
@@ -213,8 +212,8 @@ sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     gst_buffer_unmap (inbuf, &im);
     return GST_FLOW_ERROR;
   }
-  ret = klass->process (self, (const gfloat *) im.data, (gfloat *) om.data,
-      inbuf, outbuf);
+  ret = SR_FIELD_FILTER_GET_CLASS (self)->process (self,
+      (const gfloat *) im.data, (gfloat *) om.data, inbuf, outbuf);
   gst_buffer_unmap (outbuf, &om);
   gst_buffer_unmap (inbuf, &im);
   return ret;

@@ -694,7 +694,7 @@ sr_roughness_class_init (SrRoughnessClass * klass)
   GstElementClass *element_class = GST_ELEMENT_CLASS (klass);
   GstBaseTransformClass *bt_class = GST_BASE_TRANSFORM_CLASS (klass);
   const GParamFlags rw = SR_PROP_MUTABLE_FLAGS;
-#define INSTALL(id, field, spec) sr_props_install (gobject_class, id, \
+#define INSTALL(id, spec, field) sr_props_install (gobject_class, id, \
       G_STRUCT_OFFSET (SrRoughness, field), spec)
 
   GST_DEBUG_CATEGORY_INIT (sr_roughness_debug, "roughness", 0,
@@ -710,96 +710,80 @@ sr_roughness_class_init (SrRoughnessClass * klass)
       "the height mesh, with ISO 25178 statistics on the bus, as an "
       "annotated video or a surface field (z, K, R)", "skinrough");
 
-  INSTALL (PROP_PIXEL_SIZE, props.p,
-      g_param_spec_double ("pixel-size", "Pixel size",
+  INSTALL (PROP_PIXEL_SIZE, g_param_spec_double ("pixel-size", "Pixel size",
           "Mesh spacing: the length of one pixel on the skin, in the unit "
           "the heights are in (e.g. mm per pixel). Range 1e-12 .. 1e12, "
-          "default 1", 1e-12, 1e12, DEFAULT_PIXEL_SIZE, rw));
-  INSTALL (PROP_FORM_DEGREE, form_degree,
-      g_param_spec_int ("form-degree", "Form degree",
+          "default 1", 1e-12, 1e12, DEFAULT_PIXEL_SIZE, rw), props.p);
+  INSTALL (PROP_FORM_DEGREE, g_param_spec_int ("form-degree", "Form degree",
           "Total degree of the least-squares polynomial form removed from "
           "the heights before Sa, Sq, Ssk, Sku, Sz (0 = mean only, 2 = "
           "1, x, y, x^2, xy, y^2). Range 0 .. 4, default 2", 0,
-          SR_FORM_DEGREE_MAX, DEFAULT_FORM_DEGREE, rw));
-  INSTALL (PROP_ROI_X, props.roi.x,
-      g_param_spec_int ("roi-x", "ROI x",
+          SR_FORM_DEGREE_MAX, DEFAULT_FORM_DEGREE, rw), form_degree);
+  INSTALL (PROP_ROI_X, g_param_spec_int ("roi-x", "ROI x",
           "Left edge of the region of interest, pixels of the input frame. "
-          "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_Y, props.roi.y,
-      g_param_spec_int ("roi-y", "ROI y",
+          "Range 0 .. 32767, default 0", 0, 32767, 0, rw), props.roi.x);
+  INSTALL (PROP_ROI_Y, g_param_spec_int ("roi-y", "ROI y",
           "Top edge of the region of interest, pixels of the input frame. "
-          "Range 0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_WIDTH, props.roi.width,
-      g_param_spec_int ("roi-width", "ROI width",
+          "Range 0 .. 32767, default 0", 0, 32767, 0, rw), props.roi.y);
+  INSTALL (PROP_ROI_WIDTH, g_param_spec_int ("roi-width", "ROI width",
           "Width of the region of interest in pixels; it holds the vertices "
           "roi-x .. roi-x + roi-width. 0 = no region. Range 0 .. 32767, "
-          "default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_ROI_HEIGHT, props.roi.height,
-      g_param_spec_int ("roi-height", "ROI height",
+          "default 0", 0, 32767, 0, rw), props.roi.width);
+  INSTALL (PROP_ROI_HEIGHT, g_param_spec_int ("roi-height", "ROI height",
           "Height of the region of interest in pixels; it holds the "
           "vertices roi-y .. roi-y + roi-height. 0 = no region. Range "
-          "0 .. 32767, default 0", 0, 32767, 0, rw));
-  INSTALL (PROP_MESSAGE, message,
-      g_param_spec_boolean ("message", "Message",
+          "0 .. 32767, default 0", 0, 32767, 0, rw), props.roi.height);
+  INSTALL (PROP_MESSAGE, g_param_spec_boolean ("message", "Message",
           "Post a 'roughness' element message with the statistics for "
-          "every frame. Default true", DEFAULT_MESSAGE, rw));
-  INSTALL (PROP_SCALE_MODE, scale_mode,
-      g_param_spec_enum ("scale-mode", "Scale mode",
+          "every frame. Default true", DEFAULT_MESSAGE, rw), message);
+  INSTALL (PROP_SCALE_MODE, g_param_spec_enum ("scale-mode", "Scale mode",
           "Colour scale of the roughness map: auto (per frame) or fixed "
           "(scale-min .. scale-max, no flicker). Default auto",
-          SR_TYPE_ROUGHNESS_SCALE_MODE, DEFAULT_SCALE_MODE, rw));
-  INSTALL (PROP_SCALE_MIN, props.ap.scale_min,
-      g_param_spec_double ("scale-min", "Scale minimum",
+          SR_TYPE_ROUGHNESS_SCALE_MODE, DEFAULT_SCALE_MODE, rw), scale_mode);
+  INSTALL (PROP_SCALE_MIN, g_param_spec_double ("scale-min", "Scale minimum",
           "Roughness R (radians) shown at the bottom of the colour bar in "
           "fixed mode. Default 0", -G_MAXDOUBLE, G_MAXDOUBLE,
-          DEFAULT_SCALE_MIN, rw));
-  INSTALL (PROP_SCALE_MAX, props.ap.scale_max,
-      g_param_spec_double ("scale-max", "Scale maximum",
+          DEFAULT_SCALE_MIN, rw), props.ap.scale_min);
+  INSTALL (PROP_SCALE_MAX, g_param_spec_double ("scale-max", "Scale maximum",
           "Roughness R (radians) shown at the top of the colour bar in "
           "fixed mode. Default 0.005 (suits the uncalibrated chain, pixel-size = "
           "height-scale = 1)", -G_MAXDOUBLE, G_MAXDOUBLE,
-          DEFAULT_SCALE_MAX, rw));
-  INSTALL (PROP_COLORMAP, props.ap.cmap,
-      g_param_spec_enum ("colormap", "Colour map",
+          DEFAULT_SCALE_MAX, rw), props.ap.scale_max);
+  INSTALL (PROP_COLORMAP, g_param_spec_enum ("colormap", "Colour map",
           "Colour map of the roughness overlay (OpenCV's). Default viridis",
-          SR_TYPE_ROUGHNESS_COLORMAP, DEFAULT_COLORMAP, rw));
-  INSTALL (PROP_ALPHA, props.ap.alpha,
-      g_param_spec_double ("alpha", "Overlay alpha",
+          SR_TYPE_ROUGHNESS_COLORMAP, DEFAULT_COLORMAP, rw), props.ap.cmap);
+  INSTALL (PROP_ALPHA, g_param_spec_double ("alpha", "Overlay alpha",
           "Weight of the colour map over the source frame: 0 = frame only, "
           "1 = map only. Range 0 .. 1, default 0.6", 0.0, 1.0,
-          DEFAULT_ALPHA, rw));
-  INSTALL (PROP_VIEW, props.view,
-      g_param_spec_enum ("view", "View",
+          DEFAULT_ALPHA, rw), props.ap.alpha);
+  INSTALL (PROP_VIEW, g_param_spec_enum ("view", "View",
           "map (the roughness map over the camera frame), relief (shaded 3D "
           "view of the mesh coloured by R) or split (both side by side), all "
           "at the same size. Default map", SR_TYPE_ROUGHNESS_VIEW,
-          DEFAULT_VIEW, rw));
-  INSTALL (PROP_ELEVATION, props.rp.elevation,
-      g_param_spec_double ("elevation", "Relief elevation",
+          DEFAULT_VIEW, rw), props.view);
+  INSTALL (PROP_ELEVATION, g_param_spec_double ("elevation", "Relief elevation",
           "Angle of the relief's line of sight above the skin, degrees (90 = "
-          "from straight above). Range 5 .. 90, default 40", 5, 90, 40, rw));
-  INSTALL (PROP_AZIMUTH, props.rp.azimuth,
-      g_param_spec_double ("azimuth", "Relief azimuth",
+          "from straight above). Range 5 .. 90, default 40", 5, 90, 40, rw),
+      props.rp.elevation);
+  INSTALL (PROP_AZIMUTH, g_param_spec_double ("azimuth", "Relief azimuth",
           "Where the relief's viewer stands, degrees: 0 beyond the bottom edge "
           "of the frame, 90 beyond its right edge. Default 0", -360, 360, 0,
-          rw));
-  INSTALL (PROP_EXAGGERATION, props.rp.exaggeration,
-      g_param_spec_double ("exaggeration",
+          rw), props.rp.azimuth);
+  INSTALL (PROP_EXAGGERATION, g_param_spec_double ("exaggeration",
           "Height exaggeration",
           "Relief heights: 0 = automatic per frame (6 standard deviations "
           "of z span a sixth of the frame), > 0 = that many times the "
           "true shape (z / pixel-size), steady for recordings. Range "
-          "0 .. 1e6, default 0", 0.0, 1e6, 0.0, rw));
-  INSTALL (PROP_LIGHT_ELEVATION, props.rp.light_elevation,
-      g_param_spec_double ("light-elevation",
+          "0 .. 1e6, default 0", 0.0, 1e6, 0.0, rw), props.rp.exaggeration);
+  INSTALL (PROP_LIGHT_ELEVATION, g_param_spec_double ("light-elevation",
           "Light elevation",
           "Height of the relief's light above the skin, degrees. Default 45",
-          0, 90, 45, rw));
-  INSTALL (PROP_LIGHT_AZIMUTH, props.rp.light_azimuth,
-      g_param_spec_double ("light-azimuth",
+          0, 90, 45, rw), props.rp.light_elevation);
+  INSTALL (PROP_LIGHT_AZIMUTH, g_param_spec_double ("light-azimuth",
           "Light azimuth",
           "Where the relief's light comes from, degrees as for azimuth, fixed "
-          "to the skin. Default -45 (front left)", -360, 360, -45, rw));
+          "to the skin. Default -45 (front left)", -360, 360, -45, rw),
+      props.rp.light_azimuth);
 
 #undef INSTALL
   bt_class->transform_caps = GST_DEBUG_FUNCPTR (sr_roughness_transform_caps);
