@@ -280,11 +280,11 @@ sr_skin_stretch_class_init (SrSkinStretchClass * klass)
       "skinrough");
 
   sr_field_transform_class_init (bt);  /* sizes: video in, field out */
-  bt->transform_caps = sr_skin_stretch_transform_caps;
-  bt->set_caps = sr_skin_stretch_set_caps;
-  bt->transform = sr_skin_stretch_transform;
-  bt->transform_meta = sr_skin_stretch_transform_meta;
-  bt->stop = sr_skin_stretch_stop;
+  bt->transform_caps = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform_caps);
+  bt->set_caps = GST_DEBUG_FUNCPTR (sr_skin_stretch_set_caps);
+  bt->transform = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform);
+  bt->transform_meta = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform_meta);
+  bt->stop = GST_DEBUG_FUNCPTR (sr_skin_stretch_stop);
 }
 
 static void
