@@ -12,10 +12,6 @@
 
 G_BEGIN_DECLS
 
-#define SR_TYPE_ROUGHNESS (sr_roughness_get_type ())
-G_DECLARE_FINAL_TYPE (SrRoughness, sr_roughness, SR, ROUGHNESS,
-    GstBaseTransform)
-
 typedef enum {
   SR_ROUGHNESS_SCALE_AUTO = 0,
   SR_ROUGHNESS_SCALE_FIXED = 1
@@ -27,6 +23,10 @@ GType sr_roughness_scale_mode_get_type (void);
 GType sr_roughness_colormap_get_type (void);
 #define SR_TYPE_ROUGHNESS_VIEW (sr_roughness_view_get_type ())
 GType sr_roughness_view_get_type (void);
+
+#define SR_TYPE_ROUGHNESS (sr_roughness_get_type ())
+G_DECLARE_FINAL_TYPE (SrRoughness, sr_roughness, SR, ROUGHNESS,
+    GstBaseTransform)
 
 G_END_DECLS
 #endif
