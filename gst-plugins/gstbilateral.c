@@ -79,7 +79,6 @@ sr_bilateral_class_init (SrBilateralClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
-  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
 
   GST_DEBUG_CATEGORY_INIT (sr_bilateral_debug, "bilateral", 0,
       "skinrough bilateral filter");
@@ -103,9 +102,8 @@ sr_bilateral_class_init (SrBilateralClass * klass)
           "field is in [0,1]), 0.0001 to 1000. Default 0.15", 0.0001, 1000.0,
           DEFAULT_SIGMA_RANGE, SR_PROP_MUTABLE_FLAGS));
 
-  sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_INTENSITY,
-      0);
-  fc->process = sr_bilateral_process;
+  sr_field_filter_class_setup (SR_FIELD_FILTER_CLASS (klass),
+      SR_FIELD_INTENSITY, SR_FIELD_INTENSITY, 0, NULL, sr_bilateral_process);
   GST_BASE_TRANSFORM_CLASS (klass)->before_transform =
       sr_bilateral_before_transform;
   gst_element_class_set_static_metadata (ec, "Bilateral filter",

@@ -21,13 +21,16 @@ static const gchar *const kind_caps[SR_FIELD_N_KINDS] = {
 };
 
 void
-sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
-    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow)
+sr_field_filter_class_setup (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow,
+    SrFieldFilterSetupFunc setup, SrFieldFilterProcessFunc process)
 {
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   klass->in_kind = in_kind;
   klass->out_kind = out_kind;
   klass->out_grow = out_grow;
+  klass->setup = setup;
+  klass->process = process;
   gst_element_class_add_pad_template (ec,
       gst_pad_template_new ("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
           gst_caps_from_string (kind_caps[in_kind])));

@@ -18,23 +18,28 @@ G_BEGIN_DECLS
 G_DECLARE_DERIVABLE_TYPE (SrFieldFilter, sr_field_filter, SR, FIELD_FILTER,
     GstBaseTransform)
 
+/* Called when caps are set (also on renegotiation); allocate here. */
+typedef gboolean (*SrFieldFilterSetupFunc) (SrFieldFilter * filter,
+    const SrFieldInfo * in, const SrFieldInfo * out);
+/* One frame; in and out are the mapped planes (tightly packed). */
+typedef GstFlowReturn (*SrFieldFilterProcessFunc) (SrFieldFilter * filter,
+    const gfloat * in, gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf);
+
 struct _SrFieldFilterClass {
   GstBaseTransformClass parent_class;
 
   SrFieldKind in_kind, out_kind;
   gint out_grow;                /* out plane = in plane + out_grow each way */
 
-  /* Called when caps are set (also on renegotiation); allocate here. */
-  gboolean (*setup) (SrFieldFilter * filter, const SrFieldInfo * in,
-      const SrFieldInfo * out);
-  /* One frame; in and out are the mapped planes (tightly packed). */
-  GstFlowReturn (*process) (SrFieldFilter * filter, const gfloat * in,
-      gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf);
+  SrFieldFilterSetupFunc setup;         /* may be NULL */
+  SrFieldFilterProcessFunc process;
 };
 
-/* Sets the kinds and adds the matching pad templates; call in class_init. */
-void sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
-    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow);
+/* Sets the kinds, adds the matching pad templates and sets the subclass's
+ * setup (may be NULL) and process; call in class_init. */
+void sr_field_filter_class_setup (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow,
+    SrFieldFilterSetupFunc setup, SrFieldFilterProcessFunc process);
 
 /* transform_size and get_unit_size for any GstBaseTransform whose pads
  * carry fields or raw video (the field filters, skinstretch): the size of

@@ -324,7 +324,6 @@ static void
 sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
 
   oc->finalize = sr_sfg_blend_finalize;
 
@@ -344,9 +343,9 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
           "times pixels), -1e9 to 1e9. Default 1", -1e9, 1e9,
           DEFAULT_HEIGHT_SCALE, SR_PROP_MUTABLE_FLAGS));
 
-  sr_field_filter_class_set_kinds (fc, SR_FIELD_GRADIENT, SR_FIELD_HEIGHT, 1);
-  fc->setup = sr_sfg_blend_setup;
-  fc->process = sr_sfg_blend_process;
+  sr_field_filter_class_setup (SR_FIELD_FILTER_CLASS (klass),
+      SR_FIELD_GRADIENT, SR_FIELD_HEIGHT, 1, sr_sfg_blend_setup,
+      sr_sfg_blend_process);
   GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sfg_blend_stop;
   gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
       "Surface from gradients",

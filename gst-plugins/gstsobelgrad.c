@@ -89,7 +89,6 @@ static void
 sr_sobel_grad_class_init (SrSobelGradClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
 
   oc->finalize = sr_sobel_grad_finalize;
 
@@ -107,10 +106,9 @@ sr_sobel_grad_class_init (SrSobelGradClass * klass)
           "it out; 0 turns this off. Default 0 (off)", 0.0, 1.0,
           DEFAULT_SATURATION, SR_PROP_MUTABLE_FLAGS));
 
-  sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_GRADIENT,
-      0);
-  fc->setup = sr_sobel_grad_setup;
-  fc->process = sr_sobel_grad_process;
+  sr_field_filter_class_setup (SR_FIELD_FILTER_CLASS (klass),
+      SR_FIELD_INTENSITY, SR_FIELD_GRADIENT, 0, sr_sobel_grad_setup,
+      sr_sobel_grad_process);
   GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sobel_grad_stop;
   gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
       "Sobel gradient",
