@@ -81,6 +81,7 @@ struct SrFormWork {
   double gram_full[NB_MAX * NB_MAX];
   double *rowsum;               /* (d+1) x H: sum_x P_k(u_x) z(x,y) */
   double *zrow, *frow, *mrow;   /* W each: z (0 where missing), form, mask */
+  double mem[];                 /* the arrays above, allocated with the struct */
 };
 
 static void
@@ -102,26 +103,26 @@ SrFormWork *
 sr_form_work_new (int w, int h, int degree)
 {
   SrFormWork *fw;
+  size_t nw, nh;
   int i, j, k, l, a, b;
   if (w < 1 || h < 1 || degree < 0 || degree > SR_FORM_DEGREE_MAX)
     return NULL;
-  fw = calloc (1, sizeof *fw);
+  nw = (size_t) (degree + 1) * w;
+  nh = (size_t) (degree + 1) * h;
+  /* one block: px, py, rowsum, then zrow, frow, mrow */
+  fw = calloc (1, sizeof *fw + (nw + 2 * nh + 3 * (size_t) w) *
+      sizeof (double));
   if (!fw)
     return NULL;
   fw->w = w;
   fw->h = h;
   fw->degree = degree;
-  fw->px = malloc ((size_t) (degree + 1) * w * sizeof (double));
-  fw->py = malloc ((size_t) (degree + 1) * h * sizeof (double));
-  fw->rowsum = malloc ((size_t) (degree + 1) * h * sizeof (double));
-  fw->zrow = malloc ((size_t) w * sizeof (double));
-  fw->frow = malloc ((size_t) w * sizeof (double));
-  fw->mrow = malloc ((size_t) w * sizeof (double));
-  if (!fw->px || !fw->py || !fw->rowsum || !fw->zrow || !fw->frow ||
-      !fw->mrow) {
-    sr_form_work_free (fw);
-    return NULL;
-  }
+  fw->px = fw->mem;
+  fw->py = fw->px + nw;
+  fw->rowsum = fw->py + nh;
+  fw->zrow = fw->rowsum + nh;
+  fw->frow = fw->zrow + w;
+  fw->mrow = fw->frow + w;
   for (i = 0; i < w; i++)
     legendre (w > 1 ? (2.0 * i - (w - 1)) / (w - 1) : 0.0, degree,
         fw->px + i, w);
@@ -155,15 +156,7 @@ sr_form_work_new (int w, int h, int degree)
 void
 sr_form_work_free (SrFormWork * fw)
 {
-  if (!fw)
-    return;
-  free (fw->px);
-  free (fw->py);
-  free (fw->rowsum);
-  free (fw->zrow);
-  free (fw->frow);
-  free (fw->mrow);
-  free (fw);
+  free (fw);                    /* the arrays are in the same block */
 }
 
 int
