@@ -3,6 +3,7 @@
  * the edge functions are exact 64-bit integers, so the triangles of a cell
  * and of neighbouring cells meet without cracks (top-left fill rule). */
 #include "annotate/relief.h"
+#include "common/grid.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -299,15 +300,7 @@ triangle (SrRelief * r, uint8_t * rgb, size_t stride, int w, int h,
   px1 = floor_div (maxx - SUB / 2, SUB);
   py0 = ceil_div (miny - SUB / 2, SUB);
   py1 = floor_div (maxy - SUB / 2, SUB);
-  if (px0 < 0)
-    px0 = 0;
-  if (py0 < 0)
-    py0 = 0;
-  if (px1 > w - 1)
-    px1 = w - 1;
-  if (py1 > h - 1)
-    py1 = h - 1;
-  if (px0 > px1 || py0 > py1)
+  if (!sr_grid_clip_box (&px0, &py0, &px1, &py1, w, h))
     return;
   /* w_k = E(edge opposite vertex k, p), E(a, b, p) = (b - a) x (p - a) */
   A0 = -(y2 - y1) * SUB;

@@ -1,6 +1,7 @@
 /* rough/surfstats.c: roughness statistics and ISO 25178 parameters after form
  * removal (see surfstats.h). */
 #include "rough/surfstats.h"
+#include "common/grid.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -53,18 +54,11 @@ sr_roughness_stats (const double *R, int w, int h, const SrRoi * roi,
   st->roi_n = 0;
   if (st->has_roi) {
     /* inclusive of the far edge: vertices X .. X+W */
-    long x0 = roi->x, y0 = roi->y;
-    long x1 = (long) roi->x + roi->width, y1 = (long) roi->y + roi->height;
+    int64_t x0 = roi->x, y0 = roi->y;
+    int64_t x1 = (int64_t) roi->x + roi->width;
+    int64_t y1 = (int64_t) roi->y + roi->height;
     st->roi = *roi;
-    if (x0 < 0)
-      x0 = 0;
-    if (y0 < 0)
-      y0 = 0;
-    if (x1 > w - 1)
-      x1 = w - 1;
-    if (y1 > h - 1)
-      y1 = h - 1;
-    if (x0 <= x1 && y0 <= y1)
+    if (sr_grid_clip_box (&x0, &y0, &x1, &y1, w, h))
       mean_var (R, w, (int) x0, (int) x1, (int) y0, (int) y1, &st->roi_mean,
           &st->roi_variance, &st->roi_n);
   } else {
