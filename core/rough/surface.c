@@ -7,7 +7,8 @@ struct SrSurface {
   int w, h;
   SrMeshWork *mesh;
   SrFormWork *form;
-  double *K, *R;
+  double *K, *R;                /* w * h each */
+  double mem[];                 /* K and R, allocated with the struct */
 };
 
 SrSurface *
@@ -18,17 +19,17 @@ sr_surface_new (int width, int height, int form_degree)
   if (width < 1 || height < 1 || form_degree < 0 ||
       form_degree > SR_FORM_DEGREE_MAX)
     return NULL;
-  s = calloc (1, sizeof *s);
+  n = (size_t) width * height;
+  s = calloc (1, sizeof *s + 2 * n * sizeof (double));
   if (!s)
     return NULL;
-  n = (size_t) width * height;
   s->w = width;
   s->h = height;
+  s->K = s->mem;
+  s->R = s->K + n;
   s->mesh = sr_mesh_work_new (width, height);
   s->form = sr_form_work_new (width, height, form_degree);
-  s->K = malloc (n * sizeof (double));
-  s->R = malloc (n * sizeof (double));
-  if (!s->mesh || !s->form || !s->K || !s->R) {
+  if (!s->mesh || !s->form) {
     sr_surface_free (s);
     return NULL;
   }
@@ -42,9 +43,7 @@ sr_surface_free (SrSurface * s)
     return;
   sr_mesh_work_free (s->mesh);
   sr_form_work_free (s->form);
-  free (s->K);
-  free (s->R);
-  free (s);
+  free (s);                     /* K and R with it */
 }
 
 int
