@@ -21,13 +21,16 @@ static const gchar *const kind_caps[SR_FIELD_N_KINDS] = {
 };
 
 void
-sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
-    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow)
+sr_field_filter_class_setup (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow,
+    SrFieldFilterSetupFunc setup, SrFieldFilterProcessFunc process)
 {
   GstElementClass *ec = GST_ELEMENT_CLASS (klass);
   klass->in_kind = in_kind;
   klass->out_kind = out_kind;
   klass->out_grow = out_grow;
+  klass->setup = setup;
+  klass->process = process;
   gst_element_class_add_pad_template (ec,
       gst_pad_template_new ("sink", GST_PAD_SINK, GST_PAD_ALWAYS,
           gst_caps_from_string (kind_caps[in_kind])));
@@ -168,12 +171,21 @@ sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
   return sr_caps_buffer_size (caps, size);
 }
 
+void
+sr_field_transform_class_init (GstBaseTransformClass * bt)
+{
+  bt->transform_size = sr_field_transform_size;
+  bt->get_unit_size = sr_field_get_unit_size;
+  /* frames reuse pooled memory unless downstream brings its own pool */
+  bt->decide_allocation = sr_field_decide_allocation;
+  bt->passthrough_on_same_caps = FALSE;
+}
+
 static GstFlowReturn
 sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     GstBuffer * outbuf)
 {
   SrFieldFilter *self = SR_FIELD_FILTER (trans);
-  SrFieldFilterClass *klass = SR_FIELD_FILTER_GET_CLASS (trans);
   SrFieldFilterPrivate *p = sr_field_filter_get_instance_private (self);
   GstMapInfo im, om;
   GstFlowReturn ret;
@@ -203,8 +215,8 @@ sr_field_filter_transform (GstBaseTransform * trans, GstBuffer * inbuf,
     gst_buffer_unmap (inbuf, &im);
     return GST_FLOW_ERROR;
   }
-  ret = klass->process (self, (const gfloat *) im.data, (gfloat *) om.data,
-      inbuf, outbuf);
+  ret = SR_FIELD_FILTER_GET_CLASS (self)->process (self,
+      (const gfloat *) im.data, (gfloat *) om.data, inbuf, outbuf);
   gst_buffer_unmap (outbuf, &om);
   gst_buffer_unmap (inbuf, &im);
   return ret;
@@ -216,15 +228,6 @@ sr_field_filter_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
 {
   /* Fields keep the source frame's geometry: every meta stays valid. */
   return TRUE;
-}
-
-/* Frames reuse pooled memory unless downstream brings its own pool. */
-static gboolean
-sr_field_filter_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_field_filter_parent_class)->
-      decide_allocation (trans, query);
 }
 
 static gboolean
@@ -240,15 +243,12 @@ static void
 sr_field_filter_class_init (SrFieldFilterClass * klass)
 {
   GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
+  sr_field_transform_class_init (bt);
   bt->transform_caps = sr_field_filter_transform_caps;
   bt->set_caps = sr_field_filter_set_caps;
-  bt->transform_size = sr_field_transform_size;
-  bt->get_unit_size = sr_field_get_unit_size;
   bt->transform = sr_field_filter_transform;
   bt->transform_meta = sr_field_filter_transform_meta;
   bt->stop = sr_field_filter_stop;
-  bt->decide_allocation = sr_field_filter_decide_allocation;
-  bt->passthrough_on_same_caps = FALSE;
 }
 
 static void

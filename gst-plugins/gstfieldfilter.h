@@ -18,23 +18,28 @@ G_BEGIN_DECLS
 G_DECLARE_DERIVABLE_TYPE (SrFieldFilter, sr_field_filter, SR, FIELD_FILTER,
     GstBaseTransform)
 
+/* Called when caps are set (also on renegotiation); allocate here. */
+typedef gboolean (*SrFieldFilterSetupFunc) (SrFieldFilter * filter,
+    const SrFieldInfo * in, const SrFieldInfo * out);
+/* One frame; in and out are the mapped planes (tightly packed). */
+typedef GstFlowReturn (*SrFieldFilterProcessFunc) (SrFieldFilter * filter,
+    const gfloat * in, gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf);
+
 struct _SrFieldFilterClass {
   GstBaseTransformClass parent_class;
 
   SrFieldKind in_kind, out_kind;
   gint out_grow;                /* out plane = in plane + out_grow each way */
 
-  /* Called when caps are set (also on renegotiation); allocate here. */
-  gboolean (*setup) (SrFieldFilter * filter, const SrFieldInfo * in,
-      const SrFieldInfo * out);
-  /* One frame; in and out are the mapped planes (tightly packed). */
-  GstFlowReturn (*process) (SrFieldFilter * filter, const gfloat * in,
-      gfloat * out, GstBuffer * inbuf, GstBuffer * outbuf);
+  SrFieldFilterSetupFunc setup;         /* may be NULL */
+  SrFieldFilterProcessFunc process;
 };
 
-/* Sets the kinds and adds the matching pad templates; call in class_init. */
-void sr_field_filter_class_set_kinds (SrFieldFilterClass * klass,
-    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow);
+/* Sets the kinds, adds the matching pad templates and sets the subclass's
+ * setup (may be NULL) and process; call in class_init. */
+void sr_field_filter_class_setup (SrFieldFilterClass * klass,
+    SrFieldKind in_kind, SrFieldKind out_kind, gint out_grow,
+    SrFieldFilterSetupFunc setup, SrFieldFilterProcessFunc process);
 
 /* transform_size and get_unit_size for any GstBaseTransform whose pads
  * carry fields or raw video (the field filters, skinstretch): the size of
@@ -44,6 +49,11 @@ gboolean sr_field_transform_size (GstBaseTransform * trans,
     GstCaps * othercaps, gsize * othersize);
 gboolean sr_field_get_unit_size (GstBaseTransform * trans, GstCaps * caps,
     gsize * size);
+
+/* Sets the two above, sr_field_decide_allocation (fieldpool.h) and
+ * passthrough_on_same_caps = FALSE: what such a transform shares; call in
+ * class_init before setting its own functions. */
+void sr_field_transform_class_init (GstBaseTransformClass * bt);
 
 /* The negotiated formats (valid after setup). */
 const SrFieldInfo *sr_field_filter_get_in_info (SrFieldFilter * filter);

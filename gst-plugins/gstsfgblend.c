@@ -13,6 +13,7 @@
  * worker too, since freeing an FFTW plan waits for the planner. */
 #include "gstsfgblend.h"
 #include "skinelements.h"
+#include "skinprops.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sfg_blend_debug);
 #define GST_CAT_DEFAULT sr_sfg_blend_debug
@@ -53,7 +54,12 @@ struct _SrSfgBlend {
   GThreadPool *pool;
 };
 
-G_DEFINE_TYPE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER);
+/* the method property is kept as an int (skinprops.h) */
+G_STATIC_ASSERT (sizeof (SrSfgMethod) == sizeof (gint));
+
+G_DEFINE_TYPE_WITH_CODE (SrSfgBlend, sr_sfg_blend, SR_TYPE_FIELD_FILTER,
+    GST_DEBUG_CATEGORY_INIT (sr_sfg_blend_debug, "sfgblend", 0,
+        "skinrough surface from gradients"));
 GST_ELEMENT_REGISTER_DEFINE (sfgblend, "sfgblend", GST_RANK_NONE,
     SR_TYPE_SFG_BLEND);
 
@@ -315,80 +321,34 @@ sr_sfg_blend_finalize (GObject * object)
 }
 
 static void
-sr_sfg_blend_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrSfgBlend *self = SR_SFG_BLEND (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_METHOD:
-      self->method = g_value_get_enum (value);
-      break;
-    case PROP_HEIGHT_SCALE:
-      self->height_scale = g_value_get_double (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-sr_sfg_blend_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrSfgBlend *self = SR_SFG_BLEND (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_METHOD:
-      g_value_set_enum (value, self->method);
-      break;
-    case PROP_HEIGHT_SCALE:
-      g_value_set_double (value, self->height_scale);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
 sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
-  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
 
-  GST_DEBUG_CATEGORY_INIT (sr_sfg_blend_debug, "sfgblend", 0,
-      "skinrough surface from gradients");
-  oc->set_property = sr_sfg_blend_set_property;
-  oc->get_property = sr_sfg_blend_get_property;
   oc->finalize = sr_sfg_blend_finalize;
 
-  g_object_class_install_property (oc, PROP_METHOD,
+  sr_props_install (oc, PROP_METHOD, G_STRUCT_OFFSET (SrSfgBlend, method),
       g_param_spec_enum ("method", "Method",
           "Integrator: dgp (the exact DGP minimiser of eq. 16, holes "
           "allowed), fc (Frankot-Chellappa) or poisson (DCT Poisson, Neumann "
           "borders). May change while PLAYING: the new solver is prepared "
           "beside the stream, which keeps the old one until it is ready. "
           "Default dgp",
-          SR_TYPE_SFG_METHOD, DEFAULT_METHOD, flags));
-  g_object_class_install_property (oc, PROP_HEIGHT_SCALE,
+          SR_TYPE_SFG_METHOD, DEFAULT_METHOD,
+          SR_PROP_MUTABLE_FLAGS));
+  sr_props_install (oc, PROP_HEIGHT_SCALE,
+      G_STRUCT_OFFSET (SrSfgBlend, height_scale),
       g_param_spec_double ("height-scale", "Height scale",
           "Factor on the output heights (heights are in gradient units "
           "times pixels), -1e9 to 1e9. Default 1", -1e9, 1e9,
-          DEFAULT_HEIGHT_SCALE, flags));
+          DEFAULT_HEIGHT_SCALE, SR_PROP_MUTABLE_FLAGS));
 
-  sr_field_filter_class_set_kinds (fc, SR_FIELD_GRADIENT, SR_FIELD_HEIGHT, 1);
-  fc->setup = sr_sfg_blend_setup;
-  fc->process = sr_sfg_blend_process;
-  bt->stop = sr_sfg_blend_stop;
-  gst_element_class_set_static_metadata (ec, "Surface from gradients",
+  sr_field_filter_class_setup (SR_FIELD_FILTER_CLASS (klass),
+      SR_FIELD_GRADIENT, SR_FIELD_HEIGHT, 1, sr_sfg_blend_setup,
+      sr_sfg_blend_process);
+  GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sfg_blend_stop;
+  gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
+      "Surface from gradients",
       "Filter/Analyzer",
       "Height of the facet corners, (W+1)x(H+1), from a W x H gradient field "
       "by discrete geometry processing (local shaping, then the exact global "
@@ -402,9 +362,8 @@ sr_sfg_blend_class_init (SrSfgBlendClass * klass)
 static void
 sr_sfg_blend_init (SrSfgBlend * self)
 {
-  self->method = DEFAULT_METHOD;
+  sr_props_reset (G_OBJECT (self));
   self->requested = DEFAULT_METHOD;
-  self->height_scale = DEFAULT_HEIGHT_SCALE;
   g_mutex_init (&self->lock);
   self->pool = g_thread_pool_new (worker, NULL, 1, FALSE, NULL);
 }

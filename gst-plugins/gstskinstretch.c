@@ -241,14 +241,6 @@ sr_skin_stretch_transform_meta (GstBaseTransform * trans, GstBuffer * outbuf,
 }
 
 static gboolean
-sr_skin_stretch_decide_allocation (GstBaseTransform * trans, GstQuery * query)
-{
-  sr_field_pool_add_if_missing (query);
-  return GST_BASE_TRANSFORM_CLASS (sr_skin_stretch_parent_class)->
-      decide_allocation (trans, query);
-}
-
-static gboolean
 sr_skin_stretch_stop (GstBaseTransform * trans)
 {
   SrSkinStretch *self = SR_SKIN_STRETCH (trans);
@@ -287,15 +279,12 @@ sr_skin_stretch_class_init (SrSkinStretchClass * klass)
       "gives zeros. Attaches the source frame for later annotation.",
       "skinrough");
 
-  bt->transform_caps = sr_skin_stretch_transform_caps;
-  bt->set_caps = sr_skin_stretch_set_caps;
-  bt->transform_size = sr_field_transform_size;   /* video in, field out */
-  bt->get_unit_size = sr_field_get_unit_size;
-  bt->transform = sr_skin_stretch_transform;
-  bt->transform_meta = sr_skin_stretch_transform_meta;
-  bt->stop = sr_skin_stretch_stop;
-  bt->decide_allocation = sr_skin_stretch_decide_allocation;
-  bt->passthrough_on_same_caps = FALSE;
+  sr_field_transform_class_init (bt);  /* sizes: video in, field out */
+  bt->transform_caps = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform_caps);
+  bt->set_caps = GST_DEBUG_FUNCPTR (sr_skin_stretch_set_caps);
+  bt->transform = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform);
+  bt->transform_meta = GST_DEBUG_FUNCPTR (sr_skin_stretch_transform_meta);
+  bt->stop = GST_DEBUG_FUNCPTR (sr_skin_stretch_stop);
 }
 
 static void

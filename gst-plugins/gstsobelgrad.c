@@ -2,6 +2,7 @@
  * gy plane). The stencil is core/pre/sobel.c; this file is properties and glue. */
 #include "gstsobelgrad.h"
 #include "skinelements.h"
+#include "skinprops.h"
 #include "pre/sobel.h"
 
 GST_DEBUG_CATEGORY_STATIC (sr_sobel_grad_debug);
@@ -24,7 +25,9 @@ struct _SrSobelGrad {
   gfloat *scratch;              /* 2 * width floats */
 };
 
-G_DEFINE_TYPE (SrSobelGrad, sr_sobel_grad, SR_TYPE_FIELD_FILTER);
+G_DEFINE_TYPE_WITH_CODE (SrSobelGrad, sr_sobel_grad, SR_TYPE_FIELD_FILTER,
+    GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
+        "skinrough Sobel gradients"));
 GST_ELEMENT_REGISTER_DEFINE (sobelgrad, "sobelgrad", GST_RANK_NONE,
     SR_TYPE_SOBEL_GRAD);
 
@@ -83,80 +86,32 @@ sr_sobel_grad_finalize (GObject * object)
 }
 
 static void
-sr_sobel_grad_set_property (GObject * object, guint prop_id,
-    const GValue * value, GParamSpec * pspec)
-{
-  SrSobelGrad *self = SR_SOBEL_GRAD (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_SCALE:
-      self->scale = g_value_get_double (value);
-      break;
-    case PROP_SATURATION:
-      self->saturation = g_value_get_double (value);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
-sr_sobel_grad_get_property (GObject * object, guint prop_id, GValue * value,
-    GParamSpec * pspec)
-{
-  SrSobelGrad *self = SR_SOBEL_GRAD (object);
-  GST_OBJECT_LOCK (self);
-  switch (prop_id) {
-    case PROP_SCALE:
-      g_value_set_double (value, self->scale);
-      break;
-    case PROP_SATURATION:
-      g_value_set_double (value, self->saturation);
-      break;
-    default:
-      G_OBJECT_WARN_INVALID_PROPERTY_ID (object, prop_id, pspec);
-      break;
-  }
-  GST_OBJECT_UNLOCK (self);
-}
-
-static void
 sr_sobel_grad_class_init (SrSobelGradClass * klass)
 {
   GObjectClass *oc = G_OBJECT_CLASS (klass);
-  GstElementClass *ec = GST_ELEMENT_CLASS (klass);
-  GstBaseTransformClass *bt = GST_BASE_TRANSFORM_CLASS (klass);
-  SrFieldFilterClass *fc = SR_FIELD_FILTER_CLASS (klass);
-  const GParamFlags flags = G_PARAM_READWRITE | G_PARAM_STATIC_STRINGS |
-      GST_PARAM_MUTABLE_PLAYING;
 
-  GST_DEBUG_CATEGORY_INIT (sr_sobel_grad_debug, "sobelgrad", 0,
-      "skinrough Sobel gradients");
-  oc->set_property = sr_sobel_grad_set_property;
-  oc->get_property = sr_sobel_grad_get_property;
   oc->finalize = sr_sobel_grad_finalize;
 
-  g_object_class_install_property (oc, PROP_SCALE,
+  sr_props_install (oc, PROP_SCALE, G_STRUCT_OFFSET (SrSobelGrad, scale),
       g_param_spec_double ("scale", "Scale",
           "Factor on the 3x3 Sobel sums (no unit: gradients are intensity "
           "per pixel), -1e6 to 1e6. The default 0.125 makes a ramp "
           "I = a*x give gx = a. Default 0.125", -1e6, 1e6, DEFAULT_SCALE,
-          flags));
-  g_object_class_install_property (oc, PROP_SATURATION,
+          SR_PROP_MUTABLE_FLAGS));
+  sr_props_install (oc, PROP_SATURATION,
+      G_STRUCT_OFFSET (SrSobelGrad, saturation),
       g_param_spec_double ("saturation", "Saturation",
           "Intensity (0 to 1) at or above which a pixel counts as a specular "
           "highlight and gets NaN in gx and gy, so the surface solver leaves "
           "it out; 0 turns this off. Default 0 (off)", 0.0, 1.0,
-          DEFAULT_SATURATION, flags));
+          DEFAULT_SATURATION, SR_PROP_MUTABLE_FLAGS));
 
-  sr_field_filter_class_set_kinds (fc, SR_FIELD_INTENSITY, SR_FIELD_GRADIENT,
-      0);
-  fc->setup = sr_sobel_grad_setup;
-  fc->process = sr_sobel_grad_process;
-  bt->stop = sr_sobel_grad_stop;
-  gst_element_class_set_static_metadata (ec, "Sobel gradient",
+  sr_field_filter_class_setup (SR_FIELD_FILTER_CLASS (klass),
+      SR_FIELD_INTENSITY, SR_FIELD_GRADIENT, 0, sr_sobel_grad_setup,
+      sr_sobel_grad_process);
+  GST_BASE_TRANSFORM_CLASS (klass)->stop = sr_sobel_grad_stop;
+  gst_element_class_set_static_metadata (GST_ELEMENT_CLASS (klass),
+      "Sobel gradient",
       "Filter/Analyzer",
       "Gradient field of the intensity (eqs. 7-11): gx and gy by the 3x3 "
       "Sobel kernels with reflect-101 borders, times scale; gx plane then "
@@ -167,6 +122,5 @@ sr_sobel_grad_class_init (SrSobelGradClass * klass)
 static void
 sr_sobel_grad_init (SrSobelGrad * self)
 {
-  self->scale = DEFAULT_SCALE;
-  self->saturation = DEFAULT_SATURATION;
+  sr_props_reset (G_OBJECT (self));
 }

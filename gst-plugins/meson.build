@@ -2,9 +2,10 @@
 # messages). Numerics live in core/.
 plugin_c_args = ['-DGST_USE_UNSTABLE_API']   # PACKAGE* come from config.h
 
-# Shared glue: field caps, metas, the field-filter base class, output pools.
+# Shared glue: field caps, metas, the field-filter base class, output pools,
+# properties kept in instance fields.
 plugin_common_sources = files('skinfield.c', 'skinmeta.c', 'gstfieldfilter.c',
-  'fieldpool.c')
+  'fieldpool.c', 'skinprops.c')
 plugin_sources = files('plugin.c')
 # Elements add their sources here, one block each.
 plugin_sources += files('gstskinstretch.c', 'gstbilateral.c', 'gstsobelgrad.c')
@@ -15,7 +16,7 @@ plugin_sources += files('gstroughness.c')
 #@ELEMENT_SOURCES@
 
 plugin_common_lib = static_library('skinplugincommon', plugin_common_sources,
-  c_args : plugin_c_args, include_directories : config_inc,
+  c_args : plugin_c_args, include_directories : [config_inc, core_inc],
   dependencies : [gst_dep, gstbase_dep, gstvideo_dep], pic : true)
 plugin_common_dep = declare_dependency(link_with : plugin_common_lib,
   include_directories : [include_directories('.'), config_inc],
