@@ -430,69 +430,48 @@ build_levels (SrDgpMg * m)
 /* ---- smoothing, residual, transfer -------------------------------------- */
 
 /* M = the mean of the corners of each valid facet of x (0 on missing
- * ones), in double for CG's operator and in single for the V-cycle. */
-HOT static void
-cell_means (SrDgpMg * m, const double *x)
-{
-  int w = m->w, h = m->h, nx = w + 1;
-  for (int j = 0; j < h; j++) {
-    const double *x0 = x + (size_t) j * nx, *x1 = x0 + nx;
-    const float *c = m->cm + (size_t) j * w;
-    double *M = m->M + (size_t) (j + 1) * (w + 2) + 1;
-    for (int i = 0; i < w; i++)
-      M[i] = 0.25 * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1]));
+ * ones), in double for CG's operator (cell_means) and in single for the
+ * V-cycle (cell_means_r). */
+#define DEFINE_CELL_MEANS(name, T, Mfield) \
+  HOT static void \
+  name (SrDgpMg * m, const T * x) \
+  { \
+    int w = m->w, h = m->h, nx = w + 1; \
+    for (int j = 0; j < h; j++) { \
+      const T *x0 = x + (size_t) j * nx, *x1 = x0 + nx; \
+      const float *c = m->cm + (size_t) j * w; \
+      T *M = m->Mfield + (size_t) (j + 1) * (w + 2) + 1; \
+      for (int i = 0; i < w; i++) \
+        M[i] = (T) 0.25 * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1])); \
+    } \
   }
-}
-
-HOT static void
-cell_means_r (SrDgpMg * m, const real * x)
-{
-  int w = m->w, h = m->h, nx = w + 1;
-  for (int j = 0; j < h; j++) {
-    const real *x0 = x + (size_t) j * nx, *x1 = x0 + nx;
-    const float *c = m->cm + (size_t) j * w;
-    real *M = m->Mr + (size_t) (j + 1) * (w + 2) + 1;
-    for (int i = 0; i < w; i++)
-      M[i] = 0.25f * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1]));
-  }
-}
+DEFINE_CELL_MEANS (cell_means, double, M)
+DEFINE_CELL_MEANS (cell_means_r, real, Mr)
 
 /* (L_valid x)_v = n_v x_v - (sum of the means of the valid facets at v):
  * each valid facet adds x_k - mean to each of its corners (P = I - 11^T/4). */
 #define LX(n, v, Mu, Md, i, x) \
   ((n)[v] * (x)[v] - (((Mu)[i] + (Mu)[(i) + 1]) + ((Md)[i] + (Md)[(i) + 1])))
 
-/* r = b - L_valid x on the finest level (double: CG's first residual). */
-HOT static void
-residual_fine (SrDgpMg * m, const double *b, const double *x, double *r)
-{
-  int w = m->w, nx = w + 1, ny = m->h + 1;
-  cell_means (m, x);
-  for (int j = 0; j < ny; j++) {
-    const double *Mu = m->M + (size_t) j * (w + 2), *Md = Mu + (w + 2);
-    size_t v0 = (size_t) j * nx;
-    for (int i = 0; i < nx; i++) {
-      size_t v = v0 + i;
-      r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x);
-    }
+/* r = b - L_valid x on the finest level, in double (CG's first residual:
+ * residual_fine) and in the V-cycle's precision (residual_fine_r). */
+#define DEFINE_RESIDUAL_FINE(name, T, means, Mfield) \
+  HOT static void \
+  name (SrDgpMg * m, const T * b, const T * x, T * r) \
+  { \
+    int w = m->w, nx = w + 1, ny = m->h + 1; \
+    means (m, x); \
+    for (int j = 0; j < ny; j++) { \
+      const T *Mu = m->Mfield + (size_t) j * (w + 2), *Md = Mu + (w + 2); \
+      size_t v0 = (size_t) j * nx; \
+      for (int i = 0; i < nx; i++) { \
+        size_t v = v0 + i; \
+        r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x); \
+      } \
+    } \
   }
-}
-
-/* The same in the V-cycle's precision. */
-HOT static void
-residual_fine_r (SrDgpMg * m, const real * b, const real * x, real * r)
-{
-  int w = m->w, nx = w + 1, ny = m->h + 1;
-  cell_means_r (m, x);
-  for (int j = 0; j < ny; j++) {
-    const real *Mu = m->Mr + (size_t) j * (w + 2), *Md = Mu + (w + 2);
-    size_t v0 = (size_t) j * nx;
-    for (int i = 0; i < nx; i++) {
-      size_t v = v0 + i;
-      r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x);
-    }
-  }
-}
+DEFINE_RESIDUAL_FINE (residual_fine, double, cell_means, M)
+DEFINE_RESIDUAL_FINE (residual_fine_r, real, cell_means_r, Mr)
 
 /* y = L_valid x on the finest level; returns x.y. */
 HOT static double

@@ -22,6 +22,15 @@ T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fail=0
 bad () { echo "FAIL: $*"; fail=1; }
+# refuses_size TOOL OPTION PATTERN: TOOL OPTION 64 fails, its error
+# matching PATTERN (it names what a size should look like)
+refuses_size () {
+  if "$1" "$2" 64 >/dev/null 2>"$T/err"; then
+    bad "$(basename "$1") accepted size '64'"
+  elif ! grep -q "$3" "$T/err"; then
+    bad "$(basename "$1")'s error does not name the size:"; cat "$T/err"
+  fi
+}
 
 # --- bench-chain, the whole pipeline at a small size ---
 if ! "$CHAIN" --sizes 64x48 --frames 4 --warmup 2 --paced 4 --pre 2 --csv \
@@ -71,11 +80,7 @@ if ok:
         print("FAIL: size column"); ok = False
 sys.exit(0 if ok else 1)
 EOF
-if "$CHAIN" --sizes 64 >/dev/null 2>"$T/err"; then
-  bad "bench-chain accepted size '64'"
-elif ! grep -q "not WxH" "$T/err"; then
-  bad "bench-chain's error does not name the size:"; cat "$T/err"
-fi
+refuses_size "$CHAIN" --sizes "not WxH"
 
 # --- bench-startup: new processes to the chain's first frame ---
 if ! "$STARTUP" --size 64x48 --starts 2 >"$T/start.txt" 2>"$T/start.err"; then
@@ -106,11 +111,7 @@ if txt.count("start ") < 2 or "first frame" not in txt:
     print("FAIL: bench-startup output:\n" + txt); ok = False
 sys.exit(0 if ok else 1)
 EOF
-if "$STARTUP" --size 64 >/dev/null 2>"$T/err"; then
-  bad "bench-startup accepted size '64'"
-elif ! grep -q "WxH" "$T/err"; then
-  bad "bench-startup's error does not name the size:"; cat "$T/err"
-fi
+refuses_size "$STARTUP" --size "WxH"
 
 # --- skinbench over stub benchmarks with known timings ---
 mkdir "$T/stub"
