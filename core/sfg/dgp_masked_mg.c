@@ -113,33 +113,26 @@ sym (int a, int b)
   return t[a][b];
 }
 
-static double *
-vec_new (size_t n)
+/* A vector of n entries of `size` bytes with one zero entry before and
+ * after it (the sweeps read one past each end). */
+static void *
+pad_new (size_t n, size_t size)
 {
-  double *v = calloc (n + 2, sizeof (double));
-  return v ? v + 1 : NULL;
+  char *v = calloc (n + 2, size);
+  return v ? v + size : NULL;
 }
 
 static void
-vec_free (double *v)
+pad_free (void *v, size_t size)
 {
   if (v)
-    free (v - 1);
+    free ((char *) v - size);
 }
 
-static real *
-rvec_new (size_t n)
-{
-  real *v = calloc (n + 2, sizeof (real));
-  return v ? v + 1 : NULL;
-}
-
-static void
-rvec_free (real *v)
-{
-  if (v)
-    free (v - 1);
-}
+#define vec_new(n) ((double *) pad_new ((n), sizeof (double)))
+#define rvec_new(n) ((real *) pad_new ((n), sizeof (real)))
+#define vec_free(v) pad_free ((v), sizeof (double))
+#define rvec_free(v) pad_free ((v), sizeof (real))
 
 /* Bilinear weights E[a][b][f][c] from corner c of a coarse cell to corner
  * f of its fine cell at position (a, b). */
