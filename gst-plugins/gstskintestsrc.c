@@ -632,6 +632,40 @@ sr_skin_test_src_fill (GstPushSrc * psrc, GstBuffer * buf)
   return GST_FLOW_OK;
 }
 
+/* Live: each frame leaves when a camera would have it, at the end of its
+ * exposure (PTS + duration, as the clock runs), not as fast as it renders;
+ * otherwise GstBaseSrc would push future frames at CPU speed. */
+static void
+sr_skin_test_src_get_times (GstBaseSrc * bsrc, GstBuffer * buf,
+    GstClockTime * start, GstClockTime * end)
+{
+  GstClockTime ts = GST_BUFFER_PTS (buf), d = GST_BUFFER_DURATION (buf);
+  *start = *end = GST_CLOCK_TIME_NONE;
+  if (!gst_base_src_is_live (bsrc) || !GST_CLOCK_TIME_IS_VALID (ts))
+    return;
+  if (GST_CLOCK_TIME_IS_VALID (d)) {
+    *start = ts + d;
+    *end = ts + d;
+  } else {
+    *start = ts;
+  }
+}
+
+/* Live: a frame reaches downstream one frame duration after its PTS. */
+static gboolean
+sr_skin_test_src_query (GstBaseSrc * bsrc, GstQuery * query)
+{
+  SrSkinTestSrc *self = SR_SKIN_TEST_SRC (bsrc);
+  if (GST_QUERY_TYPE (query) == GST_QUERY_LATENCY
+      && gst_base_src_is_live (bsrc) && self->info.fps_n > 0) {
+    GstClockTime lat = gst_util_uint64_scale_int (GST_SECOND,
+        self->info.fps_d, self->info.fps_n);
+    gst_query_set_latency (query, TRUE, lat, GST_CLOCK_TIME_NONE);
+    return TRUE;
+  }
+  return GST_BASE_SRC_CLASS (parent_class)->query (bsrc, query);
+}
+
 /* ---- type -------------------------------------------------------------- */
 
 static void
@@ -752,6 +786,8 @@ sr_skin_test_src_class_init (SrSkinTestSrcClass * klass)
       GST_DEBUG_FUNCPTR (sr_skin_test_src_decide_allocation);
   bsrc_class->start = GST_DEBUG_FUNCPTR (sr_skin_test_src_start);
   bsrc_class->stop = GST_DEBUG_FUNCPTR (sr_skin_test_src_stop);
+  bsrc_class->get_times = GST_DEBUG_FUNCPTR (sr_skin_test_src_get_times);
+  bsrc_class->query = GST_DEBUG_FUNCPTR (sr_skin_test_src_query);
   psrc_class->fill = GST_DEBUG_FUNCPTR (sr_skin_test_src_fill);
 
   gst_type_mark_as_plugin_api (SR_TYPE_SKIN_TEST_SRC_SCENE, 0);
