@@ -6,6 +6,7 @@
  * messages. Properties, caps and messages live here, the loop does not.
  */
 #include "gsthapticsink.h"
+#include "hapticstats.h"
 #include "skinelements.h"
 #include "skinfield.h"
 #include "skinmeta.h"
@@ -82,6 +83,7 @@ struct _SrHapticSink {
 };
 
 static GParamSpec *pspecs[N_PROPS];
+static gboolean open_devices (SrHapticSink * self);
 
 /* property values, under the object lock */
 #define V(id) (&self->values[id])
@@ -175,30 +177,9 @@ post_stream_status (SrHapticSink * self, GstStreamStatusType type)
 static void
 post_stats (SrHapticSink * self, const SrServoStats * st)
 {
-  GstStructure *s = gst_structure_new ("haptic-stats",
-      "rate", G_TYPE_DOUBLE, st->rate,
-      "ticks", G_TYPE_UINT64, st->ticks,
-      "missed-deadlines", G_TYPE_UINT64, st->missed,
-      "skipped-deadlines", G_TYPE_UINT64, st->skipped,
-      "late-fraction", G_TYPE_DOUBLE, st->late_fraction,
-      "max-lateness", G_TYPE_DOUBLE, st->max_lateness_us,
-      "peak-force", G_TYPE_DOUBLE, st->peak_force,
-      "contact", G_TYPE_BOOLEAN, st->contact,
-      "frozen", G_TYPE_BOOLEAN, st->frozen,
-      "final", G_TYPE_BOOLEAN, st->final,
-      "dropped-log-rows", G_TYPE_UINT64, st->dropped_log_rows,
-      "realtime", G_TYPE_BOOLEAN, st->realtime,
-      "priority", G_TYPE_INT, st->priority,
-      "io-stalled", G_TYPE_BOOLEAN, st->io_stalled,
-      "latency-frames", G_TYPE_UINT, st->latency_frames,
-      "latency-median", G_TYPE_DOUBLE, st->latency_median_ms,
-      "latency-p95", G_TYPE_DOUBLE, st->latency_p95_ms,
-      "latency-max", G_TYPE_DOUBLE, st->latency_max_ms,
-      "total-latency-frames", G_TYPE_UINT64, st->total_latency_frames,
-      "total-latency-median", G_TYPE_DOUBLE, st->total_latency_median_ms,
-      "total-latency-p95", G_TYPE_DOUBLE, st->total_latency_p95_ms, NULL);
   gst_element_post_message (GST_ELEMENT_CAST (self),
-      gst_message_new_element (GST_OBJECT_CAST (self), s));
+      gst_message_new_element (GST_OBJECT_CAST (self),
+          sr_haptic_stats_structure (st)));
 }
 
 /* From the runtime's housekeeping thread (stats, warnings, failure) or,
@@ -423,6 +404,10 @@ sr_haptic_sink_event (GstBaseSink * bsink, GstEvent * event)
         /* the force is zero before anyone hears of the EOS */
         sr_servo_set_eos (sv, TRUE);
         sr_servo_wait_force_zero (sv, 600);
+        /* the totals reach the bus before EOS (going to NULL flushes the
+         * bus, and with it the final message of stop) */
+        if (self->post_message)
+          sr_servo_post_stats_now (sv, 200);
         break;
       case GST_EVENT_STREAM_START:
       case GST_EVENT_FLUSH_STOP:
@@ -438,16 +423,21 @@ sr_haptic_sink_event (GstBaseSink * bsink, GstEvent * event)
       event);
 }
 
+/* The servo runs from READY to PAUSED until PAUSED to READY (not the base
+ * class's start and stop, at NULL: its last message must reach the bus
+ * before the pipeline flushes it on READY to NULL). */
 static gboolean
-sr_haptic_sink_start (GstBaseSink * bsink)
+servo_begin (SrHapticSink * self)
 {
-  SrHapticSink *self = SR_HAPTIC_SINK (bsink);
+  GstBaseSink *bsink = GST_BASE_SINK (self);
   SrServoConfig cfg;
   SrHapticParams params;
   gchar *log_file;
   SrError err;
   SrServo *sv;
 
+  if (!self->dev && !open_devices (self))
+    return FALSE;               /* the last stop left the device behind */
   sr_servo_config_init (&cfg);
   GST_OBJECT_LOCK (self);
   log_file = g_value_dup_string (V (PROP_LOG_FILE));
@@ -486,15 +476,16 @@ sr_haptic_sink_start (GstBaseSink * bsink)
 }
 
 static gboolean
-sr_haptic_sink_stop (GstBaseSink * bsink)
+servo_end (SrHapticSink * self)
 {
-  SrHapticSink *self = SR_HAPTIC_SINK (bsink);
   SrServo *sv;
   GST_OBJECT_LOCK (self);
   sv = self->servo;
   self->servo = NULL;
   GST_OBJECT_UNLOCK (self);
-  sr_servo_stop (sv);
+  /* a device call still blocked: the runtime keeps and frees the device */
+  if (!sr_servo_stop (sv))
+    self->dev = NULL, self->footswitch = self->vibro = NULL;
   return TRUE;
 }
 
@@ -612,6 +603,10 @@ sr_haptic_sink_change_state (GstElement * element, GstStateChange transition)
       if (!open_devices (self))
         return GST_STATE_CHANGE_FAILURE;
       break;
+    case GST_STATE_CHANGE_READY_TO_PAUSED:
+      if (!servo_begin (self))
+        return GST_STATE_CHANGE_FAILURE;
+      break;
     case GST_STATE_CHANGE_PAUSED_TO_PLAYING:
       if (self->servo)
         sr_servo_set_playing (self->servo, TRUE);
@@ -630,10 +625,15 @@ sr_haptic_sink_change_state (GstElement * element, GstStateChange transition)
   if (ret == GST_STATE_CHANGE_FAILURE) {
     if (transition == GST_STATE_CHANGE_NULL_TO_READY)
       close_devices (self);
+    if (transition == GST_STATE_CHANGE_READY_TO_PAUSED)
+      servo_end (self);
     return ret;
   }
 
   switch (transition) {
+    case GST_STATE_CHANGE_PAUSED_TO_READY:
+      servo_end (self);         /* the streaming thread has stopped */
+      break;
     case GST_STATE_CHANGE_READY_TO_NULL:
       close_devices (self);
       break;
@@ -865,8 +865,6 @@ sr_haptic_sink_class_init (SrHapticSinkClass * klass)
   bsink_class->set_caps = GST_DEBUG_FUNCPTR (sr_haptic_sink_set_caps);
   bsink_class->render = GST_DEBUG_FUNCPTR (sr_haptic_sink_render);
   bsink_class->event = GST_DEBUG_FUNCPTR (sr_haptic_sink_event);
-  bsink_class->start = GST_DEBUG_FUNCPTR (sr_haptic_sink_start);
-  bsink_class->stop = GST_DEBUG_FUNCPTR (sr_haptic_sink_stop);
 
   /* the meta this element reads is registered by the plugin itself */
   sr_surface_meta_get_info ();

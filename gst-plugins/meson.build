@@ -10,7 +10,7 @@ plugin_sources = files('plugin.c')
 plugin_sources += files('gstskinstretch.c', 'gstbilateral.c', 'gstsobelgrad.c')
 plugin_sources += files('gstskintestsrc.c')
 plugin_sources += files('gstsfgblend.c')
-plugin_sources += files('gsthapticsink.c')
+plugin_sources += files('gsthapticsink.c', 'hapticstats.c')
 plugin_sources += files('gstroughness.c')
 #@ELEMENT_SOURCES@
 

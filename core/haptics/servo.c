@@ -92,6 +92,8 @@ struct SrServo {
   /* statistics: seqlock, writer the servo, reader the house thread */
   atomic_uint stats_seq;
   SrServoStats stats;
+  atomic_int stats_now;         /* a caller wants a window closed now */
+  atomic_uint stats_delivered;  /* the house thread delivered this seq */
 
   /* servo -> house thread */
   atomic_int rt_state;          /* 0 not yet, 1 real-time, -errno refused */
@@ -113,6 +115,8 @@ struct SrServo {
   atomic_int io_failed;
   SrError io_err;               /* written before io_failed */
   atomic_int io_quit;
+  atomic_int io_done;           /* first of the I/O thread (at its end) and
+                                 * stop (giving up on it) to set it */
   SrFootswitch fs;
 
   /* house thread */
@@ -121,6 +125,8 @@ struct SrServo {
   SrLogRing ring;
   FILE *log;
 };
+
+static void servo_free (SrServo * s);
 
 /* ---- clock -------------------------------------------------------------- */
 
@@ -556,6 +562,13 @@ io_loop (void *data)
   }
   if (s->vibro && vib_level)
     sr_gpio_set (s->vibro, 0);
+  if (atomic_exchange (&s->io_done, 1)) {
+    /* stop gave up waiting for this thread: what it left is ours */
+    sr_haptic_device_free (s->dev);
+    sr_gpio_release (s->footswitch);
+    sr_gpio_release (s->vibro);
+    servo_free (s);
+  }
   return NULL;
 }
 
@@ -652,6 +665,7 @@ publish_stats (SrServo * s, Counters * k, int64_t now, bool final)
   st.contact = s->sv.out.contact;
   st.frozen = atomic_load (&s->fs_frozen);
   st.final = final;
+  st.eos = atomic_load (&s->eos);
   st.realtime = atomic_load (&s->rt_state) > 0;
   st.priority = st.realtime ? (s->cfg.priority == SR_SERVO_PRIORITY_AUTO ?
       SR_SERVO_AUTO_PRIORITY : s->cfg.priority) : 0;
@@ -825,8 +839,10 @@ servo_loop (void *data)
       break;
     }
 
-    if (now - k.win_start >= 1000000000)
+    if (now - k.win_start >= 1000000000 || atomic_load (&s->stats_now)) {
       publish_stats (s, &k, now, false);
+      atomic_store (&s->stats_now, 0);  /* after: the seqlock has moved */
+    }
 
     if (atomic_load (&s->quit)) {
       /* ramp down first; bounded in case the ramp never completes */
@@ -949,6 +965,7 @@ house_loop (void *data)
         seq != posted && seq != 0) {
       posted = seq;
       event (s, SR_SERVO_EV_STATS, SR_OK, NULL, &st);
+      atomic_store (&s->stats_delivered, seq);
     }
     if (atomic_load_explicit (&s->failed, memory_order_acquire) == 1) {
       event (s, SR_SERVO_EV_FAILED, s->fail_err.status, s->fail_err.msg,
@@ -1119,20 +1136,57 @@ sr_servo_start (SrHapticDevice * dev, SrGpioLine * footswitch,
   return s;
 }
 
-void
+bool
 sr_servo_stop (SrServo * s)
 {
+  bool mine = true;
   if (!s)
-    return;
+    return true;
   atomic_store (&s->playing, 0);
   atomic_store (&s->quit, 1);
   pthread_join (s->servo_thread, NULL);
   if (s->io_thread_on) {
+    struct timespec until;
     atomic_store (&s->io_quit, 1);
     sem_post (&s->io_wake);
-    pthread_join (s->io_thread, NULL);
+    clock_gettime (CLOCK_REALTIME, &until);
+    until.tv_nsec += SR_SERVO_STOP_IO_WAIT_MS * 1000000L;
+    until.tv_sec += until.tv_nsec / 1000000000L;
+    until.tv_nsec %= 1000000000L;
+    if (pthread_timedjoin_np (s->io_thread, NULL, &until) != 0) {
+      /* a device call is blocked: the thread finishes it, then frees */
+      if (atomic_exchange (&s->io_done, 1) == 0) {
+        pthread_detach (s->io_thread);
+        mine = false;
+      } else
+        pthread_join (s->io_thread, NULL);
+    }
   }
   atomic_store (&s->house_quit, 1);
   pthread_join (s->house_thread, NULL);
-  servo_free (s);
+  if (mine)
+    servo_free (s);
+  return mine;
+}
+
+bool
+sr_servo_post_stats_now (SrServo * s, int timeout_ms)
+{
+  int64_t until = sr_servo_now_ns () + (int64_t) timeout_ms * 1000000;
+  unsigned target;
+  atomic_store (&s->stats_now, 1);
+  /* the servo writes a new window, then clears the request ... */
+  while (atomic_load (&s->stats_now)) {
+    if (sr_servo_now_ns () >= until)
+      return false;
+    usleep (1000);
+  }
+  /* ... and the house thread delivers it */
+  target = atomic_load (&s->stats_seq);
+  while ((int) (atomic_load (&s->stats_delivered) - target) < 0) {
+    if (sr_servo_now_ns () >= until)
+      return false;
+    usleep (1000);
+  }
+  return true;
 }

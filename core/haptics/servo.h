@@ -70,6 +70,7 @@ typedef struct {
   uint64_t dropped_log_rows;    /* total */
   bool contact, frozen;
   bool final;                   /* the last, partial window at stop */
+  bool eos;                     /* posted at end of stream (by request) */
   bool realtime;                /* the servo runs SCHED_FIFO */
   int priority;                 /* its priority (0: normal scheduling) */
   bool io_stalled;              /* a device call is taking too long */
@@ -108,8 +109,19 @@ SrServo *sr_servo_start (SrHapticDevice * dev, SrGpioLine * footswitch,
     const SrHapticParams * params, SrServoCallback cb, void *user,
     SrError * err);
 /* Ramps the force to zero (at most 0.5 s), writes zero force, joins the
- * threads, posts the final statistics, flushes the log and frees s. */
-void sr_servo_stop (SrServo * s);
+ * threads, posts the final statistics, flushes the log and frees s. A
+ * device call blocked on the I/O thread delays it by at most
+ * SR_SERVO_STOP_IO_WAIT_MS: that thread is then left to finish the call
+ * and owns dev and the GPIO lines from then on (it writes the last zero
+ * report, closes and frees them, and frees s). Returns true when dev and
+ * the lines are the caller's again, false when the runtime kept them. */
+#define SR_SERVO_STOP_IO_WAIT_MS 100
+bool sr_servo_stop (SrServo * s);
+
+/* Closes the current statistics window now and delivers it through the
+ * callback (with eos set as the stream is); waits at most timeout_ms for
+ * the delivery. Not from the callback itself. */
+bool sr_servo_post_stats_now (SrServo * s, int timeout_ms);
 
 /* The rendering parameters, applied at the next tick that gets them
  * without waiting. */

@@ -32,6 +32,7 @@ typedef struct {
   atomic_int block_ms;
   atomic_int unplug_at;         /* from this write on: unplugged */
   atomic_int blocking;          /* a write is blocked now */
+  atomic_int closed;            /* the device closed the transport */
   double last_force[3];         /* decoded from the last accepted report */
   unsigned last_flags;
 } Fake;
@@ -78,6 +79,7 @@ fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
 static void
 fake_close (SrHidTransport * t)
 {
+  atomic_store (&((Fake *) t)->closed, 1);
 }
 
 static SrHidTransport *
@@ -160,6 +162,7 @@ typedef struct {
   float z[N * N], R[N * N];
   char log[256];
   double t0, t1;                /* wall time before and after start, s */
+  bool kept;                    /* stop left the device to the runtime */
 } Rig;
 
 static void
@@ -228,7 +231,7 @@ rig_stop (Rig * r, int *n)
   char line[512];
   int cap = 1 << 16;
   Row *rows = malloc (cap * sizeof *rows);
-  sr_servo_stop (r->s);
+  r->kept = !sr_servo_stop (r->s);
   r->s = NULL;
   f = fopen (r->log, "r");
   ck_assert_ptr_nonnull (f);
@@ -262,7 +265,8 @@ rig_stop (Rig * r, int *n)
 static void
 rig_free (Rig * r)
 {
-  sr_haptic_device_free (r->dev);
+  if (!r->kept)
+    sr_haptic_device_free (r->dev);
   pthread_mutex_destroy (&r->ev.lock);
 }
 
@@ -366,8 +370,14 @@ START_TEST (test_blocking_write_times_out)
   ck_assert_ptr_nonnull (strstr (r.ev.fail_msg, "hid fake"));
   ck_assert_ptr_nonnull (strstr (r.ev.fail_msg, "blocked"));
   ck_assert (now_s () < t_block + 1.0);
-  rows = rig_stop (&r, &n);    /* waits for the write to return */
+  /* stop does not wait for the blocked write: the runtime keeps the
+   * device, and sends the zero report and closes it once the write
+   * returns (test_servo_stop.c times the stop itself) */
+  rows = rig_stop (&r, &n);
   ck_assert (rows[n - 1].t < LATE (t_block) + 0.7);
+  ck_assert (r.kept);
+  while (!atomic_load (&r.fake.closed))
+    ck_assert (now_s () < t_block + 7.0);
   ck_assert (r.fake.last_force[0] == 0.0 && r.fake.last_force[1] == 0.0 &&
       r.fake.last_force[2] == 0.0);
   ck_assert_int_eq (r.fake.last_flags & SR_HID_FLAG_ENABLE, 0);

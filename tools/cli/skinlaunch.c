@@ -52,7 +52,14 @@ static const char usage[] =
     "    --haptic-stats FILE\n"
     "        One row per 'haptic-stats' message of hapticsink (about once a\n"
     "        second): element, rate (Hz), ticks, missed_deadlines,\n"
-    "        late_fraction, peak_force (N).\n"
+    "        late_fraction, peak_force (N), realtime (0/1), priority,\n"
+    "        skipped_deadlines, max_lateness_us, then the glass-to-force\n"
+    "        latency (capture time to the first servo tick using the\n"
+    "        frame, ms): latency_frames, latency_median_ms, latency_p95_ms,\n"
+    "        latency_max_ms of the window, total_latency_frames,\n"
+    "        total_latency_median_ms, total_latency_p95_ms since start;\n"
+    "        final (1: the totals at stop), eos (1: posted at end of\n"
+    "        stream). Counts and totals are cumulative.\n"
     "    --quiet\n"
     "        Print only errors: no haptic figures, no summary line.\n"
     "    --help\n"
@@ -114,6 +121,43 @@ get_u64 (const GstStructure * s, const char *f)
   gst_structure_get_uint64 (s, f, &v);
   return v;
 }
+
+/* A boolean or int field as 0/1 or its value; a uint as its value. */
+static int
+get_i (const GstStructure * s, const char *f)
+{
+  gboolean b = FALSE;
+  gint i = 0;
+  guint u = 0;
+  if (gst_structure_get_boolean (s, f, &b))
+    return b;
+  if (gst_structure_get_uint (s, f, &u))
+    return (int) u;
+  gst_structure_get_int (s, f, &i);
+  return i;
+}
+
+/* One --haptic-stats row (HAPTIC_CSV_HEADER). */
+static void
+write_haptic_row (FILE * f, const char *name, const GstStructure * s)
+{
+  fprintf (f, "%s,%.3f,%" G_GUINT64_FORMAT ",%" G_GUINT64_FORMAT ",%.6g,%.6g,"
+      "%d,%d,%" G_GUINT64_FORMAT ",%.6g,%d,%.6g,%.6g,%.6g,%" G_GUINT64_FORMAT
+      ",%.6g,%.6g,%d,%d\n", name, get_d (s, "rate"), get_u64 (s, "ticks"),
+      get_u64 (s, "missed-deadlines"), get_d (s, "late-fraction"),
+      get_d (s, "peak-force"), get_i (s, "realtime"), get_i (s, "priority"),
+      get_u64 (s, "skipped-deadlines"), get_d (s, "max-lateness"),
+      get_i (s, "latency-frames"), get_d (s, "latency-median"),
+      get_d (s, "latency-p95"), get_d (s, "latency-max"),
+      get_u64 (s, "total-latency-frames"), get_d (s, "total-latency-median"),
+      get_d (s, "total-latency-p95"), get_i (s, "final"), get_i (s, "eos"));
+}
+
+#define HAPTIC_CSV_HEADER "element,rate,ticks,missed_deadlines," \
+  "late_fraction,peak_force,realtime,priority,skipped_deadlines," \
+  "max_lateness_us,latency_frames,latency_median_ms,latency_p95_ms," \
+  "latency_max_ms,total_latency_frames,total_latency_median_ms," \
+  "total_latency_p95_ms,final,eos\n"
 
 /* The method of the one sfgblend in the pipeline, or NULL (g_free). */
 static gchar *
@@ -223,10 +267,7 @@ on_bus (GstBus * bus, GstMessage * msg, gpointer data)
         app->frames++;
       } else if (gst_structure_has_name (s, "haptic-stats")) {
         if (app->haptic)
-          fprintf (app->haptic, "%s,%.3f,%" G_GUINT64_FORMAT ",%"
-              G_GUINT64_FORMAT ",%.6g,%.6g\n", name, get_d (s, "rate"),
-              get_u64 (s, "ticks"), get_u64 (s, "missed-deadlines"),
-              get_d (s, "late-fraction"), get_d (s, "peak-force"));
+          write_haptic_row (app->haptic, name, s);
         if (!app->quiet)
           fprintf (stderr, "%s: %.1f Hz, late fraction %.4f%%, peak force "
               "%.3f N\n", name, get_d (s, "rate"),
@@ -359,7 +400,7 @@ main (int argc, char **argv)
               SR_STATS_CSV_HEADER)))
     return 1;
   if (haptic_path && !(app.haptic = open_tmp (haptic_path, &haptic_tmp,
-              "element,rate,ticks,missed_deadlines,late_fraction,peak_force\n")))
+              HAPTIC_CSV_HEADER)))
     return 1;
 
   app.loop = g_main_loop_new (NULL, FALSE);
@@ -379,9 +420,11 @@ main (int argc, char **argv)
   } else {
     g_main_loop_run (app.loop);
   }
-  gst_element_set_state (app.pipeline, GST_STATE_NULL);
-  /* Messages posted while stopping (the last haptic figures) still count. */
+  /* Messages posted while stopping (the last haptic figures, at READY)
+   * still count: going on to NULL would flush them from the bus. */
+  gst_element_set_state (app.pipeline, GST_STATE_READY);
   while (g_main_context_iteration (NULL, FALSE));
+  gst_element_set_state (app.pipeline, GST_STATE_NULL);
   gst_object_unref (app.pipeline);
   g_main_loop_unref (app.loop);
 
