@@ -8,7 +8,7 @@ Runs, live,
       ! skinstretch ! bilateral ! sobelgrad ! sfgblend ! roughness name=rough
       ! application/x-skinfield,kind=surface ! tee name=t
         t. ! queue ! appsink name=planes sync=true (z, K, R as numpy arrays)
-        t. ! queue leaky=downstream ! hapticsink device=sim  (with --haptic)
+        t. ! queue leaky=downstream (1 s) ! hapticsink device=sim  (with --haptic)
 
 SOURCE is a file (an image, repeated as a live stream, or a video;
 default: OpenCV's baboon.jpg photo) or, with --device, a V4L2 camera such
@@ -141,7 +141,10 @@ def describe(a):
              "emit-signals=true sync=true max-buffers=4"
              % a.method)
     if a.haptic:
-        chain += (" t. ! queue leaky=downstream max-size-buffers=2 ! "
+        # the leaky queue holds up to a second: more than the pipeline
+        # latency the syncing sink waits for (README, live palpation)
+        chain += (" t. ! queue leaky=downstream max-size-buffers=0 "
+                  "max-size-bytes=0 max-size-time=1000000000 ! "
                   "hapticsink name=haptic device=sim")
         if a.haptic_log:
             chain += " log-file=\"%s\"" % a.haptic_log

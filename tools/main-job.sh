@@ -59,9 +59,11 @@ echo "== 2/4 skinrough on the images (lesion regions $ROI and $ROI_P)"
 
 echo "== 3/4 live chain: $FRAMES frames at 640x480, 30 fps, annotated video, per-frame stats, haptic palpation"
 mkdir -p "$OUT/video"
-# hapticsink: sync and qos set here, so the branch behaves the same
-# whatever the element's defaults; it takes the newest surface (leaky
-# queue) and never holds the video back.
+# hapticsink with its default properties (sync on: each surface is felt
+# at its frame's time plus the pipeline latency); the leaky queue in front
+# of it holds up to a second, more than that latency (one frame of the
+# source, x264enc tune=zerolatency adds none), so no frame is dropped and
+# the sink never holds the video back.
 t0=$(date +%s.%N)
 # shellcheck disable=SC2086
 "$T/skinlaunch" --quiet --stats "$OUT/video/stats.csv" \
@@ -72,8 +74,9 @@ t0=$(date +%s.%N)
   ! sfgblend ! queue ! roughness scale-mode=fixed ! tee name=t \
   t. ! queue ! videoconvert ! x264enc speed-preset=ultrafast tune=zerolatency \
   ! mp4mux ! filesink location="$OUT/video/roughness.mp4" \
-  t. ! queue leaky=downstream max-size-buffers=2 \
-  ! hapticsink device=sim sync=false qos=false log-file="$OUT/video/haptic.csv"
+  t. ! queue leaky=downstream max-size-buffers=0 max-size-bytes=0 \
+    max-size-time=1000000000 \
+  ! hapticsink device=sim log-file="$OUT/video/haptic.csv"
 t1=$(date +%s.%N)
 
 echo
@@ -94,6 +97,11 @@ if hs:
     ticks = int(hs[-1]["ticks"]); late = int(hs[-1]["missed_deadlines"])
     print("Haptic servo: %d ticks, %d late (%.2f%%), %d statistics windows." %
           (ticks, late, 100.0 * late / max(ticks, 1), len(hs)))
+    felt = int(hs[-1]["total_latency_frames"])
+    print("Haptic frames: %d of %d reached the servo; glass-to-force latency "
+          "median %.1f ms, p95 %.1f ms." % (felt, want,
+          float(hs[-1]["total_latency_median_ms"]),
+          float(hs[-1]["total_latency_p95_ms"])))
 else:
     print("Haptic servo: no statistics were posted.")
 

@@ -12,13 +12,18 @@
  *       ! roughness ! hapticsink. --live: skintestsrc is-live=true at F fps
  *       (30)
  *       with queues between the stages, as tools/main-job.sh runs it;
- *       --encoder adds its tee to x264enc tune=zerolatency.
+ *       --encoder adds its tee to x264enc (--encoder-props, default
+ *       "speed-preset=veryfast tune=zerolatency") ! fakesink, which syncs
+ *       to the clock with --encoder-sync (then the encoder's latency is
+ *       the pipeline's).
  *   skinhapticbench --baseline [--seconds S] [--priority P] [--rate HZ]
  *                   [--spin US] [--cpu N]
  *       the servo runtime itself on the sim device, no GStreamer and no
  *       surface: what the machine allows.
  *
- * Prints one JSON line: frames per second, achieved servo rate, ticks,
+ * Prints one JSON line: frames per second (and frames) at hapticsink,
+ * the latency the pipeline configured, the process CPU a frame, achieved
+ * servo rate, ticks,
  * missed deadlines (late by more than one period) and their fraction,
  * skipped deadlines, the worst window, and the glass-to-force latency
  * (capture time to the first servo tick using the frame: median and p95
@@ -27,6 +32,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "benchutil.h"
@@ -34,6 +40,16 @@
 
 static guint64 frames;
 static gboolean verbose;
+
+/* CPU time of the process (all threads), s */
+static double
+cpu_s (void)
+{
+  struct rusage ru;
+  getrusage (RUSAGE_SELF, &ru);
+  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec +
+      (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
+}
 
 static GstPadProbeReturn
 count_frame (GstPad * pad, GstPadProbeInfo * info, gpointer user)
@@ -165,21 +181,29 @@ baseline (const SrServoConfig * cfg, gdouble seconds)
 
 /* ---- a pipeline into hapticsink ----------------------------------------- */
 
+static const char *enc_props = "speed-preset=veryfast tune=zerolatency";
+static gboolean enc_sync;
+
 static gchar *
 build_desc (gint w, gint h, gint fps, gboolean live, gboolean encoder,
     const char *hs)
 {
+  gchar *enc, *d;
   if (!live)
     return g_strdup_printf ("videotestsrc pattern=ball ! "
         "video/x-raw,width=%d,height=%d ! skinstretch ! bilateral ! "
         "sobelgrad ! sfgblend ! roughness ! %s", w, h, hs);
-  return g_strdup_printf ("skintestsrc scene=mixed motion=handheld seed=7 "
+  enc = g_strdup_printf ("t. ! queue ! videoconvert ! x264enc %s ! "
+      "fakesink sync=%s", enc_props, enc_sync ? "true" : "false");
+  d = g_strdup_printf ("skintestsrc scene=mixed motion=handheld seed=7 "
       "is-live=true ! video/x-raw,format=RGB,width=%d,height=%d,"
       "framerate=%d/1 ! skinstretch ! queue ! bilateral ! queue ! sobelgrad "
       "! queue ! sfgblend ! queue ! roughness scale-mode=fixed ! tee name=t "
-      "%s t. ! queue leaky=downstream max-size-buffers=0 max-size-bytes=0 max-size-time=2000000000 ! %s", w, h, fps,
-      encoder ? "t. ! queue ! videoconvert ! x264enc speed-preset=veryfast "
-      "tune=zerolatency ! fakesink" : "", hs);
+      "%s t. ! queue leaky=downstream max-size-buffers=0 max-size-bytes=0 "
+      "max-size-time=1000000000 ! %s", w, h, fps,
+      encoder ? enc : "", hs);
+  g_free (enc);
+  return d;
 }
 
 int
@@ -197,8 +221,9 @@ main (int argc, char **argv)
   GstBus *bus;
   GstPad *pad;
   Totals t = { 0 };
-  double t0, t1;
-  gboolean ok = TRUE;
+  double t0, t1, cpu0;
+  gboolean ok = TRUE, lat_live = FALSE, lat_done = FALSE;
+  GstClockTime lat_min = 0;
 
   sr_servo_config_init (&cfg);
   for (int i = 1; i < argc; i++) {
@@ -228,6 +253,10 @@ main (int argc, char **argv)
       live = TRUE;
     else if (!strcmp (a, "--encoder"))
       encoder = TRUE;
+    else if (!strcmp (a, "--encoder-props") && i + 1 < argc)
+      enc_props = argv[++i];
+    else if (!strcmp (a, "--encoder-sync"))
+      enc_sync = TRUE;
     else if (!strcmp (a, "--no-sync"))
       nosync = TRUE;
     else if (!strcmp (a, "--verbose"))
@@ -235,7 +264,8 @@ main (int argc, char **argv)
     else {
       fprintf (stderr, "usage: skinhapticbench [--seconds S] [--size WxH] "
           "[--priority P] [--rate HZ] [--spin US] [--cpu N] [--live] [--fps F] "
-          "[--encoder] [--no-sync] [--pipeline DESC] [--baseline] "
+          "[--encoder [--encoder-props P] [--encoder-sync]] [--no-sync] "
+          "[--pipeline DESC] [--baseline] "
           "[--verbose]\n");
       return 2;
     }
@@ -281,9 +311,18 @@ main (int argc, char **argv)
   gst_object_unref (pad);
 
   bus = gst_element_get_bus (pipe);
+  cpu0 = cpu_s ();
   gst_element_set_state (pipe, GST_STATE_PLAYING);
   t0 = sr_bench_now_ms ();
   while (sr_bench_now_ms () - t0 < seconds * 1e3) {
+    if (!lat_done && sr_bench_now_ms () - t0 > seconds * 1e3 - 500.0) {
+      /* the latency the pipeline configured (every sink answers) */
+      GstQuery *q = gst_query_new_latency ();
+      if (gst_element_query (pipe, q))
+        gst_query_parse_latency (q, &lat_live, &lat_min, NULL);
+      gst_query_unref (q);
+      lat_done = TRUE;
+    }
     GstMessage *m = gst_bus_timed_pop (bus, 100 * GST_MSECOND);
     if (!m)
       continue;
@@ -311,6 +350,7 @@ main (int argc, char **argv)
     gst_message_unref (m);
   }
   t1 = sr_bench_now_ms ();
+  cpu0 = cpu_s () - cpu0;
   /* READY stops the servo, which posts its totals; NULL would flush them */
   gst_element_set_state (pipe, GST_STATE_READY);
   {
@@ -332,13 +372,17 @@ main (int argc, char **argv)
         "\"worst_window_late_fraction\": %.5f, \"min_window_rate\": %.1f, "
         "\"max_lateness_us\": %.0f, \"peak_force\": %.3f, "
         "\"latency_frames\": %" G_GUINT64_FORMAT ", \"latency_median_ms\": "
-        "%.2f, \"latency_p95_ms\": %.2f}\n", live ? "true" : "false", fps,
+        "%.2f, \"latency_p95_ms\": %.2f, \"frames\": %" G_GUINT64_FORMAT
+        ", \"pipeline_latency_ms\": %.2f, \"cpu_ms_per_frame\": %.1f}\n",
+        live ? "true" : "false", fps,
         encoder ? "true" : "false", nosync ? "false" : "true", cfg.spin_us,
         el, w, h, t.priority, t.realtime ? "true" : "false", frames / el,
         t.windows ? t.sum_rate / t.windows : 0.0, t.ticks, t.missed,
         t.ticks ? (gdouble) t.missed / t.ticks : 0.0, t.skipped,
         t.worst_window, t.min_rate, t.max_late_us, t.peak, t.lat_frames,
-        t.lat_median, t.lat_p95);
+        t.lat_median, t.lat_p95, frames,
+        lat_done && lat_live ? lat_min * 1e-6 : 0.0,
+        frames ? cpu0 * 1e3 / frames : 0.0);
   }
   gst_object_unref (bus);
   gst_object_unref (hs);
