@@ -98,7 +98,7 @@ if hs:
     print("Haptic servo: %d ticks, %d late (%.2f%%), %d statistics windows." %
           (ticks, late, 100.0 * late / max(ticks, 1), len(hs)))
     felt = int(hs[-1]["total_latency_frames"])
-    print("Haptic frames: %d of %d reached the servo; glass-to-force latency "
+    print("Haptic frames: %d of %d rendered by the servo; glass-to-force latency "
           "median %.1f ms, p95 %.1f ms." % (felt, want,
           float(hs[-1]["total_latency_median_ms"]),
           float(hs[-1]["total_latency_p95_ms"])))
