@@ -229,10 +229,11 @@ START_TEST (test_live_all_frames_eos_stats)
 
   /* all frames of the source, none dropped by the queue or the sink */
   fail_unless_equals_int (g_atomic_int_get (&frames), FRAMES);
-  /* paced: the last frame leaves the source at FRAMES periods, so the
-   * stream cannot end sooner (10 ms for the clock's granularity) */
-  fail_unless (w.t_eos - t_playing >= FRAMES / (gdouble) FPS - 0.01,
-      "EOS %.3f s after PLAYING", w.t_eos - t_playing);
+  /* paced: the last frame leaves the source FRAMES periods after the base
+   * time, which the pipeline takes after t0, so the stream cannot end
+   * sooner (10 ms for the clock's granularity) */
+  fail_unless (w.t_eos - t0 >= FRAMES / (gdouble) FPS - 0.01,
+      "EOS %.3f s after the state change", w.t_eos - t0);
 
   fail_unless (w.latency_done, "no answer to the latency query");
   fail_unless (w.live);
