@@ -980,12 +980,13 @@ class Station:
         bus = self.proc.get_bus()
         bus.add_signal_watch()
         bus.connect("message", self.on_proc_msg)
-        # hapticsink's log counts seconds from its start(), which GstBaseSink
-        # calls on NULL -> READY: bracket that moment by taking the sink to
-        # READY alone, so the latency CSV's force_t is in the log's time
-        # base, late by at most the bracket.
-        t_a = now_ns()
+        # hapticsink's log counts seconds from the start of its servo, on
+        # READY -> PAUSED: bracket that moment by taking the sink to PAUSED
+        # alone (from READY), so the latency CSV's force_t is in the log's
+        # time base, late by at most the bracket.
         ok = hs.set_state(Gst.State.READY) != Gst.StateChangeReturn.FAILURE
+        t_a = now_ns()
+        ok = ok and hs.set_state(Gst.State.PAUSED) != Gst.StateChangeReturn.FAILURE
         t_b = now_ns()
         self.haptic_t0 = t_a
         self.haptic_t0_err = t_b - t_a
