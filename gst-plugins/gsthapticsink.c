@@ -407,7 +407,7 @@ sr_haptic_sink_event (GstBaseSink * bsink, GstEvent * event)
         /* the totals reach the bus before EOS (going to NULL flushes the
          * bus, and with it the final message of stop) */
         if (self->post_message)
-          sr_servo_post_stats_now (sv, 200);
+          sr_servo_post_stats_now (sv, 1000);
         break;
       case GST_EVENT_STREAM_START:
       case GST_EVENT_FLUSH_STOP:
