@@ -128,6 +128,10 @@ cat >"$T/stub/bench-sfg" <<'EOF'
 echo "$2 (1 vertices), 5 frames, FFTW threads 1"
 echo "  dgp full grid (DCT-I)              median     5.00 ms   p95     6.00 ms   x1.00 of dgp"
 echo "  CHOLMOD per-frame solve            median    40.00 ms   p95    41.00 ms   x8.00 of dgp"
+echo "  full grid beside 1% holes          median     5.00 ms   p95     6.00 ms   x1.00 of dgp"
+echo "  masked 1% moving holes (MG-PCG)    median    20.00 ms   p95    21.00 ms   x4.00 of dgp"
+echo "  full grid beside 3% holes          median    10.00 ms   p95    11.00 ms   x1.00 of dgp"
+echo "  masked 3% moving holes (MG-PCG)    median    30.00 ms   p95    31.00 ms   x3.00 of dgp"
 EOF
 cat >"$T/stub/bench-rough" <<'EOF'
 #!/bin/sh
@@ -164,6 +168,8 @@ want = [("bench-pre: bilateral (sr_bilateral_f32)", "cv::bilateralFilter", 1.2),
         ("bench-pre: sobel (sr_sobel_f32 + mark)", "cv::Sobel", 0.5),
         ("bench-sfg: dgp full grid (DCT-I)", "CHOLMOD per-frame", 0.125),
         ("bench-rough: surface field (K+R+stats)", "baseline double loop", 0.1),
+        ("bench-sfg: masked 1% moving holes (MG-PCG)", "full grid beside 1%", 4.0),
+        ("bench-sfg: masked 3% moving holes (MG-PCG)", "full grid beside 3%", 3.0),
         ("bench-startup: first start to first frame", "cv::bilateralFilter", 7.5),
         ("bench-startup: second start to first frame", "cv::bilateralFilter", 4.0)]
 for st, base, ratio in want:

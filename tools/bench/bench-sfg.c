@@ -10,7 +10,9 @@
  * random places every frame) on a field that drifts one pixel a frame:
  * the first frame with holes of a fresh solver whose masked part was
  * prepared beforehand (as sfgblend's worker does), the frames after it
- * (MG-PCG, warm-started), their ratio to the full-grid frame, and the
+ * (MG-PCG, warm-started), each right after a full-grid frame of the same
+ * field without its holes ("full grid beside"), their ratio to those
+ * interleaved full-grid frames, and the
  * largest difference to the exact CHOLMOD minimiser over the range, with
  * the NaN vertices compared; the first masked frame by CHOLMOD (the old
  * live path); fc and poisson; with --gemm the GEMM route of the full-grid
@@ -217,15 +219,22 @@ rel_diff (const float *a, const float *b, int n, int *nan_mismatch)
   return hi > lo ? m / (hi - lo) : m;
 }
 
+/* The masked frames, each right after a full-grid frame of the same field
+ * without its holes (solver p): the ratios are against those interleaved
+ * full-grid frames, so both see the machine in the same state. */
 static void
-bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
-    Stat dgp_cpu)
+bench_holes (int w, int h, double frac, int frames, int threads,
+    SrSfgSolver * p)
 {
   int nf = w * h, nv = (w + 1) * (h + 1), checks = 3, iters = 0;
   float *gx = malloc (sizeof (float) * nf), *gy = malloc (sizeof (float) * nf);
   float *z = malloc (sizeof (float) * nv), *z2 = malloc (sizeof (float) * nv);
   double *t = malloc (sizeof (double) * frames), t0, first, worst = 0;
   double *tc = malloc (sizeof (double) * frames), c0, first_cpu;
+  double *tf = malloc (sizeof (double) * frames);
+  double *tfc = malloc (sizeof (double) * frames);
+  float *fx = malloc (sizeof (float) * nf);
+  Stat dgp, dgp_cpu;
   int nanbad = 0, mism;
   SrSfgSolver *s = solver (SR_SFG_METHOD_DGP, w, h, SR_SFG_PLANNING_WISDOM,
       SR_SFG_MASKED_MG, threads);
@@ -253,6 +262,12 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
   first_cpu = sr_bench_thread_cpu_ms () - c0;
   for (int k = 0; k < frames; k++) {
     field (w, h, k + 1, gx, gy);
+    memcpy (fx, gx, sizeof (float) * nf);
+    t0 = sr_bench_now_ms ();
+    c0 = sr_bench_thread_cpu_ms ();
+    solve (p, fx, gy, z2);
+    tf[k] = sr_bench_now_ms () - t0;
+    tfc[k] = sr_bench_thread_cpu_ms () - c0;
     holes (w, h, frac, gx);
     t0 = sr_bench_now_ms ();
     c0 = sr_bench_thread_cpu_ms ();
@@ -267,6 +282,13 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
       nanbad += mism;
     }
   }
+  dgp = stat_of (tf, frames);
+  dgp_cpu = stat_of (tfc, frames);
+  snprintf (name, sizeof name, "full grid beside %.0f%% holes", 100 * frac);
+  row (name, dgp, dgp);
+  snprintf (name, sizeof name, "full grid beside %.0f%% holes [cpu]",
+      100 * frac);
+  row (name, dgp_cpu, dgp_cpu);
   sh = stat_of (t, frames);
   snprintf (name, sizeof name, "masked %.0f%% moving holes (MG-PCG)",
       100 * frac);
@@ -295,6 +317,9 @@ bench_holes (int w, int h, double frac, int frames, int threads, Stat dgp,
   free (z2);
   free (t);
   free (tc);
+  free (tf);
+  free (tfc);
+  free (fx);
 }
 
 static void
@@ -331,10 +356,10 @@ bench_size (int w, int h, int frames, int threads, int do_gemm,
   row ("dgp full grid (DCT-I)", dgp, dgp);
   row ("dgp full grid [cpu]", dgp_cpu, dgp_cpu);
   free (tc);
-  sr_sfg_solver_free (p);
 
   for (int q = 0; q < nfracs; q++)
-    bench_holes (w, h, fracs[q], frames, threads, dgp, dgp_cpu);
+    bench_holes (w, h, fracs[q], frames, threads, p);
+  sr_sfg_solver_free (p);
 
   /* the old live path: the first masked frame by CHOLMOD */
   {

@@ -49,6 +49,13 @@ PAIRS = [
     # (a CHOLMOD per-frame row, printed by older bench-sfg builds, is still
     # the full-grid frame's baseline when present)
     ("bench-sfg", r"^dgp full grid \(", r"^CHOLMOD per-frame"),
+    # a masked frame against the full-grid frames interleaved with it (the
+    # same hole fraction: {pct} stands for the row's own "N%")
+    ("bench-sfg", r"^full grid beside", None),
+    ("bench-sfg", r"^(masked|first frame).*\[cpu\]",
+     r"^full grid beside {pct} holes \[cpu\]"),
+    ("bench-sfg", r"^masked|^first frame", r"^full grid beside {pct} holes$"),
+    # (older bench-sfg builds printed no interleaved rows)
     ("bench-sfg", r"^(masked|first frame).*\[cpu\]", r"^dgp full grid \[cpu\]"),
     ("bench-sfg", r"^masked|^first frame", r"^dgp full grid \("),
     ("bench-sfg", r"^GEMM|^fc|^poisson", r"^dgp full grid \("),
@@ -106,6 +113,10 @@ def stage_rows(bench, out, size, peak):
         base = None
         for b, pat, bpat in PAIRS:
             if b == bench and re.search(pat, name):
+                if bpat and "{pct}" in bpat:
+                    pm = re.search(r"\d+%", name)
+                    bpat = bpat.replace("{pct}", re.escape(pm.group(0))
+                                        if pm else "NO-PERCENT")
                 if bpat:
                     for n2, s2, m2, _ in found:
                         if n2.endswith("[cpu]") != name.endswith("[cpu]"):
@@ -113,7 +124,8 @@ def stage_rows(bench, out, size, peak):
                         if s2 == sz and n2 != name and re.search(bpat, n2):
                             base = (n2, m2)
                             break
-                break
+                if base or not bpat:
+                    break       # else the next pattern that matches
         rows.append({"stage": "%s: %s" % (bench, name), "size": sz,
                      "median": med, "p95": p95 if p95 == p95 else "",
                      "unit": "ms",
