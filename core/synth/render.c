@@ -342,6 +342,19 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
       w00 = 1.0f - wx - wy + w11;
       a = node + ((size_t) iy * gw + ix) * 4;
       b = a + (size_t) gw * 4;
+#ifdef __GNUC__
+      {
+        /* the nodes a few pixels on: along a rotated row the node row
+         * changes every few pixels, which the hardware prefetch does not
+         * follow */
+        float px = fx + dfx * 32.0f, py = fy + dfy * 32.0f;
+        int jx = (int) px, jy = (int) py;
+        jx = jx < 0 ? 0 : jx > gw - 2 ? gw - 2 : jx;
+        jy = jy < 0 ? 0 : jy > gh - 2 ? gh - 2 : jy;
+        __builtin_prefetch (node + ((size_t) jy * gw + jx) * 4);
+        __builtin_prefetch (node + ((size_t) (jy + 1) * gw + jx) * 4);
+      }
+#endif
       h = w00 * a[0] + w10 * a[4] + w01 * b[0] + w11 * b[4];
       gx = w00 * a[1] + w10 * a[5] + w01 * b[1] + w11 * b[5];
       gy = w00 * a[2] + w10 * a[6] + w01 * b[2] + w11 * b[6];
