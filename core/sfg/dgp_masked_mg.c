@@ -569,8 +569,19 @@ residual_coarse (Level * L)
     real *rr = L->r + (size_t) j * nx;
     RowStencil rs;
     row_stencil (L, j, &rs);
-    for (int i = 0; i < nx; i++)
-      rr[i] = bb[i] - STENCIL_OFF (rs, up, cur, dn, i) - rs.c[i] * cur[i];
+    {
+      /* rr is written and nothing read here is: ivdep spares the loop the
+       * run-time overlap checks (more than gcc's limit of 10 pointers),
+       * without which it would not vectorise */
+      const float *sc = rs.c, *sr = rs.r, *sdl = rs.dl, *sd = rs.d,
+          *sdr = rs.dr, *sl = rs.l, *su = rs.u, *sul = rs.ul, *sur = rs.ur;
+#pragma GCC ivdep
+      for (int i = 0; i < nx; i++)
+        rr[i] = bb[i] - (sul[i] * up[i - 1] + su[i] * up[i] +
+            sur[i] * up[i + 1] + sl[i] * cur[i - 1] + sr[i] * cur[i + 1] +
+            sdl[i] * dn[i - 1] + sd[i] * dn[i] + sdr[i] * dn[i + 1])
+            - sc[i] * cur[i];
+    }
   }
 }
 
