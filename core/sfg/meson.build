@@ -9,9 +9,14 @@
 # and plan mode every solver's plan shares.
 # The multigrid's grid loops are compiled at -O3 (vectorised; AVX2 or the
 # baseline chosen at load time, see the file) and folded whole into sr_sfg.
+# Its sums (dot products, norms) may be reassociated so they vectorise too:
+# they feed CG's step lengths and stopping test, where a different rounding
+# of the last bits changes nothing that matters (-fassociative-math and what
+# it needs; NaN and infinities are still handled as IEEE says).
 sr_sfg_mg_objs = static_library('sr_sfg_mg', files('dgp_masked_mg.c'),
   include_directories : core_inc, dependencies : [sr_common_dep],
-  c_args : ['-ffp-contract=fast'], pic : true,
+  c_args : ['-ffp-contract=fast', '-fassociative-math', '-fno-signed-zeros',
+    '-fno-trapping-math'], pic : true,
   override_options : ['optimization=3'])
 sr_sfg_lib = static_library('sr_sfg', files('sfg.c', 'dgp.c',
     'dgp_local_shaping.c', 'dgp_full_grid.c', 'dgp_parts.c',
