@@ -107,23 +107,22 @@ sr_dgp_parts_label (SrDgpParts * p)
   }
   p->ncomp = 0;
   p->nisolated = 0;
-  /* Roots are the smallest vertex of their part, so a raster scan meets
-   * every root before the rest of its part. */
+  /* Every vertex's parent is a smaller vertex of its part (the unions hang
+   * the larger root under the smaller, path halving and the hanging above
+   * only point further down), so a raster scan meets each parent before
+   * its children and a vertex takes its parent's label: no find. */
   for (int v = 0; v < nv; v++) {
     if (comp[v] < 0) {
       p->pin[v] = 1;
       p->nisolated++;
       continue;
     }
-    {
-      int r = uf_find (uf, v);
-      if (r == v) {
-        comp[v] = p->ncomp++;
-        p->pin[v] = 1;
-      } else {
-        comp[v] = comp[r];
-        p->pin[v] = 0;
-      }
+    if (uf[v] == v) {
+      comp[v] = p->ncomp++;
+      p->pin[v] = 1;
+    } else {
+      comp[v] = comp[uf[v]];
+      p->pin[v] = 0;
     }
   }
   memset (p->count, 0, sizeof (int) * (p->ncomp > 0 ? p->ncomp : 1));
