@@ -88,9 +88,10 @@ struct SrDgpMg {
   int w, h, nlev;
   Level lev[MAX_LEVELS];
   uint8_t *mp;          /* (w+2)(h+2) facet mask with a zero border */
-  float *cm;            /* nf: 1 valid facet, 0 missing */
-  double *M;            /* (w+2)(h+2): valid facets' corner means, zero border */
-  real *Mr;             /* the same for the V-cycle */
+  float *cm;            /* (w+2)(h+2): 1 valid facet, 0 missing or outside
+                           the grid (a zero border) */
+  double *zrowd;        /* nx + 2 zeros, padded: the row outside the grid
+                           for CG's operator */
   real *ndr;            /* nv: valid facets around the vertex (exact in
                            single precision; CG's operator reads it too) */
   real *jd;             /* nv: OMEGA / diagonal, 0 on empty rows */
@@ -176,11 +177,11 @@ double
 sr_dgp_mg_bytes (int w, int h)
 {
   double nv = (double) (w + 1) * (h + 1);
-  /* per vertex: mask 1, facet mask 4, means 8 + 4, n 4, Jacobi
-   * weights 4, three PCG vectors 3 x 8, level 0's three vectors 3 x 4;
+  /* per vertex: mask 1, facet mask 4, n 4, Jacobi weights 4, three PCG
+   * vectors 3 x 8, level 0's three vectors 3 x 4;
    * coarse levels (1/3 of nv): stencil 20, cells 80, full flags 1,
    * 1 / diagonal 4, three vectors 12 */
-  return nv * (1 + 4 + 12 + 4 + 4 + 24 + 12)
+  return nv * (1 + 4 + 4 + 4 + 24 + 12)
       + nv / 3.0 * (20 + 80 + 1 + 4 + 12);
 }
 
@@ -202,8 +203,7 @@ sr_dgp_mg_free (SrDgpMg * m)
   }
   free (m->mp);
   free (m->cm);
-  free (m->M);
-  free (m->Mr);
+  vec_free (m->zrowd);
   free (m->ndr);
   free (m->row);
   free (m->jd);
@@ -230,16 +230,15 @@ sr_dgp_mg_new (int w, int h, SrError * err)
   m->w = w;
   m->h = h;
   m->mp = calloc ((size_t) (w + 2) * (h + 2), 1);
-  m->cm = malloc (sizeof (float) * w * h);
-  m->M = calloc ((size_t) (w + 2) * (h + 2), sizeof (double));
-  m->Mr = calloc ((size_t) (w + 2) * (h + 2), sizeof (real));
+  m->cm = calloc ((size_t) (w + 2) * (h + 2), sizeof (float));
+  m->zrowd = vec_new ((size_t) w + 1);
   m->ndr = malloc (sizeof (real) * nv);
   m->jd = malloc (sizeof (real) * nv);
   m->row = calloc ((size_t) w + 4, sizeof (real));
   m->r = vec_new (nv);
   m->p = vec_new (nv);
   m->q = vec_new (nv);
-  ok = m->mp && m->cm && m->M && m->Mr && m->ndr && m->jd && m->row && m->r && m->p && m->q;
+  ok = m->mp && m->cm && m->zrowd && m->ndr && m->jd && m->row && m->r && m->p && m->q;
   for (int l = 0; ok && l < MAX_LEVELS; l++) {
     Level *L = &m->lev[l];
     L->nx = nx;
@@ -296,9 +295,7 @@ sr_dgp_mg_touch (SrDgpMg * m)
 {
   size_t nv = (size_t) (m->w + 1) * (m->h + 1);
   memset (m->mp, 0, (size_t) (m->w + 2) * (m->h + 2));
-  memset (m->cm, 0, sizeof (float) * m->w * m->h);
-  memset (m->M, 0, sizeof (double) * (m->w + 2) * (m->h + 2));
-  memset (m->Mr, 0, sizeof (real) * (m->w + 2) * (m->h + 2));
+  memset (m->cm, 0, sizeof (float) * (m->w + 2) * (m->h + 2));
   memset (m->ndr, 0, sizeof (real) * nv);
   memset (m->jd, 0, sizeof (real) * nv);
   memset (m->r, 0, sizeof (double) * nv);
@@ -366,8 +363,8 @@ build_levels (SrDgpMg * m)
 
   for (int j = 0; j < h; j++)
     memcpy (m->mp + (size_t) (j + 1) * (w + 2) + 1, mask + (size_t) j * w, w);
-  for (size_t f = 0; f < (size_t) w * h; f++)
-    m->cm[f] = mask[f];
+  for (size_t f = 0; f < (size_t) (w + 2) * (h + 2); f++)
+    m->cm[f] = m->mp[f];
   for (int j = 0; j <= h; j++) {
     const uint8_t *mu = m->mp + (size_t) j * (w + 2),
         *md = m->mp + (size_t) (j + 1) * (w + 2);
@@ -422,49 +419,46 @@ build_levels (SrDgpMg * m)
 
 /* ---- smoothing, residual, transfer -------------------------------------- */
 
-/* M = the mean of the corners of each valid facet of x (0 on missing
- * ones), in double for CG's operator (cell_means) and in single for the
- * V-cycle (cell_means_r). */
-#define DEFINE_CELL_MEANS(name, T, Mfield) \
-  HOT static void \
-  name (SrDgpMg * m, const T * x) \
-  { \
-    int w = m->w, h = m->h, nx = w + 1; \
-    for (int j = 0; j < h; j++) { \
-      const T *x0 = x + (size_t) j * nx, *x1 = x0 + nx; \
-      const float *c = m->cm + (size_t) j * w; \
-      T *M = m->Mfield + (size_t) (j + 1) * (w + 2) + 1; \
-      for (int i = 0; i < w; i++) \
-        M[i] = (T) 0.25 * c[i] * ((x0[i] + x0[i + 1]) + (x1[i] + x1[i + 1])); \
-    } \
-  }
-DEFINE_CELL_MEANS (cell_means, double, M)
-DEFINE_CELL_MEANS (cell_means_r, real, Mr)
+/* (L_valid x)_v = n_v x_v - (sum of the corner means of the valid facets
+ * at v): each valid facet adds x_k - mean to each of its corners (P = I -
+ * 11^T/4). Row j of x is c, the rows above and below u and d (a zero row
+ * outside the grid), cu and cd the padded facet-mask rows above and below
+ * the vertex row (cu[i] the facet up-left of vertex i, cu[i+1] up-right),
+ * n the row's counts. The means are formed where they are used, from the
+ * vertical pair sums u + c and c + d, so nothing is stored between the
+ * passes; outside the grid the mask's zero border cancels whatever the
+ * reads beyond a row's ends find (finite: the next row, or padding). */
+#define ROW_LX(T, n, cu, cd, u, c, d, i) \
+  ((n)[i] * (c)[i] - (T) 0.25 * ( \
+      (cu)[i] * (((u)[(i) - 1] + (c)[(i) - 1]) + ((u)[i] + (c)[i])) + \
+      (cu)[(i) + 1] * (((u)[i] + (c)[i]) + ((u)[(i) + 1] + (c)[(i) + 1])) + \
+      (cd)[i] * (((c)[(i) - 1] + (d)[(i) - 1]) + ((c)[i] + (d)[i])) + \
+      (cd)[(i) + 1] * (((c)[i] + (d)[i]) + ((c)[(i) + 1] + (d)[(i) + 1]))))
 
-/* (L_valid x)_v = n_v x_v - (sum of the means of the valid facets at v):
- * each valid facet adds x_k - mean to each of its corners (P = I - 11^T/4). */
-#define LX(n, v, Mu, Md, i, x) \
-  ((n)[v] * (x)[v] - (((Mu)[i] + (Mu)[(i) + 1]) + ((Md)[i] + (Md)[(i) + 1])))
+/* The row pointers of vertex row j of x (zr: the zero row). */
+#define ROW_SETUP(T, x, zr) \
+  const T *c = (x) + (size_t) j * nx; \
+  const T *u = j > 0 ? c - nx : (zr), *d = j < ny - 1 ? c + nx : (zr); \
+  const float *cu = m->cm + (size_t) j * (w + 2), *cd = cu + (w + 2); \
+  const real *n = m->ndr + (size_t) j * nx
 
 /* r = b - L_valid x on the finest level, in double (CG's first residual:
  * residual_fine) and in the V-cycle's precision (residual_fine_r). */
-#define DEFINE_RESIDUAL_FINE(name, T, means, Mfield) \
+#define DEFINE_RESIDUAL_FINE(name, T, zfield) \
   HOT static void \
   name (SrDgpMg * m, const T * b, const T * x, T * r) \
   { \
     int w = m->w, nx = w + 1, ny = m->h + 1; \
-    means (m, x); \
     for (int j = 0; j < ny; j++) { \
-      const T *Mu = m->Mfield + (size_t) j * (w + 2), *Md = Mu + (w + 2); \
-      size_t v0 = (size_t) j * nx; \
-      for (int i = 0; i < nx; i++) { \
-        size_t v = v0 + i; \
-        r[v] = b[v] - LX (m->ndr, v, Mu, Md, i, x); \
-      } \
+      ROW_SETUP (T, x, zfield); \
+      const T *bb = b + (size_t) j * nx; \
+      T *rr = r + (size_t) j * nx; \
+      for (int i = 0; i < nx; i++) \
+        rr[i] = bb[i] - ROW_LX (T, n, cu, cd, u, c, d, i); \
     } \
   }
-DEFINE_RESIDUAL_FINE (residual_fine, double, cell_means, M)
-DEFINE_RESIDUAL_FINE (residual_fine_r, real, cell_means_r, Mr)
+DEFINE_RESIDUAL_FINE (residual_fine, double, m->zrowd)
+DEFINE_RESIDUAL_FINE (residual_fine_r, real, m->lev[0].zrow)
 
 /* y = L_valid x on the finest level; returns x.y. */
 HOT static double
@@ -472,35 +466,42 @@ apply_fine (SrDgpMg * m, const double *x, double *y)
 {
   int w = m->w, nx = w + 1, ny = m->h + 1;
   double xy = 0.0;
-  cell_means (m, x);
   for (int j = 0; j < ny; j++) {
-    const double *Mu = m->M + (size_t) j * (w + 2), *Md = Mu + (w + 2);
-    size_t v0 = (size_t) j * nx;
-    double s = 0.0;
+    ROW_SETUP (double, x, m->zrowd);
+    double *yy = y + (size_t) j * nx, s = 0.0;
     for (int i = 0; i < nx; i++) {
-      size_t v = v0 + i;
-      y[v] = LX (m->ndr, v, Mu, Md, i, x);
-      s += x[v] * y[v];
+      yy[i] = ROW_LX (double, n, cu, cd, u, c, d, i);
+      s += c[i] * yy[i];
     }
     xy += s;
   }
   return xy;
 }
 
-/* One damped Jacobi step x += OMEGA D^-1 (b - L_valid x). */
+/* One damped Jacobi step from x into xo: xo = x + OMEGA D^-1 (b - L_valid
+ * x) (xo and x apart: every vertex reads its old neighbours). */
 HOT static void
-jacobi_fine (SrDgpMg * m, const real * b, real * x)
+jacobi_fine (SrDgpMg * m, const real * b, const real * x, real * xo)
 {
   int w = m->w, nx = w + 1, ny = m->h + 1;
-  cell_means_r (m, x);
   for (int j = 0; j < ny; j++) {
-    const real *Mu = m->Mr + (size_t) j * (w + 2), *Md = Mu + (w + 2);
-    size_t v0 = (size_t) j * nx;
-    for (int i = 0; i < nx; i++) {
-      size_t v = v0 + i;
-      x[v] += m->jd[v] * (b[v] - LX (m->ndr, v, Mu, Md, i, x));
-    }
+    ROW_SETUP (real, x, m->lev[0].zrow);
+    const real *bb = b + (size_t) j * nx, *jd = m->jd + (size_t) j * nx;
+    real *oo = xo + (size_t) j * nx;
+    for (int i = 0; i < nx; i++)
+      oo[i] = c[i] + jd[i] * (bb[i] - ROW_LX (real, n, cu, cd, u, c, d, i));
   }
+}
+
+/* The Jacobi step on level 0 into its spare vector, which becomes x. */
+static void
+jacobi_fine_swap (SrDgpMg * m)
+{
+  Level *L = &m->lev[0];
+  real *t = L->r;
+  jacobi_fine (m, L->b, L->x, t);
+  L->r = L->x;
+  L->x = t;
 }
 
 /* The stored planes seen from row j: the row's own entries, and the
@@ -716,18 +717,19 @@ precondition (SrDgpMg * m, const double *b)
     xf[v] = m->jd[v] * bf[v];
   }
   for (int s = 1; s < FINE_SWEEPS; s++)
-    jacobi_fine (m, bf, xf);
+    jacobi_fine_swap (m);
   if (m->nlev == 1) {
     for (int s = 0; s < COARSE_SWEEPS; s++)
-      jacobi_fine (m, bf, xf);
+      jacobi_fine_swap (m);
   } else {
-    residual_fine_r (m, bf, xf, L->r);
+    residual_fine_r (m, bf, L->x, L->r);
     restrict_to (m, L, L->r, &m->lev[1]);
     vcycle_coarse (m, 1);
-    prolong_add (m, &m->lev[1], L, xf);
+    prolong_add (m, &m->lev[1], L, L->x);
     for (int s = 0; s < FINE_SWEEPS; s++)
-      jacobi_fine (m, bf, xf);
+      jacobi_fine_swap (m);
   }
+  xf = L->x;
   for (size_t v = 0; v < nv; v++)
     bx += b[v] * xf[v];
   return bx;
@@ -770,7 +772,6 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
 {
   size_t nv = pt->nv;
   double *r = m->r, *p = m->p, *q = m->q;
-  const real *z = m->lev[0].x;
   double bn, rz, rn;
   int it = 0;
 
@@ -797,7 +798,7 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
   }
   rz = precondition (m, r);
   for (size_t v = 0; v < nv; v++)
-    p[v] = z[v];
+    p[v] = m->lev[0].x[v];
   while (rn > tol * bn && it < max_iter) {
     double pq, alpha, rz1;
     pq = apply_fine (m, p, q);
@@ -811,7 +812,7 @@ sr_dgp_mg_solve (SrDgpMg * m, const SrDgpParts * pt, const double *b,
     rz1 = precondition (m, r);
     if (!(rz1 > 0.0))
       break;
-    cg_direction (p, z, rz1 / rz, nv);
+    cg_direction (p, m->lev[0].x, rz1 / rz, nv);
     rz = rz1;
   }
   st->iterations = it;
