@@ -19,9 +19,10 @@
  *
  * Finest level, matrix-free: each valid facet adds x_k - (mean of its
  * corners) to each corner, so L_valid x = n x - (sum of the corner means
- * of the valid facets at each vertex), n the number of them; two passes
- * over contiguous rows (the facet means, then the vertices), which the
- * compiler vectorises.
+ * of the valid facets at each vertex), n the number of them; one pass
+ * over contiguous rows forms the four means of a vertex from the vertical
+ * pair sums, which the compiler vectorises. The V-cycle runs in single
+ * precision, CG in double.
  *
  * Cycle. Damped Jacobi (OMEGA) before and after the coarse correction on
  * every level but the coarsest, the same step both times, so the V-cycle
