@@ -577,7 +577,9 @@ residual_coarse (Level * L)
        * without which it would not vectorise */
       const float *sc = rs.c, *sr = rs.r, *sdl = rs.dl, *sd = rs.d,
           *sdr = rs.dr, *sl = rs.l, *su = rs.u, *sul = rs.ul, *sur = rs.ur;
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC ivdep
+#endif
       for (int i = 0; i < nx; i++)
         rr[i] = bb[i] - (sul[i] * up[i - 1] + su[i] * up[i] +
             sur[i] * up[i + 1] + sl[i] * cur[i - 1] + sr[i] * cur[i + 1] +
