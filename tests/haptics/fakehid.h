@@ -53,4 +53,19 @@ fakehid_pressed_report (uint8_t * buf, uint32_t seq)
   return (int) sr_hid_encode_input (&in, buf);
 }
 
+/* Decodes an output report into the force in newtons and the flags;
+ * returns 0, or -1 for a report that does not decode. */
+static inline int
+fakehid_decode_force (const uint8_t * buf, size_t len, double force[3],
+    unsigned *flags)
+{
+  SrHidOutput o;
+  if (sr_hid_decode_output (buf, len, &o) != 0)
+    return -1;
+  for (int a = 0; a < 3; a++)
+    force[a] = o.force_mN[a] * 1e-3;
+  *flags = o.flags;
+  return 0;
+}
+
 #endif

@@ -43,7 +43,6 @@ static int
 fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
 {
   Fake *f = (Fake *) t;
-  SrHidOutput o;
   int w = atomic_fetch_add (&f->writes, 1) + 1;
   if (atomic_load (&f->unplug_at) && w >= atomic_load (&f->unplug_at))
     return fakehid_unplugged (t);
@@ -52,10 +51,8 @@ fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
     usleep ((useconds_t) atomic_load (&f->block_ms) * 1000);
     atomic_store (&f->blocking, 0);
   }
-  ck_assert_int_eq (sr_hid_decode_output (buf, len, &o), 0);
-  for (int a = 0; a < 3; a++)
-    f->last_force[a] = o.force_mN[a] * 1e-3;
-  f->last_flags = o.flags;
+  ck_assert_int_eq (fakehid_decode_force (buf, len, f->last_force,
+          &f->last_flags), 0);
   return (int) len;
 }
 

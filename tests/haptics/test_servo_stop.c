@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "haptics/servo.h"
+#include "fakehid.h"
 #include "haptics/devices/hid_protocol.h"
 
 #define N 16
@@ -33,17 +34,14 @@ static int
 fake_write (SrHidTransport * t, const uint8_t * buf, size_t len)
 {
   Fake *f = (Fake *) t;
-  SrHidOutput o;
   int w = atomic_fetch_add (&f->writes, 1) + 1;
   if (w == atomic_load (&f->block_at)) {
     atomic_store (&f->blocking, 1);
     usleep (BLOCK_MS * 1000);
     atomic_store (&f->blocking, 0);
   }
-  ck_assert_int_eq (sr_hid_decode_output (buf, len, &o), 0);
-  for (int a = 0; a < 3; a++)
-    f->last_force[a] = o.force_mN[a] * 1e-3;
-  f->last_flags = o.flags;
+  ck_assert_int_eq (fakehid_decode_force (buf, len, f->last_force,
+          &f->last_flags), 0);
   return (int) len;
 }
 
@@ -51,11 +49,7 @@ static int
 fake_read (SrHidTransport * t, uint8_t * buf, size_t len, int timeout_ms)
 {
   static uint32_t seq;
-  SrHidInput in = { 0 };
-  in.status = SR_HID_STATUS_FORCE_ON;
-  in.seq = seq++;
-  in.pos_um[2] = -1000;         /* 1 mm below height 0: in contact */
-  return (int) sr_hid_encode_input (&in, buf);
+  return fakehid_pressed_report (buf, seq++);   /* in contact */
 }
 
 static void
@@ -67,12 +61,8 @@ fake_close (SrHidTransport * t)
 static SrHidTransport *
 fake_open (const SrHidMatch * m, void *user, char *err, size_t errlen)
 {
-  Fake *f = user;
-  f->t.write_report = fake_write;
-  f->t.read_report = fake_read;
-  f->t.close = fake_close;
-  snprintf (f->t.name, sizeof f->t.name, "fake");
-  return &f->t;
+  return fakehid_init (&((Fake *) user)->t, fake_write, fake_read, fake_close,
+      "fake");
 }
 
 static double
