@@ -45,8 +45,6 @@
 
 #define MAX_LEVELS 24
 #define COARSE_SWEEPS 12
-#define PRE_SWEEPS 1
-#define FINE_SWEEPS 1
 /* Jacobi damping: on the full grid D^-1 L has its high frequencies in
  * [2/3, 4/3], so 0.9 damps them by 0.4 or better; next to holes its
  * spectrum reaches 2 at most (rows sum to zero), and 0.9 * 2 < 2 keeps the
@@ -571,21 +569,14 @@ residual_coarse (Level * L)
     real *rr = L->r + (size_t) j * nx;
     RowStencil rs;
     row_stencil (L, j, &rs);
-    {
-      /* rr is written and nothing read here is: ivdep spares the loop the
-       * run-time overlap checks (more than gcc's limit of 10 pointers),
-       * without which it would not vectorise */
-      const float *sc = rs.c, *sr = rs.r, *sdl = rs.dl, *sd = rs.d,
-          *sdr = rs.dr, *sl = rs.l, *su = rs.u, *sul = rs.ul, *sur = rs.ur;
+    /* rr is written and nothing read here is: ivdep spares the loop the
+     * run-time overlap checks (more than gcc's limit of 10 pointers),
+     * without which it would not vectorise */
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC ivdep
 #endif
-      for (int i = 0; i < nx; i++)
-        rr[i] = bb[i] - (sul[i] * up[i - 1] + su[i] * up[i] +
-            sur[i] * up[i + 1] + sl[i] * cur[i - 1] + sr[i] * cur[i + 1] +
-            sdl[i] * dn[i - 1] + sd[i] * dn[i] + sdr[i] * dn[i + 1])
-            - sc[i] * cur[i];
-    }
+    for (int i = 0; i < nx; i++)
+      rr[i] = bb[i] - STENCIL_OFF (rs, up, cur, dn, i) - rs.c[i] * cur[i];
   }
 }
 
@@ -695,14 +686,11 @@ vcycle_coarse (SrDgpMg * m, int l)
     return;
   }
   jacobi_coarse (L, 1);
-  for (int s = 1; s < PRE_SWEEPS; s++)
-    jacobi_coarse (L, 0);
   residual_coarse (L);
   restrict_to (m, L, L->r, &m->lev[l + 1]);
   vcycle_coarse (m, l + 1);
   prolong_add (m, &m->lev[l + 1], L, L->x);
-  for (int s = 0; s < PRE_SWEEPS; s++)
-    jacobi_coarse (L, 0);
+  jacobi_coarse (L, 0);
 }
 
 /* z = B b on the finest level, left in level 0's x (one V-cycle from
@@ -719,8 +707,6 @@ precondition (SrDgpMg * m, const double *b)
     bf[v] = (real) b[v];
     xf[v] = m->jd[v] * bf[v];
   }
-  for (int s = 1; s < FINE_SWEEPS; s++)
-    jacobi_fine_swap (m);
   if (m->nlev == 1) {
     for (int s = 0; s < COARSE_SWEEPS; s++)
       jacobi_fine_swap (m);
@@ -729,8 +715,7 @@ precondition (SrDgpMg * m, const double *b)
     restrict_to (m, L, L->r, &m->lev[1]);
     vcycle_coarse (m, 1);
     prolong_add (m, &m->lev[1], L, L->x);
-    for (int s = 0; s < FINE_SWEEPS; s++)
-      jacobi_fine_swap (m);
+    jacobi_fine_swap (m);
   }
   xf = L->x;
   for (size_t v = 0; v < nv; v++)
