@@ -5,9 +5,11 @@
 #include "synth/synth.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 void
 sr_synth_light_init (SrSynthLight * l)
@@ -70,11 +72,13 @@ quantise (double v)
 }
 
 /* ---- sensor noise ------------------------------------------------------
- * A counter-based generator (a splitmix64 finaliser of seed, frame and
- * pixel), so the noise of a pixel does not depend on the order of
- * evaluation and both renders draw the same values. Each value is the sum
- * of four 16-bit uniforms, centred and scaled to unit variance: close to a
- * Gaussian, bounded at +-2 sqrt (3). */
+ * A counter-based generator, so the noise of a pixel does not depend on the
+ * order of evaluation and both renders draw the same values. A key per
+ * (seed, frame, channel) comes from a splitmix64 finaliser; the value of a
+ * pixel from two rounds of a 32-bit integer hash (Wellons' "lowbias32") of
+ * the pixel index under that key, which vectorise with 32-bit lanes. Each
+ * value is the sum of four 16-bit uniforms, centred and scaled to unit
+ * variance: close to a Gaussian, bounded at +-2 sqrt (3). */
 static inline uint64_t
 mix64 (uint64_t z)
 {
@@ -83,29 +87,53 @@ mix64 (uint64_t z)
   return z ^ (z >> 31);
 }
 
-static inline float
-noise_unit (uint64_t key)
+static inline uint32_t
+hash32 (uint32_t x)
 {
-  uint64_t z = mix64 (key);
-  uint32_t a = (uint32_t) (z & 0xffff), b = (uint32_t) ((z >> 16) & 0xffff);
-  uint32_t c = (uint32_t) ((z >> 32) & 0xffff), d = (uint32_t) (z >> 48);
-  /* (sum / 65536 - 2) / sqrt (4 / 12) */
-  return ((float) (a + b + c + d) * (1.0f / 65536.0f) - 2.0f)
-      * 1.7320508075688772f;
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
 }
 
-static inline uint64_t
-noise_key (uint64_t seed, int64_t frame, size_t pixel, int channel)
+static inline uint32_t
+noise_key (uint64_t seed, int64_t frame, int channel)
 {
-  return seed * 0x9E3779B97F4A7C15ull
-      ^ ((uint64_t) frame * 0xD1B54A32D192ED03ull)
-      ^ (((uint64_t) pixel * 4 + (uint64_t) channel) * 0x2545F4914F6CDD1Dull);
+  return (uint32_t) (mix64 (seed * 0x9E3779B97F4A7C15ull
+          ^ ((uint64_t) frame * 0xD1B54A32D192ED03ull)
+          ^ ((uint64_t) (channel + 1) * 0x2545F4914F6CDD1Dull)) >> 32);
+}
+
+static inline float
+noise_unit (uint32_t key, uint32_t pixel)
+{
+  uint32_t x = (pixel * 0x9E3779B9u) ^ key;
+  uint32_t a = hash32 (x), b = hash32 (x + 0x632BE5ABu);
+  /* (sum / 65536 - 2) / sqrt (4 / 12) */
+  return ((float) (int32_t) ((a & 0xffff) + (a >> 16) + (b & 0xffff)
+          + (b >> 16)) * (1.0f / 65536.0f) - 2.0f) * 1.7320508075688772f;
 }
 
 double
 sr_synth_noise_value (uint64_t seed, int64_t frame, size_t pixel, int channel)
 {
-  return noise_unit (noise_key (seed, frame, pixel, channel));
+  return noise_unit (noise_key (seed, frame, channel), (uint32_t) pixel);
+}
+
+/* A row of noise onto a channel: the raster render's one loop that needs
+ * integer multiplies, so it has its own AVX2 clone. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__ ((target_clones ("avx2", "default")))
+#endif
+static void
+add_noise_row (float *restrict I, int W, uint32_t key, uint32_t pixel0,
+    float amplitude)
+{
+  int i;
+  for (i = 0; i < W; i++)
+    I[i] += amplitude * noise_unit (key, pixel0 + (uint32_t) i);
 }
 
 static inline void
@@ -175,8 +203,8 @@ sr_synth_render_reference (const SrSynthScene * s, const SrSynthLight * l,
         double a = (1 - pig) * l->skin_rgb[c] + pig * l->pigment_rgb[c];
         I[c] = sr_synth_shade (l, h, gu, gv, a);
         if (l->noise > 0)
-          I[c] += l->noise * noise_unit (noise_key (l->noise_seed, frame, o,
-                  c));
+          I[c] += l->noise * noise_unit (noise_key (l->noise_seed, frame, c),
+              (uint32_t) o);
         I[c] = I[c] < 0 ? 0 : I[c] > 1 ? 1 : I[c];
       }
       store_pixel (row + (size_t) i * pixel_stride, I, r_off, g_off, b_off,
@@ -199,13 +227,43 @@ struct SrSynthRaster {
   float *node;                  /* gw x gh nodes of h, hx, hy, pigment */
 };
 
+/* Nodes of rows [j0, j1), in one thread of the build. */
+typedef struct {
+  SrSynthRaster *r;
+  int j0, j1;
+} RasterRows;
+
+static void *
+raster_fill_rows (void *arg)
+{
+  const RasterRows *t = arg;
+  const SrSynthRaster *r = t->r;
+  int i, j;
+  for (j = t->j0; j < t->j1; j++)
+    for (i = 0; i < r->gw; i++) {
+      float *n = r->node + ((size_t) j * r->gw + i) * 4;
+      double x = r->ox + i * r->step, y = r->oy + j * r->step, hx, hy;
+      n[0] = (float) sr_synth_eval (r->scene, x, y, &hx, &hy);
+      n[1] = (float) hx;
+      n[2] = (float) hy;
+      n[3] = (float) sr_synth_pigment (r->scene, x, y);
+    }
+  return NULL;
+}
+
+#define RASTER_MAX_THREADS 8
+
 SrSynthRaster *
 sr_synth_raster_new (const SrSynthScene * s, char *err, size_t errlen)
 {
   const SrSynthParams *p = sr_synth_scene_params (s);
   SrSynthRaster *r = calloc (1, sizeof (*r));
+  RasterRows part[RASTER_MAX_THREADS];
+  pthread_t tid[RASTER_MAX_THREADS];
+  int started[RASTER_MAX_THREADS] = { 0 };
   double x0, y0, x1, y1;
-  int i, j;
+  long ncpu;
+  int k, nt;
 
   if (!r)
     goto oom;
@@ -225,15 +283,29 @@ sr_synth_raster_new (const SrSynthScene * s, char *err, size_t errlen)
   r->node = malloc ((size_t) r->gw * r->gh * 4 * sizeof (float));
   if (!r->node)
     goto oom;
-  for (j = 0; j < r->gh; j++)
-    for (i = 0; i < r->gw; i++) {
-      float *n = r->node + ((size_t) j * r->gw + i) * 4;
-      double x = r->ox + i * r->step, y = r->oy + j * r->step, hx, hy;
-      n[0] = (float) sr_synth_eval (s, x, y, &hx, &hy);
-      n[1] = (float) hx;
-      n[2] = (float) hy;
-      n[3] = (float) sr_synth_pigment (s, x, y);
-    }
+  /* The build is once per scene but on the source's start-up path: bands
+   * of rows in parallel, one per processor. Every node is a function of
+   * its position alone, so the raster does not depend on the split. */
+  ncpu = sysconf (_SC_NPROCESSORS_ONLN);
+  nt = ncpu < 1 ? 1 : ncpu > RASTER_MAX_THREADS ? RASTER_MAX_THREADS
+      : (int) ncpu;
+  if (nt > r->gh)
+    nt = 1;
+  for (k = 0; k < nt; k++) {
+    part[k].r = r;
+    part[k].j0 = (int) ((long) r->gh * k / nt);
+    part[k].j1 = (int) ((long) r->gh * (k + 1) / nt);
+  }
+  for (k = 1; k < nt; k++)
+    started[k] = pthread_create (&tid[k], NULL, raster_fill_rows,
+        &part[k]) == 0;
+  raster_fill_rows (&part[0]);
+  for (k = 1; k < nt; k++) {
+    if (started[k])
+      pthread_join (tid[k], NULL);
+    else
+      raster_fill_rows (&part[k]);     /* no thread: the caller does it */
+  }
   return r;
 
 oom:
@@ -267,6 +339,7 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
   double cs, sn, ln, Lx, Ly, Lz, Hx, Hy, Hz, hn;
   float lx, ly, lz, hxs, hys, hzs, ka, kd, kh, ks, noise;
   float skin[3], dpig[3], lut[SPEC_LUT + 2];
+  uint32_t nkey[3];
   int i, j, c, spec;
 
   sr_synth_pose (s, frame, &pose);
@@ -299,6 +372,7 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
   for (c = 0; c < 3; c++) {
     skin[c] = (float) l->skin_rgb[c];
     dpig[c] = (float) (l->pigment_rgb[c] - l->skin_rgb[c]);
+    nkey[c] = noise_key (l->noise_seed, frame, c);
   }
   spec = ks > 0;
   if (spec)
@@ -368,12 +442,12 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
       float inv = 1.0f / sqrtf (1.0f + gx * gx + gy * gy);
       float ndl = (lz - gx * lx - gy * ly) * inv;
       rowS[i] = ka + kh * rowH[i] + kd * (ndl > 0.0f ? ndl : 0.0f);
+      rowH[i] = inv;            /* the height is used: keep 1 / |n| */
     }
     if (spec)
       for (i = 0; i < W; i++) {
         float gx = rowGx[i], gy = rowGy[i], t, sp = 0;
-        float ndh = (hzs - gx * hxs - gy * hys)
-            / sqrtf (1.0f + gx * gx + gy * gy);
+        float ndh = (hzs - gx * hxs - gy * hys) * rowH[i];
         int k;
         if (ndh > 0.0f) {
           t = ndh * SPEC_LUT;
@@ -391,12 +465,8 @@ sr_synth_raster_render (const SrSynthRaster * r, const SrSynthLight * l,
       const float sk = skin[c], dp = dpig[c];
       for (i = 0; i < W; i++)
         Ic[i] = (sk + rowP[i] * dp) * rowS[i] + rowQ[i];
-      if (noise > 0.0f) {
-        size_t o = (size_t) j * W;
-        for (i = 0; i < W; i++)
-          Ic[i] += noise * noise_unit (noise_key (l->noise_seed, frame,
-                  o + (size_t) i, c));
-      }
+      if (noise > 0.0f)
+        add_noise_row (Ic, W, nkey[c], (uint32_t) ((size_t) j * W), noise);
       for (i = 0; i < W; i++)
         Ic[i] = Ic[i] < 0.0f ? 0.0f : Ic[i] > 1.0f ? 1.0f : Ic[i];
     }

@@ -457,6 +457,26 @@ START_TEST (test_noise_values)
   ck_assert_msg (fabs (sum / 200000) < 0.01, "noise mean %g", sum / 200000);
   ck_assert_msg (fabs (sum2 / 200000 - 1) < 0.02, "noise variance %g",
       sum2 / 200000);
+  /* Independent across neighbouring pixels, the channels of a pixel, the
+   * same pixel in the next frame and other seeds: each correlation over
+   * 200000 pairs (standard error 0.0022) within 0.01. */
+  {
+    static const int d[4][4] = {        /* seed, frame, pixel, channel */
+      {0, 0, 1, 0}, {0, 0, 0, 1}, {0, 1, 0, 0}, {1, 0, 0, 0}
+    };
+    int k;
+    for (k = 0; k < 4; k++) {
+      double sxy = 0;
+      for (i = 0; i < 200000; i++) {
+        int f = i / 640, px = i % 640 + 640 * (i % 480);
+        sxy += sr_synth_noise_value (3, f, (size_t) px, 0)
+            * sr_synth_noise_value (3 + d[k][0], f + d[k][1],
+            (size_t) (px + d[k][2]), d[k][3]);
+      }
+      ck_assert_msg (fabs (sxy / 200000) < 0.01, "correlation %d: %g", k,
+          sxy / 200000);
+    }
+  }
   ck_assert (sr_synth_noise_value (3, 7, 11, 1)
       == sr_synth_noise_value (3, 7, 11, 1));
   ck_assert (sr_synth_noise_value (3, 7, 11, 1)

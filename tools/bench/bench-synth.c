@@ -61,15 +61,15 @@ bench_size (int W, int H, int n, int n_slow, SrSynthSceneKind kind,
   printf ("%dx%d, hand-held, specular %g, noise %g:\n", W, H, specular,
       noise);
   printf ("  scene build      %8.2f ms\n", sr_bench_now_ms () - t0);
-  c0 = sr_bench_thread_cpu_ms ();
+  c0 = sr_bench_process_cpu_ms ();    /* the build runs one thread a core */
   t0 = sr_bench_now_ms ();
   r = sr_synth_raster_new (s, err, sizeof err);
   if (!r) {
     fprintf (stderr, "bench-synth: %s\n", err);
     return 1;
   }
-  printf ("  raster build     %8.2f ms  (cpu %8.2f ms, once per scene)\n",
-      sr_bench_now_ms () - t0, sr_bench_thread_cpu_ms () - c0);
+  printf ("  raster build     %8.2f ms  (cpu, all threads %8.2f ms, once per "
+      "scene)\n", sr_bench_now_ms () - t0, sr_bench_process_cpu_ms () - c0);
   sr_synth_light_init (&l);
   l.specular = specular;
   l.noise = noise;
