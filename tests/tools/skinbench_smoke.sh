@@ -8,7 +8,9 @@
 #    pairs each stage with its baseline, the ratio is stage / baseline
 #    (worked out by hand below; bench-startup's starts against its
 #    bilateral frame), the per-process peak memory column is
-#    filled, and the CSV has the documented header.
+#    filled, and the CSV has the documented header; bench-synth's raster
+#    render pairs with the reference render of its own light (plain with
+#    plain, highlight+noise with highlight+noise).
 # Timings themselves are not checked (benchmark figures, not timed tests).
 #  - bench-startup at 64x48, two starts: both starts reach a first frame,
 #    the rows skinbench reads are there with positive times, and the
@@ -145,6 +147,19 @@ echo "  first start to first frame      median   1500.0 ms   p95   1500.0 ms   x
 echo "  second start to first frame     median    800.0 ms   p95    900.0 ms   x4.0 of a bilateral frame"
 echo "  cv::bilateralFilter frame       median    200.0 ms   p95    210.0 ms   one thread"
 EOF
+cat >"$T/stub/bench-synth" <<'EOF'
+#!/bin/sh
+echo "32x24, hand-held, specular 0, noise 0:"
+echo "  scene build          1.00 ms"
+echo "  raster build         5.00 ms  (cpu, all threads     9.00 ms, once per scene)"
+echo "  sample+render                     median    40.00 ms  p95    41.00 ms  (cpu median    40.00 ms)    25.0 fps"
+echo "  reference                         median    20.00 ms  p95    21.00 ms  (cpu median    20.00 ms)    50.0 fps"
+echo "  raster                            median     2.00 ms  p95     2.50 ms  (cpu median     2.00 ms)   500.0 fps"
+echo "32x24, hand-held, specular 0.2, noise 0.01:"
+echo "  sample+render, highlight+noise    median    50.00 ms  p95    51.00 ms  (cpu median    50.00 ms)    20.0 fps"
+echo "  reference, highlight+noise        median    25.00 ms  p95    26.00 ms  (cpu median    25.00 ms)    40.0 fps"
+echo "  raster, highlight+noise           median     5.00 ms  p95     6.00 ms  (cpu median     5.00 ms)   200.0 fps"
+EOF
 cat >"$T/stub/bench-chain" <<'EOF'
 #!/bin/sh
 echo "stage,size,median,p95,unit,baseline,baseline_median,ratio,peak_mib"
@@ -171,7 +186,13 @@ want = [("bench-pre: bilateral (sr_bilateral_f32)", "cv::bilateralFilter", 1.2),
         ("bench-sfg: masked 1% moving holes (MG-PCG)", "full grid beside 1%", 4.0),
         ("bench-sfg: masked 3% moving holes (MG-PCG)", "full grid beside 3%", 3.0),
         ("bench-startup: first start to first frame", "cv::bilateralFilter", 7.5),
-        ("bench-startup: second start to first frame", "cv::bilateralFilter", 4.0)]
+        ("bench-startup: second start to first frame", "cv::bilateralFilter", 4.0),
+        ("bench-synth: raster", "reference", 0.1),
+        ("bench-synth: sample+render", "reference", 2.0),
+        ("bench-synth: raster [cpu]", "reference [cpu]", 0.1),
+        ("bench-synth: raster, highlight+noise", "reference, highlight+noise", 0.2),
+        ("bench-synth: sample+render, highlight+noise",
+         "reference, highlight+noise", 2.0)]
 for st, base, ratio in want:
     r = rows.get(st)
     if not r:
@@ -183,6 +204,12 @@ for st, base, ratio in want:
         ok = False
     if not float(r["peak_mib"]) > 0:
         print("FAIL: %s has no peak memory" % st); ok = False
+for st, base in (("bench-synth: raster", "reference"),
+                 ("bench-synth: raster, highlight+noise",
+                  "reference, highlight+noise")):
+    if st in rows and rows[st]["baseline"] != base:
+        print("FAIL: %s paired with %r, not %r" % (st, rows[st]["baseline"],
+                                                   base)); ok = False
 if rows.get("bench-pre: cv::Sobel x+y (baseline)", {}).get("ratio", "x") != "":
     print("FAIL: a baseline row has a ratio"); ok = False
 c = rows.get("bench-chain: chain fps")

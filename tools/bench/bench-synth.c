@@ -12,6 +12,8 @@
  * wall and thread-CPU time, for hand-held mixed scenes, RGB output.
  *
  *   bench-synth [-n FRAMES] [-s WxH]... (default 640x480 and 1280x720)
+ * each size then again with a highlight (0.2) and sensor noise (0.01),
+ * its rows named "..., highlight+noise".
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,11 +22,17 @@
 #include "benchutil.h"
 #include "synth/synth.h"
 
+/* ", highlight+noise" after the names of the block with both on, so each
+ * row's name says what it timed (skinbench pairs rows by name) */
+static const char *tag = "";
+
 static void
 report (const char *what, const double *t, const double *c, int n)
 {
-  printf ("  %-16s median %8.2f ms  p95 %8.2f ms  (cpu median %8.2f ms)"
-      "  %6.1f fps\n", what, sr_bench_median (t, n),
+  char name[64];
+  snprintf (name, sizeof name, "%s%s", what, tag);
+  printf ("  %-33s median %8.2f ms  p95 %8.2f ms  (cpu median %8.2f ms)"
+      "  %6.1f fps\n", name, sr_bench_median (t, n),
       sr_bench_quantile (t, n, 0.95), sr_bench_median (c, n),
       1000.0 / sr_bench_median (c, n));
 }
@@ -60,6 +68,7 @@ bench_size (int W, int H, int n, int n_slow, SrSynthSceneKind kind,
   }
   printf ("%dx%d, hand-held, specular %g, noise %g:\n", W, H, specular,
       noise);
+  tag = specular > 0 || noise > 0 ? ", highlight+noise" : "";
   printf ("  scene build      %8.2f ms\n", sr_bench_now_ms () - t0);
   c0 = sr_bench_process_cpu_ms ();    /* the build runs one thread a core */
   t0 = sr_bench_now_ms ();
@@ -156,9 +165,10 @@ main (int argc, char **argv)
   }
   for (i = 0; i < ns; i++)
     if (bench_size (sizes[i][0], sizes[i][1], n, n_slow, SR_SYNTH_SCENE_MIXED,
-            0, 0) != 0)
+            0, 0) != 0
+        /* with the optional highlight and sensor noise on */
+        || bench_size (sizes[i][0], sizes[i][1], n, 3, SR_SYNTH_SCENE_MIXED,
+            0.2, 0.01) != 0)
       return 1;
-  /* With the optional highlight and sensor noise on. */
-  return bench_size (sizes[0][0], sizes[0][1], n, 3, SR_SYNTH_SCENE_MIXED,
-      0.2, 0.01);
+  return 0;
 }

@@ -7,6 +7,8 @@ Runs bench-pre (640x480, the size it measures; bench-chain's "pre" rows
 give bilateral and sobel against OpenCV at every size), bench-sfg (by default at
 640x480 and 1280x720: frames with moving holes and the first frame with holes
 against a frame without, in wall and CPU time) and bench-rough once per size, and
+bench-synth (skintestsrc's raster render of a frame, with and without the
+highlight and noise, against the reference render of the same frames),
 bench-startup (a new process per start of the annotated 1280x720 chain, to
 its first frame, against a cv::bilateralFilter frame), and
 bench-chain (one child process per size, servo at SCHED_FIFO 50, OpenCV on
@@ -63,6 +65,12 @@ PAIRS = [
     ("bench-rough", r"^surface field.*\[cpu\]", r"^baseline double loop.*\[cpu\]"),
     ("bench-rough", r"^surface field", r"^baseline double loop"),
     ("bench-rough", r".", None),
+    # skintestsrc's per-frame render against the analytic reference render
+    # of the same frames, with the same light
+    ("bench-synth", r"highlight", r"^reference, highlight"),
+    ("bench-synth", r"^reference", None),
+    ("bench-synth", r"^(raster|sample)", r"^reference( \[cpu\])?$"),
+    ("bench-synth", r".", None),
     ("bench-startup", r"start", r"^cv::bilateralFilter"),
     ("bench-startup", r".", None),
 ]
@@ -188,7 +196,8 @@ examples:
     ap.add_argument("--csv", default="skinbench.csv",
                     help="CSV output path (default skinbench.csv)")
     ap.add_argument("--sizes", default="320x240,640x480,1280x720",
-                    help="frame sizes WxH for bench-rough and bench-chain "
+                    help="frame sizes WxH for bench-rough, bench-synth and "
+                    "bench-chain "
                     "(default 320x240,640x480,1280x720)")
     ap.add_argument("--sfg-sizes", default="640x480,1280x720",
                     help="sizes for bench-sfg (default 640x480,1280x720)")
@@ -228,6 +237,12 @@ examples:
                             "5" if q else "15"], 300)
         if out:
             rows += stage_rows("bench-rough", out, s, peak)
+    cmd = [t("bench-synth"), "-n", "5" if q else "20"]
+    for s in sizes:
+        cmd += ["-s", s]
+    out, peak, _ = run(cmd, 300)
+    if out:
+        rows += stage_rows("bench-synth", out, sizes[0], peak)
     out, peak, _ = run([t("bench-startup"), "--size", "1280x720", "--starts",
                         "3" if q else "5"], 600)
     if out:
