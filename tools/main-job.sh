@@ -14,7 +14,8 @@
 #      roughness video as MP4, the statistics of every frame as CSV, and
 #      palpates the surface with the simulated haptic device, logging every
 #      servo tick;
-#   4. a summary: frames and frame rate, servo lateness, whole and lesion
+#   4. a summary: frames and frame rate, servo lateness (beside the servo
+#      alone, timed for 4 s just before the stream), whole and lesion
 #      roughness of truth and estimate, and whether the lesion reads rougher
 #      in each.
 # Usage: tools/main-job.sh [OUTPUT_DIR]      (default: out)
@@ -59,6 +60,9 @@ mkdir -p "$OUT/video"
 # of it holds up to a second, more than that latency (one frame of the
 # source, x264enc tune=zerolatency adds none), so no frame is dropped and
 # the sink never holds the video back.
+# The servo alone first, with no video, for 4 s: what this machine's own
+# timing allows, to read the live figure beside.
+"$T/skinhapticbench" --baseline --seconds 4 > "$OUT/video/servo-alone.json"
 t0=$(date +%s.%N)
 # shellcheck disable=SC2086
 "$T/skinlaunch" --quiet --stats "$OUT/video/stats.csv" \
@@ -92,6 +96,25 @@ if hs:
     ticks = int(hs[-1]["ticks"]); late = int(hs[-1]["missed_deadlines"])
     print("Haptic servo: %d ticks, %d late (%.2f%%), %d statistics windows." %
           (ticks, late, 100.0 * late / max(ticks, 1), len(hs)))
+    try:
+        b = json.load(open(os.path.join(out, "video", "servo-alone.json")))
+        print("  The servo alone on this machine just before, no video: %d "
+              "ticks, %d late (%.2f%%)." % (b["ticks"], b["missed"],
+                                           100.0 * b["late_fraction"]))
+    except (OSError, ValueError, KeyError):
+        b = None
+    if late > 0.001 * ticks:
+        if b and b["late_fraction"] >= 0.001:
+            why = ("the servo alone was late as often, so this is the "
+                   "machine's timing, not the video")
+        elif b:
+            why = ("against %.2f%% for the servo alone: on this machine "
+                   "the servo wakes late more often under load" %
+                   (100.0 * b["late_fraction"]))
+        else:
+            why = "the servo alone was not measured"
+        print("  More than 0.1%% of ticks late; %s (docs/haptics.md, \"Late "
+              "ticks and the host\")." % why)
     felt = int(hs[-1]["total_latency_frames"])
     print("Haptic frames: %d of %d rendered by the servo; glass-to-force latency "
           "median %.1f ms, p95 %.1f ms." % (felt, want,
@@ -149,3 +172,4 @@ echo "  annotated roughness video:                      $OUT/video/roughness.mp4
 echo "  statistics of every frame:                      $OUT/video/stats.csv ($(($(wc -l < "$OUT/video/stats.csv") - 1)) frames)"
 echo "  haptic sim log (one row per servo tick):        $OUT/video/haptic.csv ($(($(wc -l < "$OUT/video/haptic.csv") - 1)) ticks)"
 echo "  haptic servo figures (about once a second):     $OUT/video/haptic-stats.csv"
+echo "  the servo alone, before the stream:             $OUT/video/servo-alone.json"
