@@ -39,6 +39,7 @@
  * for the rows outside the grid, so the sweeps need no bounds tests. */
 #include "sfg/dgp_phases.h"
 
+#include <pthread.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,7 +138,10 @@ pad_free (void *v, size_t size)
 /* Bilinear weights E[a][b][f][c] from corner c of a coarse cell to corner
  * f of its fine cell at position (a, b). */
 static double Ew[2][2][4][4];
+static pthread_once_t ew_once = PTHREAD_ONCE_INIT;
 
+/* Filled once per process (two solvers made at the same time in two
+ * threads must not both write it). */
 static void
 init_weights (void)
 {
@@ -267,7 +271,7 @@ sr_dgp_mg_new (int w, int h, SrError * err)
     sr_dgp_mg_free (m);
     return NULL;
   }
-  init_weights ();
+  pthread_once (&ew_once, init_weights);
   for (int a = 0; a < 2; a++)
     for (int b = 0; b < 2; b++) {
       memset (m->G[a][b], 0, sizeof m->G[a][b]);

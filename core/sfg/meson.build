@@ -14,7 +14,7 @@
 # of the last bits changes nothing that matters (-fassociative-math and what
 # it needs; NaN and infinities are still handled as IEEE says).
 sr_sfg_mg_objs = static_library('sr_sfg_mg', files('dgp_masked_mg.c'),
-  include_directories : core_inc, dependencies : [sr_common_dep],
+  include_directories : core_inc, dependencies : [sr_common_dep, thread_dep],
   c_args : ['-ffp-contract=fast', '-fassociative-math', '-fno-signed-zeros',
     '-fno-trapping-math'], pic : true,
   override_options : ['optimization=3'])
