@@ -232,10 +232,11 @@ void sr_synth_render_reference (const SrSynthScene * s,
     int pixel_stride, int r_off, int g_off, int b_off, int x_off);
 
 /* ---- fast render -------------------------------------------------------
- * A raster holds height, gradient and pigment of the scene on a one-pixel
- * grid of scene points (half-integer coordinates) over everything a frame
- * can see, built once per scene (it keeps a pointer to the scene, which
- * must outlive it). A frame is then rendered by mapping every pixel centre
+ * A raster holds height, gradient and pigment of the scene on a grid of
+ * scene points every half pixel (from a half-integer point) over
+ * everything a frame can see, built once per scene, in bands of rows on
+ * one thread per processor (it keeps a pointer to the scene, which must
+ * outlive it). A frame is then rendered by mapping every pixel centre
  * through the pose, sampling the four planes bilinearly and shading as
  * the reference does, in single precision. Without motion the pixel
  * centres are the nodes, so the two renders agree up to rounding; under
