@@ -159,6 +159,7 @@ echo "32x24, hand-held, specular 0.2, noise 0.01:"
 echo "  sample+render, highlight+noise    median    50.00 ms  p95    51.00 ms  (cpu median    50.00 ms)    20.0 fps"
 echo "  reference, highlight+noise        median    25.00 ms  p95    26.00 ms  (cpu median    25.00 ms)    40.0 fps"
 echo "  raster, highlight+noise           median     5.00 ms  p95     6.00 ms  (cpu median     5.00 ms)   200.0 fps"
+echo "  truth (vertices), highlight+noise median    30.00 ms  p95    31.00 ms  (cpu median    30.00 ms)    33.3 fps"
 EOF
 cat >"$T/stub/bench-chain" <<'EOF'
 #!/bin/sh
@@ -210,6 +211,9 @@ for st, base in (("bench-synth: raster", "reference"),
     if st in rows and rows[st]["baseline"] != base:
         print("FAIL: %s paired with %r, not %r" % (st, rows[st]["baseline"],
                                                    base)); ok = False
+if rows.get("bench-synth: truth (vertices), highlight+noise",
+            {}).get("baseline", "x") != "":
+    print("FAIL: the ground-truth row has a baseline"); ok = False
 if rows.get("bench-pre: cv::Sobel x+y (baseline)", {}).get("ratio", "x") != "":
     print("FAIL: a baseline row has a ratio"); ok = False
 c = rows.get("bench-chain: chain fps")

@@ -67,8 +67,7 @@ PAIRS = [
     ("bench-rough", r".", None),
     # skintestsrc's per-frame render against the analytic reference render
     # of the same frames, with the same light
-    ("bench-synth", r"highlight", r"^reference, highlight"),
-    ("bench-synth", r"^reference", None),
+    ("bench-synth", r"^(raster|sample).*highlight", r"^reference, highlight"),
     ("bench-synth", r"^(raster|sample)", r"^reference( \[cpu\])?$"),
     ("bench-synth", r".", None),
     ("bench-startup", r"start", r"^cv::bilateralFilter"),
