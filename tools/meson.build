@@ -17,10 +17,10 @@ gstapp_dep = dependency('gstreamer-app-1.0', version : gst_req)
 # Shared by the tools: usage and option parsing, JSON, atomic PNG, the
 # build-tree plugin lookup.
 sr_toolio_lib = static_library('sr_toolio', files('cli/toolio.c'),
-  dependencies : [sr_common_dep, glib_dep])
+  dependencies : [sr_common_dep, sr_cvio_dep, glib_dep])
 sr_toolio_dep = declare_dependency(link_with : sr_toolio_lib,
   include_directories : include_directories('cli'),
-  dependencies : [sr_common_dep, glib_dep])
+  dependencies : [sr_common_dep, sr_cvio_dep, glib_dep])
 skincompare = executable('skincompare', files('cli/skincompare.c'),
   dependencies : [sr_toolio_dep, sr_eval_dep, sr_rough_dep], install : true)
 skinsynth = executable('skinsynth', files('cli/skinsynth.c'),
@@ -54,7 +54,7 @@ if build_benchmarks
     dependencies : [m_dep])
   sr_benchutil_dep = declare_dependency(link_with : sr_benchutil_lib,
     include_directories : include_directories('bench'), dependencies : [m_dep])
-  bench_pre_deps = [sr_benchutil_dep, sr_pre_dep]
+  bench_pre_deps = [sr_benchutil_dep, sr_pre_dep, sr_cvio_dep]
   bench_pre_args = ['-DSR_PLUGIN_DIR="@0@"'.format(plugin_dir)]
   if gstcheck_dep.found()
     bench_pre_deps += [gst_dep, gstcheck_dep]

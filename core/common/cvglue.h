@@ -5,6 +5,10 @@
  * SR_ERR_NOMEM or SR_ERR_NUMERIC when OpenCV failed; the file functions
  * also SR_ERR_IO, with the sentence in err. None of them throws across the
  * C boundary.
+ *
+ * The three image file functions (sr_cv_imread, sr_cv_imread_raw,
+ * sr_cv_imwrite) are in cvio.cpp, library sr_cvio (meson: sr_cvio_dep),
+ * which only the tools and tests that touch image files link.
  */
 #ifndef SR_CVGLUE_H
 #define SR_CVGLUE_H

@@ -1,6 +1,6 @@
 # tests/pre/: grey conversion, stretch, bilateral (direct, OpenCV, SIMD),
 # Sobel in core; the skinstretch, bilateral and sobelgrad elements.
-core_tests += [['test_pre_core', files('test_pre_core.c'), [sr_pre_dep]]]
+core_tests += [['test_pre_core', files('test_pre_core.c'), [sr_pre_dep, sr_cvio_dep]]]
 core_tests += [['test_bilateral_simd', files('test_bilateral_simd.c'), [sr_pre_dep]]]
 # One file per element; elemtest.c holds what they share.
 foreach el : ['skinstretch', 'bilateral', 'sobelgrad']

@@ -5,7 +5,7 @@ clitest_dep = declare_dependency(link_with : clitest_lib,
   include_directories : include_directories('.'), dependencies : [glib_dep])
 core_tests += [['test_skinsynth_cli', files('test_skinsynth_cli.c'), [clitest_dep]]]
 element_tests += [['test_skinrough_cli', files('test_skinrough_cli.c'),
-  [clitest_dep, sr_common_dep]]]
+  [clitest_dep, sr_common_dep, sr_cvio_dep]]]
 # Signals, --outputs/--every, calibration options, folders, the manual.
 element_tests += [['test_skinrough_run', files('test_skinrough_run.c'),
   [clitest_dep]]]
