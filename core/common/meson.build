@@ -2,7 +2,7 @@
 # (reflect-101, the non-finite scan), the FFTW planner lock, and the C++
 # over OpenCV's filters and colour maps.
 sr_common_lib = static_library('sr_common',
-  files('status.c', 'grid.c', 'fftw_lock.c', 'cvglue.cpp'),
+  files('status.c', 'grid.c', 'bands.c', 'fftw_lock.c', 'cvglue.cpp'),
   include_directories : [core_inc, config_inc],
   dependencies : [opencv_dep, fftw_dep, thread_dep, m_dep], pic : true)
 sr_common_dep = declare_dependency(link_with : sr_common_lib,

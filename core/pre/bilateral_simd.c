@@ -16,6 +16,7 @@
  * vectors; a block's own sums stay in registers over the offset loop.
  */
 #include "pre/bilateral_simd.h"
+#include "common/bands.h"
 #include "common/grid.h"
 
 #include <math.h>
@@ -32,7 +33,7 @@
 
 #define SR_MAX_RADIUS 255
 #define SR_BLOCK 32             /* widest block: 2 x 16 float lanes */
-#define SR_MAX_THREADS 8
+#define SR_MAX_THREADS SR_BANDS_MAX
 #define SR_MAX_ABS 1e18f        /* (2 * SR_MAX_ABS)^2 stays finite in float */
 
 typedef struct
@@ -439,22 +440,22 @@ sr_bilateral_simd_set_isa (const char *name)
   return SR_OK;
 }
 
+/* A frame's rows in bands (common/bands.h), each with its own ring. */
 typedef struct
 {
   SrKernel kernel;
   const SrSimdCache *cache;
   float *dst;
   float cr;
-  int y0, y1;
-  float *ring;
+  size_t ring_job;              /* floats of ring a band */
 } SrSimdJob;
 
-static void *
-run_job (void *p)
+static void
+run_band (void *ctx, int band, int y0, int y1)
 {
-  const SrSimdJob *j = p;
-  j->kernel (j->cache, j->dst, j->cr, j->y0, j->y1, j->ring);
-  return NULL;
+  const SrSimdJob *j = ctx;
+  j->kernel (j->cache, j->dst, j->cr, y0, y1,
+      j->cache->ring + j->ring_job * band);
 }
 
 SrStatus
@@ -514,39 +515,19 @@ sr_bilateral_simd_f32_threads (const float *src, float *dst, int width,
     n_threads = SR_MAX_THREADS;
   if (n_threads < 1 || height < 2 * n_threads)
     n_threads = 1;
-  {
-    const size_t ring_job = 2 * (size_t) (radius + 1) * c->pw;
-    if (ring_job * n_threads > c->ring_cap) {
-      float *g = NULL;
-      if (posix_memalign ((void **) &g, 64,
-              ring_job * n_threads * sizeof (float)) != 0)
-        return SR_BILATERAL_SIMD_ENOMEM;
-      free (c->ring);
-      c->ring = g;
-      c->ring_cap = ring_job * n_threads;
-    }
+  const size_t ring_job = 2 * (size_t) (radius + 1) * c->pw;
+  if (ring_job * n_threads > c->ring_cap) {
+    float *g = NULL;
+    if (posix_memalign ((void **) &g, 64,
+            ring_job * n_threads * sizeof (float)) != 0)
+      return SR_BILATERAL_SIMD_ENOMEM;
+    free (c->ring);
+    c->ring = g;
+    c->ring_cap = ring_job * n_threads;
   }
   if (n_threads > 1) {
-    /* rows split evenly; the caller's thread takes the last share */
-    pthread_t tid[SR_MAX_THREADS];
-    SrSimdJob job[SR_MAX_THREADS];
-    int started = 0;
-    for (int t = 0; t < n_threads; t++) {
-      job[t] = (SrSimdJob) { kernel, c, dst, (float) cr,
-        (int) ((long) height * t / n_threads),
-        (int) ((long) height * (t + 1) / n_threads),
-        c->ring + 2 * (size_t) (radius + 1) * c->pw * t };
-    }
-    for (int t = 0; t < n_threads - 1; t++) {
-      if (pthread_create (&tid[t], NULL, run_job, &job[t]) != 0)
-        break;
-      started++;
-    }
-    /* rows of threads that could not start run here */
-    for (int t = started; t < n_threads; t++)
-      run_job (&job[t]);
-    for (int t = 0; t < started; t++)
-      pthread_join (tid[t], NULL);
+    SrSimdJob job = { kernel, c, dst, (float) cr, ring_job };
+    sr_run_bands (height, n_threads, run_band, &job);
   } else {
     kernel (c, dst, (float) cr, 0, height, c->ring);
   }

@@ -5,12 +5,11 @@
 sr_synth_lib = static_library('sr_synth',
   files('synth.c', 'furrows.c', 'render.c', 'truth.c'),
   include_directories : core_inc,
-  dependencies : [sr_common_dep, sr_rough_dep, sr_io_dep, thread_dep],
-  pic : true,
+  dependencies : [sr_common_dep, sr_rough_dep, sr_io_dep], pic : true,
   # errno is never read; loops over a row vectorise (same results: no
   # reassociation is allowed).
   c_args : ['-fno-math-errno', '-ftree-loop-vectorize',
             '-fvect-cost-model=dynamic'])
 sr_synth_dep = declare_dependency(link_with : sr_synth_lib,
   include_directories : core_inc,
-  dependencies : [sr_common_dep, sr_rough_dep, sr_io_dep, thread_dep])
+  dependencies : [sr_common_dep, sr_rough_dep, sr_io_dep])

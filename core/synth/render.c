@@ -3,9 +3,9 @@
  * from a raster of the scene built once (bilinear samples of height,
  * gradient and pigment, then the same shading). */
 #include "synth/synth.h"
+#include "common/bands.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -227,19 +227,14 @@ struct SrSynthRaster {
   float *node;                  /* gw x gh nodes of h, hx, hy, pigment */
 };
 
-/* Nodes of rows [j0, j1), in one thread of the build. */
-typedef struct {
-  SrSynthRaster *r;
-  int j0, j1;
-} RasterRows;
-
-static void *
-raster_fill_rows (void *arg)
+/* Node rows [j0, j1) of the raster, one band of its build. */
+static void
+raster_fill_rows (void *ctx, int band, int j0, int j1)
 {
-  const RasterRows *t = arg;
-  const SrSynthRaster *r = t->r;
+  SrSynthRaster *r = ctx;
   int i, j;
-  for (j = t->j0; j < t->j1; j++)
+  (void) band;
+  for (j = j0; j < j1; j++)
     for (i = 0; i < r->gw; i++) {
       float *n = r->node + ((size_t) j * r->gw + i) * 4;
       double x = r->ox + i * r->step, y = r->oy + j * r->step, hx, hy;
@@ -248,22 +243,15 @@ raster_fill_rows (void *arg)
       n[2] = (float) hy;
       n[3] = (float) sr_synth_pigment (r->scene, x, y);
     }
-  return NULL;
 }
-
-#define RASTER_MAX_THREADS 8
 
 SrSynthRaster *
 sr_synth_raster_new (const SrSynthScene * s, char *err, size_t errlen)
 {
   const SrSynthParams *p = sr_synth_scene_params (s);
   SrSynthRaster *r = calloc (1, sizeof (*r));
-  RasterRows part[RASTER_MAX_THREADS];
-  pthread_t tid[RASTER_MAX_THREADS];
-  int started[RASTER_MAX_THREADS] = { 0 };
   double x0, y0, x1, y1;
   long ncpu;
-  int k, nt;
 
   if (!r)
     goto oom;
@@ -287,25 +275,8 @@ sr_synth_raster_new (const SrSynthScene * s, char *err, size_t errlen)
    * of rows in parallel, one per processor. Every node is a function of
    * its position alone, so the raster does not depend on the split. */
   ncpu = sysconf (_SC_NPROCESSORS_ONLN);
-  nt = ncpu < 1 ? 1 : ncpu > RASTER_MAX_THREADS ? RASTER_MAX_THREADS
-      : (int) ncpu;
-  if (nt > r->gh)
-    nt = 1;
-  for (k = 0; k < nt; k++) {
-    part[k].r = r;
-    part[k].j0 = (int) ((long) r->gh * k / nt);
-    part[k].j1 = (int) ((long) r->gh * (k + 1) / nt);
-  }
-  for (k = 1; k < nt; k++)
-    started[k] = pthread_create (&tid[k], NULL, raster_fill_rows,
-        &part[k]) == 0;
-  raster_fill_rows (&part[0]);
-  for (k = 1; k < nt; k++) {
-    if (started[k])
-      pthread_join (tid[k], NULL);
-    else
-      raster_fill_rows (&part[k]);     /* no thread: the caller does it */
-  }
+  sr_run_bands (r->gh, ncpu > SR_BANDS_MAX ? SR_BANDS_MAX : (int) ncpu,
+      raster_fill_rows, r);
   return r;
 
 oom:
